@@ -1,6 +1,6 @@
 <mujoco model="paper_group1">
   <compiler angle="radian"/>
-  <visual><global offwidth="640" offheight="640"/></visual>
+  <visual><global offwidth="640" offheight="640"/><headlight ambient="0.35 0.35 0.35" diffuse="0.6 0.6 0.6"/></visual>
   <default><geom contype="0" conaffinity="0"/></default>
   <asset>
     <material name="ground" rgba="0.45 0.38 0.30 1"/>

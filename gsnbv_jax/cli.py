@@ -1,0 +1,91 @@
+"""The ``gsnbv`` command line: scene, build-scenes (run, bench and sweep follow)."""
+
+from __future__ import annotations
+
+import os
+import pathlib
+import sys
+from typing import Annotated
+
+os.environ.setdefault("MUJOCO_GL", "egl")  # headless RGB; the user's choice wins
+
+import typer  # noqa: E402
+
+# Typer vendors click; its exception base is reached through a public subclass.
+_CLICK_ERROR = next(c for c in typer.BadParameter.__mro__ if c.__name__ == "ClickException")
+
+app = typer.Typer(add_completion=False, no_args_is_help=True, pretty_exceptions_enable=False,
+                  help="GS-NBV, GNBV and SC-NBVP as a JAX batch evaluator.")
+
+
+class UserError(Exception):
+    """Bad input: printed as one line, exit status 2."""
+
+
+def _scene_arg(group: int | None, scene_file: pathlib.Path | None):
+    from gsnbv_jax import scene as scene_mod
+
+    if scene_file is not None and group is not None:
+        raise UserError("give either --group or --scene, not both")
+    if scene_file is not None:
+        return scene_mod.load_scene(scene_file)
+    if group not in (1, 2):
+        raise UserError(f"--group must be 1 or 2, got {group}")
+    return scene_mod.load_paper_scene(group)
+
+
+@app.command()
+def scene(
+    group: Annotated[int | None, typer.Option(help="paper scene group: 1 or 2")] = None,
+    scene_file: Annotated[pathlib.Path | None, typer.Option("--scene", help="an MJCF file")] = None,
+    out: Annotated[pathlib.Path | None, typer.Option(help="output folder")] = None,
+    quick: Annotated[bool, typer.Option(help="the quick preset (320 px)")] = False,
+) -> None:
+    """Render a scene's initial view; write depth/label/RGB PNGs and stats.json."""
+    from gsnbv_jax import io
+
+    if group is None and scene_file is None:
+        group = 1
+    loaded = _scene_arg(group, scene_file)
+    out_dir = io.prepare_out_dir(out or pathlib.Path("runs") / f"scene-{loaded.name}")
+    from gsnbv_jax.scene_report import write_scene_report
+
+    stats = write_scene_report(loaded, out_dir, preset_name="quick" if quick else "paper")
+    for key, value in stats.items():
+        if not isinstance(value, list):
+            print(f"{key}: {value}")
+    print(f"wrote {out_dir}/stats.json, depth.png, labels.png, rgb.png")
+
+
+@app.command("build-scenes")
+def build_scenes(
+    out: Annotated[pathlib.Path, typer.Option(help="folder for the MJCF files")] = pathlib.Path(
+        "scenes"),
+) -> None:
+    """Regenerate scenes/paper_group1.xml and paper_group2.xml from the frozen layout."""
+    from gsnbv_jax import io
+    from gsnbv_jax.paper_scene import write_paper_scenes
+
+    for path in write_paper_scenes(io.prepare_out_dir(out)):
+        print(f"wrote {path}")
+
+
+def main(argv: list[str] | None = None) -> None:
+    from gsnbv_jax.io import OutputError
+    from gsnbv_jax.scene import SceneError
+
+    try:
+        app(args=argv, standalone_mode=False)
+    except _CLICK_ERROR as err:
+        ctx = getattr(err, "ctx", None)
+        if type(err).__name__ == "NoArgsIsHelpError" and ctx is not None:
+            print(ctx.get_help())
+            sys.exit(0)
+        print(f"gsnbv: error: {err.format_message()}", file=sys.stderr)
+        sys.exit(2)
+    except typer.Abort:
+        print("gsnbv: aborted", file=sys.stderr)
+        sys.exit(130)
+    except (UserError, SceneError, OutputError, ValueError) as err:
+        print(f"gsnbv: error: {err}", file=sys.stderr)
+        sys.exit(2)

@@ -1,0 +1,33 @@
+"""Shared fixtures: scenes, presets and a jitted renderer, built once per session."""
+
+from __future__ import annotations
+
+import os
+
+os.environ.setdefault("JAX_PLATFORMS", "cpu")
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+import jax  # noqa: E402
+import pytest  # noqa: E402
+
+from gsnbv_jax import config, render, scene  # noqa: E402
+
+
+@pytest.fixture(scope="session")
+def paper_scenes():
+    return {g: scene.load_paper_scene(g) for g in (1, 2)}
+
+
+@pytest.fixture(scope="session")
+def quick():
+    return config.preset("quick")
+
+
+@pytest.fixture(scope="session")
+def paper():
+    return config.preset("paper")
+
+
+@pytest.fixture(scope="session")
+def render_fn():
+    return jax.jit(render.render, static_argnums=2)
