@@ -37,7 +37,7 @@ ARM_XML = Path(__file__).resolve().parent.parent / "scenes" / "jaco2.xml"
 N_JOINTS = 6
 LINK_BODIES = tuple(f"link_{i}" for i in range(1, N_JOINTS + 1))
 CANOPY_EXEMPT_GEOMS = ("hand",)  # see module docstring
-OBSTACLE_CAPACITY = 8  # obstacle geoms kept per scene for the keep-out test
+OBSTACLE_CAPACITY = 4  # obstacle geoms kept per scene for the keep-out test (overflow: all collide)
 # Spread seeds tried after q_seed (rad). Chosen once by a greedy cover: the solver was run
 # from 256 uniform in-limit configurations on the paper's ring and 800 poses FK'd from
 # uniform in-limit angles, keeping each time the seed that solved most targets still solved
@@ -64,8 +64,8 @@ RESTART_SEEDS = np.array(
 )
 _STEP_MAX = 0.5  # rad per DLS step: bounds the linearisation error far from the target
 _ROT_WEIGHT = 0.1  # m per rad: 2 deg of axis error weighs like 3.5 mm of position error
-_GOLDEN = 0.6180339887498949
-_SEGMENT_SEARCH_STEPS = 20  # golden-section steps: 0.618^20 of a link length < 0.03 mm
+
+Consts3 = tuple[float, float, float]
 
 
 def _static(**kw):
@@ -75,19 +75,19 @@ def _static(**kw):
 @jax.tree_util.register_dataclass
 @dataclasses.dataclass(frozen=True)
 class Arm:
-    """The arm model: MJX model for FK, the chain constants for IK, the link capsules."""
+    """The arm: MJX model (FK), chain constants (IK; static, so they fold), link capsules."""
 
     model: mjx.Model
-    frame_offset: Float[Array, "7 3"]  # frame k origin in frame k-1 (k = 1..6 joints, 7 camera)
-    frame_rotation: Float[Array, "7 3 3"]  # R_{k-1,k} before joint k turns
-    q_min: Float[Array, "6"]
-    q_max: Float[Array, "6"]
+    q_min: Float[Array, " 6"]  # -inf / +inf on continuous joints
+    q_max: Float[Array, " 6"]
     seeds: Float[Array, "S 6"]
     capsule_a: Float[Array, "L 3"]  # capsule end points in their frame's coordinates
     capsule_b: Float[Array, "L 3"]
     capsule_radius: Float[Array, " L"]
     canopy_checked: Bool[Array, " L"]
-    base: Float[Array, "3"]  # world position of the arm base
+    base: Float[Array, " 3"]  # world position of the arm base
+    frame_offset: tuple[Consts3, ...] = _static()  # frame k origin in frame k-1, k = 1..7
+    frame_rotation: tuple[tuple[Consts3, ...], ...] = _static()  # R_{k-1,k} before joint k
     capsule_frame: tuple[int, ...] = _static()  # 0 = base, k = after joint k
     camera_site: int = _static()
 
@@ -95,7 +95,7 @@ class Arm:
 class IKResult(NamedTuple):
     """IK outcome for one target: joints, achieved pose (FK), flags and errors."""
 
-    q: Float[Array, "6"]
+    q: Float[Array, " 6"]
     pose: Pose
     reachable: Bool[Array, ""]
     position_error: Float[Array, ""]  # m
@@ -111,37 +111,34 @@ class ObstacleBoxes(NamedTuple):
     valid: Bool[Array, " K"]
 
 
-def load_arm(xml_path: Path | str = ARM_XML, base: tuple[float, float, float] = (0, 0, 0)) -> Arm:
-    """Load the arm MJCF on the host and build its MJX model and chain constants."""
+def load_arm(xml_path: Path | str = ARM_XML, base: Consts3 = (0.0, 0.0, 0.0)) -> Arm:
+    """Load the arm MJCF on the host; build its MJX model and chain constants."""
     m = mujoco.MjModel.from_xml_path(str(xml_path))
-    body_ids = [m.body(name).id for name in (*LINK_BODIES, "end_effector")]
+    bodies = [m.body(name).id for name in (*LINK_BODIES, "end_effector")]
     site = m.site("camera").id
-    offsets = [m.body_pos[b] for b in body_ids]
-    rotations = [_quat_mat(m.body_quat[b]) for b in body_ids]
-    # The camera site's own frame inside end_effector, folded into the last fixed frame.
+    offsets = [m.body_pos[b].copy() for b in bodies]
+    rotations = [_quat_mat(m.body_quat[b]) for b in bodies]
+    # The camera site's own frame inside end_effector is folded into the last fixed frame.
     offsets[-1] = offsets[-1] + rotations[-1] @ m.site_pos[site]
     rotations[-1] = rotations[-1] @ _quat_mat(m.site_quat[site])
-    jnt = [m.joint(f"joint_{i}").id for i in range(1, N_JOINTS + 1)]
-    limited = m.jnt_limited[jnt].astype(bool)
-    q_min = np.where(limited, m.jnt_range[jnt, 0], -np.inf)
-    q_max = np.where(limited, m.jnt_range[jnt, 1], np.inf)
-    frame_of_body = {m.body("base_link").id: 0} | {b: k + 1 for k, b in enumerate(body_ids[:6])}
+    joints = [m.joint(f"joint_{i}").id for i in range(1, N_JOINTS + 1)]
+    limited = m.jnt_limited[joints].astype(bool)
+    frame_of_body = {m.body("base_link").id: 0} | {b: k + 1 for k, b in enumerate(bodies[:6])}
     caps = [g for g in range(m.ngeom) if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_CAPSULE]
     half = np.stack([_quat_mat(m.geom_quat[g]) @ [0, 0, m.geom_size[g, 1]] for g in caps])
-    centre = m.geom_pos[caps]
     f32 = lambda x: jnp.asarray(np.asarray(x), jnp.float32)  # noqa: E731
     return Arm(
         model=mjx.put_model(m),
-        frame_offset=f32(offsets),
-        frame_rotation=f32(rotations),
-        q_min=f32(q_min),
-        q_max=f32(q_max),
+        q_min=f32(np.where(limited, m.jnt_range[joints, 0], -np.inf)),
+        q_max=f32(np.where(limited, m.jnt_range[joints, 1], np.inf)),
         seeds=f32(RESTART_SEEDS),
-        capsule_a=f32(centre - half),
-        capsule_b=f32(centre + half),
+        capsule_a=f32(m.geom_pos[caps] - half),
+        capsule_b=f32(m.geom_pos[caps] + half),
         capsule_radius=f32(m.geom_size[caps, 0]),
         canopy_checked=jnp.asarray([m.geom(g).name not in CANOPY_EXEMPT_GEOMS for g in caps]),
         base=f32(base),
+        frame_offset=tuple(_consts(v) for v in offsets),
+        frame_rotation=tuple(tuple(_consts(row) for row in r) for r in rotations),
         capsule_frame=tuple(frame_of_body[int(m.geom_bodyid[g])] for g in caps),
         camera_site=int(site),
     )
@@ -153,196 +150,256 @@ def _quat_mat(quat: np.ndarray) -> np.ndarray:
     return mat.reshape(3, 3)
 
 
-def camera_fk(arm: Arm, q: Float[Array, "6"]) -> Pose:
+def _consts(v: np.ndarray) -> Consts3:
+    # Exact zeros and units let the chain skip terms (cos(pi/2) is 6e-17, not 0).
+    return tuple(float(np.round(x)) if abs(x - np.round(x)) < 1e-12 else float(x) for x in v)
+
+
+def camera_fk(arm: Arm, q: Float[Array, " 6"]) -> Pose:
     """Camera pose (CV convention, R_world_cam) at joint angles ``q`` by MJX kinematics."""
     data = mjx.make_data(arm.model).replace(qpos=jnp.asarray(q, jnp.float32))
     data = mjx.kinematics(arm.model, data)
-    return Pose(
-        position=data.site_xpos[arm.camera_site] + arm.base,
-        rotation=data.site_xmat[arm.camera_site],
-    )
+    return Pose(position=data.site_xpos[arm.camera_site] + arm.base,
+                rotation=data.site_xmat[arm.camera_site])
 
 
-def _rot_z(angle: Float[Array, ""]) -> Float[Array, "3 3"]:
-    c, s = jnp.cos(angle), jnp.sin(angle)
-    zero, one = jnp.zeros_like(c), jnp.ones_like(c)
-    return jnp.stack([jnp.stack([c, -s, zero]), jnp.stack([s, c, zero]),
-                      jnp.stack([zero, zero, one])])
+# The IK chain works on nested lists of scalars (rows of 3x3 matrices): under vmap every
+# scalar becomes one batch-wide elementwise op and XLA fuses the whole step, which is ~6x
+# faster on the CPU than batched 3x3 dots, and constant zeros of the URDF frames drop out.
+def _dot_const(row, consts: Consts3):
+    terms = [x if c == 1.0 else -x if c == -1.0 else c * x
+             for x, c in zip(row, consts, strict=True) if c != 0.0]
+    return sum(terms[1:], terms[0]) if terms else 0.0
 
 
-def chain_frames(arm: Arm, q: Float[Array, "6"]) -> tuple[Float[Array, "8 3"], Float[Array, "8 3 3"]]:
-    """World frames of the base, the six joints (after turning) and the camera."""
-    positions, rotations = [arm.base], [jnp.eye(3, dtype=jnp.float32)]
+def _chain(arm: Arm, q: Float[Array, " 6"]) -> tuple[list, list]:
+    """Frames 0..7 (base, joints 1-6 after turning, camera): positions, rotation rows."""
+    cos, sin = jnp.cos(q), jnp.sin(q)
+    p = [arm.base[i] for i in range(3)]
+    r = [[1.0 if i == j else 0.0 for j in range(3)] for i in range(3)]
+    positions, rotations = [p], [r]
     for k in range(N_JOINTS + 1):
-        positions.append(positions[-1] + rotations[-1] @ arm.frame_offset[k])
-        rotation = rotations[-1] @ arm.frame_rotation[k]
-        rotations.append(rotation @ _rot_z(q[k]) if k < N_JOINTS else rotation)
-    return jnp.stack(positions), jnp.stack(rotations)
+        p = [p[i] + _dot_const(r[i], arm.frame_offset[k]) for i in range(3)]
+        cols = list(zip(*arm.frame_rotation[k], strict=True))
+        r = [[_dot_const(r[i], cols[j]) for j in range(3)] for i in range(3)]
+        if k < N_JOINTS:  # joint k turns its frame about z: mixes the x and y columns
+            c, s = cos[k], sin[k]
+            r = [[c * x + s * y, c * y - s * x, z] for x, y, z in r]
+        p, r = jax.lax.optimization_barrier((p, r))
+        positions.append(p)
+        rotations.append(r)
+    return positions, rotations
 
 
-def link_capsules(arm: Arm, q: Float[Array, "6"]) -> tuple[Float[Array, "L 3"], Float[Array, "L 3"]]:
-    """World end points (a, b) of the link capsules at joint angles ``q``."""
+def chain_frames(arm: Arm, q: Float[Array, " 6"]) -> tuple[Float[Array, "8 3"], Float[Array, "8 3 3"]]:
+    """World frames of the base, the six joints (after turning) and the camera, as arrays."""
+    positions, rotations = _chain(arm, q)
+    zero = jnp.zeros_like(q[0])
+    stack = lambda xs: jnp.stack([x + zero for x in xs])  # noqa: E731 (floats -> arrays)
+    return (jnp.stack([stack(p) for p in positions]),
+            jnp.stack([jnp.stack([stack(row) for row in r]) for r in rotations]))
+
+
+def chain_pose(arm: Arm, q: Float[Array, " 6"]) -> Pose:
+    """Camera pose by the jnp chain: ``camera_fk`` without MJX (tested equal to C FK)."""
     positions, rotations = chain_frames(arm, q)
-    idx = jnp.asarray(arm.capsule_frame)
-    p, r = positions[idx], rotations[idx]
-    return (p + jnp.einsum("lij,lj->li", r, arm.capsule_a),
-            p + jnp.einsum("lij,lj->li", r, arm.capsule_b))
+    return Pose(position=positions[-1], rotation=rotations[-1])
 
 
-def _segment_box_distance(
-    a: Float[Array, "3"], b: Float[Array, "3"], half: Float[Array, "3"]
-) -> Float[Array, ""]:
-    """Distance from segment ab to the origin-centred box of half extents ``half``.
-
-    The squared distance to a convex set along a segment is convex in the segment
-    parameter, so a golden-section search finds its minimum.
-    """
-
-    def dist2(t):
-        p = a + t * (b - a)
-        return jnp.sum(jnp.maximum(jnp.abs(p) - half, 0.0) ** 2)
-
-    def body(_, bounds):
-        lo, hi = bounds
-        t1, t2 = hi - _GOLDEN * (hi - lo), lo + _GOLDEN * (hi - lo)
-        left = dist2(t1) < dist2(t2)
-        return jnp.where(left, lo, t1), jnp.where(left, t2, hi)
-
-    lo, hi = jax.lax.fori_loop(0, _SEGMENT_SEARCH_STEPS, body, (0.0, 1.0), unroll=True)
-    return jnp.sqrt(dist2(0.5 * (lo + hi)))
-
-
-def obstacle_boxes(scene: Scene, capacity: int = OBSTACLE_CAPACITY) -> ObstacleBoxes:
-    """The scene's ``obstacle`` geoms as oriented bounding boxes (first ``capacity``)."""
-    idx = jnp.nonzero(scene.geom_obstacle, size=capacity, fill_value=0)[0]
-    valid = jnp.arange(capacity) < jnp.sum(scene.geom_obstacle)
-    kind, size = scene.geom_type[idx], scene.geom_size[idx]
-    r = size[:, :1]
-    half = jnp.select(
-        [kind[:, None] == GEOM_BOX, kind[:, None] == GEOM_ELLIPSOID,
-         kind[:, None] == GEOM_SPHERE, kind[:, None] == GEOM_CAPSULE],
-        [size, size, jnp.broadcast_to(r, size.shape),
-         jnp.concatenate([r, r, size[:, 1:2] + r], axis=1)],
-        jnp.zeros_like(size),
-    )
-    # Planes, meshes and padding have no box here: they are not arm obstacles.
-    boxed = (kind == GEOM_BOX) | (kind == GEOM_ELLIPSOID) | (kind == GEOM_SPHERE)
-    boxed = boxed | (kind == GEOM_CAPSULE)
-    return ObstacleBoxes(scene.geom_pos[idx], scene.geom_mat[idx], half, valid & boxed)
-
-
-def no_obstacles() -> ObstacleBoxes:
-    """An empty obstacle set (capacity 1, masked out)."""
-    return ObstacleBoxes(jnp.zeros((1, 3)), jnp.eye(3)[None], jnp.zeros((1, 3)),
-                         jnp.zeros((1,), bool))
-
-
-def link_collides(
-    arm: Arm, q: Float[Array, "6"], canopy_min: Float[Array, "3"], canopy_max: Float[Array, "3"],
-    obstacles: ObstacleBoxes,
-) -> Bool[Array, ""]:
-    """True if a checked link capsule enters the canopy box or any valid obstacle box."""
-    a, b = link_capsules(arm, q)
-    centre, half = 0.5 * (canopy_min + canopy_max), 0.5 * (canopy_max - canopy_min)
-    per_link = jax.vmap(_segment_box_distance, in_axes=(0, 0, None))
-    canopy_hit = (per_link(a - centre, b - centre, half) < arm.capsule_radius) & arm.canopy_checked
-
-    def obstacle_hit(c, rot, h, valid):
-        d = per_link((a - c) @ rot, (b - c) @ rot, h)  # into the box frame: R^T (p - c)
-        return jnp.any(d < arm.capsule_radius) & valid
-
-    hits = jax.vmap(obstacle_hit)(obstacles.center, obstacles.rotation, obstacles.half_size,
-                                  obstacles.valid)
-    return jnp.any(canopy_hit) | jnp.any(hits)
-
-
-def _errors(
-    position: Float[Array, "3"], rotation: Float[Array, "3 3"], target_position: Float[Array, "3"],
-    target_axis: Float[Array, "3"],
-) -> tuple[Float[Array, "3"], Float[Array, "3"]]:
-    """Position error and the rotation vector turning the optical axis onto the target's."""
-    z = rotation[:, 2]
-    cross = jnp.cross(z, target_axis)
-    sin, cos = jnp.linalg.norm(cross), jnp.dot(z, target_axis)
-    angle = jnp.arctan2(sin, cos)
-    # Antiparallel axes give no cross direction: turn about the camera's x instead.
-    direction = jnp.where(sin > 1e-6, cross / jnp.maximum(sin, 1e-12), rotation[:, 0])
-    return target_position - position, angle * direction
+def _spd_solve(a: list, b: list) -> list:
+    """Solve a x = b for a small SPD matrix (lists of scalars) by an unrolled Cholesky."""
+    n = len(b)
+    low = [[None] * n for _ in range(n)]
+    for i in range(n):
+        for j in range(i + 1):
+            s = a[i][j] - sum(low[i][k] * low[j][k] for k in range(j))
+            low[i][j] = jnp.sqrt(s) if i == j else s / low[j][j]
+    y = []
+    for i in range(n):
+        y.append((b[i] - sum(low[i][k] * y[k] for k in range(i))) / low[i][i])
+    x = [None] * n
+    for i in reversed(range(n)):
+        x[i] = (y[i] - sum(low[k][i] * x[k] for k in range(i + 1, n))) / low[i][i]
+    return x
 
 
 def _dls_step(
-    arm: Arm, q: Float[Array, "6"], target_position: Float[Array, "3"],
-    target_axis: Float[Array, "3"], damping: Float[Array, ""],
-) -> Float[Array, "6"]:
-    """One damped-least-squares step on the 5 residuals (position, axis; roll is free)."""
-    positions, rotations = chain_frames(arm, q)
-    cam_p, cam_r = positions[-1], rotations[-1]
-    e_pos, e_rot = _errors(cam_p, cam_r, target_position, target_axis)
-    axes = rotations[1:7, :, 2]  # joint k turns about its frame's z
-    j_pos = jnp.cross(axes, cam_p - positions[1:7]).T  # (3, 6)
-    # Only angular velocity across the optical axis moves it: project on camera x and y.
-    j_rot = _ROT_WEIGHT * (cam_r[:, :2].T @ axes.T)  # (2, 6)
-    jac = jnp.concatenate([j_pos, j_rot])
-    err = jnp.concatenate([e_pos, _ROT_WEIGHT * (cam_r[:, :2].T @ e_rot)])
-    lhs = jac @ jac.T + damping**2 * jnp.eye(5)
-    dq = jac.T @ jnp.linalg.solve(lhs, err)
+    arm: Arm, q: Float[Array, " 6"], target_position: Float[Array, " 3"],
+    target_axis: Float[Array, " 3"], damping: Float[Array, ""],
+) -> Float[Array, " 6"]:
+    """One damped-least-squares step on 5 residuals: position and optical axis, roll free."""
+    # Barriers materialise the chain and the Jacobian once: without them XLA's CPU fusion
+    # recomputes the chain inside each consumer (~4x slower).
+    positions, rotations = jax.lax.optimization_barrier(_chain(arm, q))
+    cam, rc = positions[-1], rotations[-1]
+    col = lambda r, j: [r[0][j], r[1][j], r[2][j]]  # noqa: E731
+    dot = lambda u, v: u[0] * v[0] + u[1] * v[1] + u[2] * v[2]  # noqa: E731
+    x, y = col(rc, 0), col(rc, 1)
+    a = [target_axis[i] for i in range(3)]
+    ax, ay, az = dot(a, x), dot(a, y), dot(a, col(rc, 2))
+    # Rotation vector angle * (z x a)/|z x a| taking the axis onto the target, in camera x, y:
+    # (z x a).x = -a.y and (z x a).y = a.x. Antiparallel axes: turn about camera x.
+    sin = jnp.sqrt(ax * ax + ay * ay)
+    angle = jnp.arctan2(sin, az)
+    apart = sin > 1e-6
+    scale = angle / jnp.maximum(sin, 1e-12)
+    err = [target_position[i] - cam[i] for i in range(3)]
+    err += [_ROT_WEIGHT * jnp.where(apart, -ay * scale, angle),
+            _ROT_WEIGHT * jnp.where(apart, ax * scale, 0.0)]
+    jac = [[], [], [], [], []]  # 5 rows x 6 joints
+    for k in range(1, N_JOINTS + 1):
+        axis, o = col(rotations[k], 2), positions[k]
+        d = [cam[i] - o[i] for i in range(3)]
+        jac[0].append(axis[1] * d[2] - axis[2] * d[1])
+        jac[1].append(axis[2] * d[0] - axis[0] * d[2])
+        jac[2].append(axis[0] * d[1] - axis[1] * d[0])
+        jac[3].append(_ROT_WEIGHT * dot(x, axis))
+        jac[4].append(_ROT_WEIGHT * dot(y, axis))
+    jac, err = jax.lax.optimization_barrier((jac, err))
+    lam2 = damping * damping
+    lhs = [[sum(jac[i][k] * jac[j][k] for k in range(N_JOINTS)) + (lam2 if i == j else 0.0)
+            for j in range(5)] for i in range(5)]
+    u = _spd_solve(lhs, err)
+    dq = jnp.stack([sum(jac[i][k] * u[i] for i in range(5)) for k in range(N_JOINTS)])
     dq = dq * jnp.minimum(1.0, _STEP_MAX / jnp.maximum(jnp.max(jnp.abs(dq)), 1e-12))
     return jnp.clip(q + dq, arm.q_min, arm.q_max)
 
 
-def _wrap_continuous(arm: Arm, q: Float[Array, "6"]) -> Float[Array, "6"]:
+def _wrap_continuous(arm: Arm, q: Float[Array, " 6"]) -> Float[Array, " 6"]:
     wrapped = jnp.mod(q + jnp.pi, 2 * jnp.pi) - jnp.pi
     return jnp.where(jnp.isfinite(arm.q_min), q, wrapped)
 
 
-def _upright_roll(arm: Arm, q: Float[Array, "6"]) -> Float[Array, "6"]:
-    """Turn joint 6 (the optical axis) so the camera x is horizontal, as look_at's."""
+def within_limits(arm: Arm, q: Float[Array, " 6"]) -> Bool[Array, ""]:
+    """True if every joint angle lies in its range."""
+    return jnp.all((q >= arm.q_min) & (q <= arm.q_max))
+
+
+def _upright_roll(arm: Arm, q: Float[Array, " 6"]) -> Float[Array, " 6"]:
+    """Turn joint 6 (about the optical axis) so camera x is horizontal, as in look_at."""
     positions, rotations = chain_frames(arm, q)
     cam_r = rotations[-1]
     z = cam_r[:, 2]
     want_x = geometry.look_at(positions[-1], positions[-1] + z).rotation[:, 0]
     phi = jnp.arctan2(jnp.dot(jnp.cross(cam_r[:, 0], want_x), z), jnp.dot(cam_r[:, 0], want_x))
-    # Joint 6 turns about its own z; the camera turns about z by the projection on it.
+    # Joint 6 turns about its own z, which is the optical axis up to sign.
     sign = jnp.sign(jnp.dot(rotations[N_JOINTS][:, 2], z))
     return _wrap_continuous(arm, q.at[N_JOINTS - 1].add(sign * phi))
 
 
-def within_limits(arm: Arm, q: Float[Array, "6"]) -> Bool[Array, ""]:
-    return jnp.all((q >= arm.q_min) & (q <= arm.q_max))
+def link_capsules(arm: Arm, q: Float[Array, " 6"]) -> tuple[Float[Array, "L 3"], Float[Array, "L 3"]]:
+    """World end points (a, b) of the link capsules at joint angles ``q``."""
+    positions, rotations = chain_frames(arm, q)
+    idx = np.asarray(arm.capsule_frame)
+    p, r = positions[idx], rotations[idx]
+    return (p + jnp.sum(r * arm.capsule_a[:, None, :], axis=-1),
+            p + jnp.sum(r * arm.capsule_b[:, None, :], axis=-1))
+
+
+def _segment_box_distance(
+    a: Float[Array, " 3"], b: Float[Array, " 3"], half: Float[Array, " 3"]
+) -> Float[Array, ""]:
+    """Exact distance from segment ab to the origin-centred box of half extents ``half``.
+
+    f(t) = squared distance of a + t (b - a) to the box is convex and piecewise quadratic,
+    so f' is monotone and linear between the 6 face-crossing parameters: bracket its root
+    by the signs of f' there and interpolate (no search, no sort).
+    """
+    d = b - a
+
+    def excess(t):  # signed distance outside the slab on each axis (0 inside)
+        p = a + t * d
+        return jnp.where(p > half, p - half, jnp.where(p < -half, p + half, 0.0))
+
+    def slope(t):  # f'(t) / 2
+        return jnp.sum(d * excess(t))
+
+    safe = jnp.where(jnp.abs(d) > 1e-12, d, 1e-12)
+    knots = jnp.clip(jnp.concatenate([(half - a) / safe, (-half - a) / safe]), 0.0, 1.0)
+    knots = jnp.concatenate([jnp.array([0.0, 1.0]), knots])
+    slopes = jax.vmap(slope)(knots)
+    lo_t = jnp.max(jnp.where(slopes <= 0.0, knots, 0.0))
+    hi_t = jnp.min(jnp.where(slopes >= 0.0, knots, 1.0))
+    lo_s, hi_s = slope(lo_t), slope(hi_t)
+    frac = jnp.where(hi_s - lo_s > 1e-12, -lo_s / jnp.maximum(hi_s - lo_s, 1e-12), 0.0)
+    t = jnp.clip(lo_t + jnp.clip(frac, 0.0, 1.0) * (hi_t - lo_t), 0.0, 1.0)
+    return jnp.sqrt(jnp.sum(excess(t) ** 2))
+
+
+def obstacle_boxes(scene: Scene, capacity: int = OBSTACLE_CAPACITY) -> ObstacleBoxes:
+    """The scene's ``obstacle`` geoms as oriented bounding boxes (the first ``capacity``).
+
+    Boxes are exact; spheres, capsules and ellipsoids get their bounding box; planes,
+    meshes and padding are not arm obstacles. More than ``capacity`` obstacles make every
+    pose collide, so an undersized capacity can only hide solutions, never invent them.
+    """
+    idx = jnp.nonzero(scene.geom_obstacle, size=capacity, fill_value=0)[0]
+    kind, size = scene.geom_type[idx][:, None], scene.geom_size[idx]
+    r = jnp.broadcast_to(size[:, :1], size.shape)
+    capsule = jnp.concatenate([r[:, :2], size[:, 1:2] + r[:, 2:]], axis=1)
+    half = jnp.where(kind == GEOM_SPHERE, r, jnp.where(kind == GEOM_CAPSULE, capsule, size))
+    boxed = (kind[:, 0] == GEOM_BOX) | (kind[:, 0] == GEOM_ELLIPSOID)
+    boxed = boxed | (kind[:, 0] == GEOM_SPHERE) | (kind[:, 0] == GEOM_CAPSULE)
+    count = jnp.sum(scene.geom_obstacle)
+    valid = (jnp.arange(capacity) < count) & boxed
+    # Overflow: one box that swallows the workspace, so every pose collides.
+    half = half.at[0].set(jnp.where(count > capacity, 1e3, half[0]))
+    valid = valid.at[0].set(valid[0] | (count > capacity))
+    return ObstacleBoxes(scene.geom_pos[idx], scene.geom_mat[idx], half, valid)
+
+
+def link_collides(
+    arm: Arm, q: Float[Array, " 6"], canopy_min: Float[Array, " 3"], canopy_max: Float[Array, " 3"],
+    obstacles: ObstacleBoxes,
+) -> Bool[Array, ""]:
+    """True if a link capsule enters the canopy box (hand exempt) or a valid obstacle box."""
+    a, b = link_capsules(arm, q)
+    per_link = jax.vmap(_segment_box_distance, in_axes=(0, 0, None))
+    centre, half = 0.5 * (canopy_min + canopy_max), 0.5 * (canopy_max - canopy_min)
+    in_canopy = (per_link(a - centre, b - centre, half) < arm.capsule_radius) & arm.canopy_checked
+
+    def in_obstacle(c, rot, h, valid):
+        d = per_link((a - c) @ rot, (b - c) @ rot, h)  # rows times R = R^T (p - c)
+        return jnp.any(d < arm.capsule_radius) & valid
+
+    hits = jax.vmap(in_obstacle)(obstacles.center, obstacles.rotation, obstacles.half_size,
+                                 obstacles.valid)
+    return jnp.any(in_canopy) | jnp.any(hits)
 
 
 def _pose_errors(
-    arm: Arm, q: Float[Array, "6"], target_position: Float[Array, "3"],
-    target_axis: Float[Array, "3"],
+    arm: Arm, q: Float[Array, " 6"], target_position: Float[Array, " 3"],
+    target_axis: Float[Array, " 3"],
 ) -> tuple[Float[Array, ""], Float[Array, ""]]:
     positions, rotations = chain_frames(arm, q)
     position_error = jnp.linalg.norm(positions[-1] - target_position)
-    axis_error = jnp.degrees(geometry.angle_between(rotations[-1][:, 2], target_axis))
-    return position_error, axis_error
+    return position_error, jnp.degrees(geometry.angle_between(rotations[-1][:, 2], target_axis))
 
 
 def solve_ik(
-    arm: Arm, target_position: Float[Array, "3"], target_axis: Float[Array, "3"],
-    q_seed: Float[Array, "6"], static: StaticConfig, params: Params,
-    scene: Scene | None = None,
+    arm: Arm, target_position: Float[Array, " 3"], target_axis: Float[Array, " 3"],
+    q_seed: Float[Array, " 6"], static: StaticConfig, params: Params, scene: Scene | None = None,
 ) -> IKResult:
-    """Joint angles putting the camera at ``target_position`` looking along ``target_axis``.
+    """Joints putting the camera at ``target_position`` with its optical axis ``target_axis``.
 
-    Runs ``static.ik_iterations`` DLS steps from q_seed and ``static.ik_restarts - 1`` fixed
-    spread seeds, then keeps the restart that is reachable (converged within tolerances,
-    inside the limits and, with a scene, collision-free) with the least joint motion from
-    q_seed; if none is, the one with the smallest error. The target is never clamped.
+    Runs ``static.ik_iterations`` DLS steps from q_seed and from ``static.ik_restarts - 1``
+    fixed spread seeds, then keeps, of the restarts that are reachable (within tolerance,
+    inside the limits and, given a scene, collision-free), the one moving the joints least
+    from q_seed; if none is, the one with the smallest error. The target is never clamped.
     """
     n_seeds = static.ik_restarts - 1
     if not 0 <= n_seeds <= arm.seeds.shape[0]:
-        raise ValueError(f"ik_restarts must be in [1, {arm.seeds.shape[0] + 1}]")
+        raise ValueError(f"ik_restarts must be in [1, {arm.seeds.shape[0] + 1}], got "
+                         f"{static.ik_restarts}")
     target_position = jnp.asarray(target_position, jnp.float32)
     target_axis = geometry.normalize(jnp.asarray(target_axis, jnp.float32))
     q_seed = jnp.clip(jnp.asarray(q_seed, jnp.float32), arm.q_min, arm.q_max)
     starts = jnp.concatenate([q_seed[None], arm.seeds[:n_seeds]])
 
     def descend(q0):
-        step = lambda _, q: _dls_step(arm, q, target_position, target_axis, params.ik_damping)  # noqa: E731
+        def step(_, q):
+            return _dls_step(arm, q, target_position, target_axis, params.ik_damping)
+
         return _wrap_continuous(arm, jax.lax.fori_loop(0, static.ik_iterations, step, q0))
 
     qs = jax.vmap(descend)(starts)
@@ -351,13 +408,32 @@ def solve_ik(
     ok = (pos_err <= params.ik_position_tol) & (axis_err <= params.ik_axis_tol_deg)
     ok = ok & jax.vmap(within_limits, in_axes=(None, 0))(arm, qs)
     if scene is not None:
-        obstacles = obstacle_boxes(scene)
         collides = jax.vmap(link_collides, in_axes=(None, 0, None, None, None))(
-            arm, qs, scene.canopy_min, scene.canopy_max, obstacles)
+            arm, qs, scene.canopy_min, scene.canopy_max, obstacle_boxes(scene))
         ok = ok & ~collides
     motion = jnp.sum(jnp.abs(_wrap_continuous(arm, qs - q_seed)), axis=1)
     miss = pos_err / params.ik_position_tol + axis_err / params.ik_axis_tol_deg
     best = jnp.argmin(jnp.where(ok, motion, 1e6 + miss))
     q = _upright_roll(arm, qs[best])
-    return IKResult(q=q, pose=camera_fk(arm, q), reachable=ok[best],
+    return IKResult(q=q, pose=chain_pose(arm, q), reachable=ok[best],
                     position_error=pos_err[best], axis_error_deg=axis_err[best])
+
+
+def solve_ik_batch(
+    arm: Arm, target_positions: Float[Array, "N 3"], target_axes: Float[Array, "N 3"],
+    q_seed: Float[Array, " 6"], static: StaticConfig, params: Params, scene: Scene | None = None,
+) -> IKResult:
+    """``solve_ik`` vmapped over targets sharing one seed (e.g. the ring from the current q)."""
+    return jax.vmap(solve_ik, in_axes=(None, 0, 0, None, None, None, None))(
+        arm, target_positions, target_axes, q_seed, static, params, scene)
+
+
+def reachable(
+    arm: Arm, target_position: Float[Array, " 3"], target_axis: Float[Array, " 3"],
+    q_seed: Float[Array, " 6"], scene: Scene, static: StaticConfig, params: Params,
+) -> Bool[Array, ""]:
+    """SPEC §5's filter: within the shoulder shell and reachable by collision-free IK."""
+    distance = jnp.linalg.norm(jnp.asarray(target_position) - params.shoulder)
+    shell = (distance >= params.reach_min) & (distance <= params.reach_max)
+    return shell & solve_ik(arm, target_position, target_axis, q_seed, static, params,
+                            scene).reachable

@@ -53,7 +53,8 @@ class StaticConfig:
     samples_per_iteration: int = 4  # GS-NBV n
     resample_tries: int = 4  # offsets 1/2, 1/4, 3/4, 1/8 of a spacing
     queue_capacity: int = 4 * 5 * 10
-    dda_max_steps: int = 0  # 0 = derived from far range and voxel size
+    dda_max_steps: int = 0  # 0 = derived from far range, field of view and voxel size
+    map_rays_per_chunk: int = 1024  # rays traversed at once in the map update (speed only)
     gnbv_samples_per_ray: int = 128
     gnbv_ray_stride: int = 1  # use every k-th pixel row/col for the GNBV gain
     scnbvp_pool: int = 64  # candidates drawn per sphere before filtering
@@ -80,11 +81,20 @@ class StaticConfig:
     def kernel(self, name: str) -> int:
         return scaled_kernel(getattr(self, f"{name}_kernel_640"), self.image_size)
 
-    def derived_dda_steps(self, far: float = 0.72, near: float = 0.03) -> int:
-        """Upper bound on voxels a ray of length far-near crosses (3-D DDA)."""
+    def derived_dda_steps(
+        self, far: float = 0.72, near: float = 0.03, focal_640: float = 462.14
+    ) -> int:
+        """Upper bound on voxels a pixel ray from z-depth near to far crosses (3-D DDA).
+
+        A corner pixel's ray is longer than its z-depth span by
+        sqrt(1 + 2 tan^2(half FOV)); a segment of length L crosses at most
+        sqrt(3) L / r + 3 voxels.
+        """
         if self.dda_max_steps:
             return self.dda_max_steps
-        return int(math.ceil((far - near) / self.voxel_size * math.sqrt(3.0))) + 3
+        tan_half = REFERENCE_WIDTH_PX / 2 / focal_640
+        length = (far - near) * math.sqrt(1.0 + 2.0 * tan_half**2)
+        return int(math.ceil(length / self.voxel_size * math.sqrt(3.0))) + 3
 
 
 def check_static(cfg: StaticConfig) -> None:

@@ -26,10 +26,15 @@ FX, FY, FZ = PAPER_FRUIT
 TRUNK_X, TRUNK_Y = PAPER_ROOT[0], PAPER_ROOT[1]
 
 # The occluder: a leaf hanging 5 cm in front of the fruit (seen from the initial
-# camera), facing the camera, whose lower edge crosses the fruit so about 28 % of
-# the fruit silhouette stays visible below it.
-FRONT_LEAF = Leaf(center=(FX + 0.004, FY + 0.050, FZ + 0.0140), half_length=0.056,
+# camera), facing the camera, whose upper edge crosses the fruit so about 28 % of
+# the fruit silhouette (its narrow top) stays visible above it.
+FRONT_LEAF = Leaf(center=(FX + 0.004, FY + 0.050, FZ - 0.0140), half_length=0.056,
                   half_width=0.023, yaw=0.08, pitch=0.0, roll=HALF_PI)
+
+# A second leaf 7 cm to the fruit's +x side hides it from the start of the
+# reachable arc (theta near 0), so the ring's first sample is not a free win.
+SIDE_LEAF = Leaf(center=(FX + 0.07, FY - 0.022, FZ + 0.004), half_length=0.032,
+                 half_width=0.03, yaw=HALF_PI + 0.15, pitch=0.0, roll=HALF_PI)
 
 # The rest of the canopy: kept away from the fruit (>= 8 cm) so that, beyond the
 # occluder, views around the picking ring see the fruit against distant background.
@@ -61,7 +66,7 @@ def paper_layout(group: int) -> TreeLayout:
         Branch((TRUNK_X, TRUNK_Y, 0.60), (-0.06, -0.62, 0.64), 0.004),
     )
     boards = (Board(**PAPER_BOARD),) if group == 2 else ()
-    return TreeLayout(branches=branches, leaves=(FRONT_LEAF, *CANOPY_LEAVES), boards=boards)
+    return TreeLayout(branches=branches, leaves=(FRONT_LEAF, SIDE_LEAF, *CANOPY_LEAVES), boards=boards)
 
 
 def write_paper_scenes(directory: pathlib.Path) -> list[pathlib.Path]:

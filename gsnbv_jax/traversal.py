@@ -45,7 +45,8 @@ class GridSpec:
     @property
     def upper(self) -> tuple[float, float, float]:
         """World max corner of the grid box."""
-        return tuple((k + n) * self.voxel_size for k, n in zip(self.key_min, self.dims, strict=True))
+        pairs = zip(self.key_min, self.dims, strict=True)
+        return tuple((k + n) * self.voxel_size for k, n in pairs)
 
     @property
     def num_voxels(self) -> int:
@@ -72,12 +73,12 @@ def point_keys(grid: GridSpec, points: Float[Array, "... 3"]) -> Int[Array, "...
     return absolute - jnp.asarray(grid.key_min, jnp.int32)
 
 
-def in_grid(grid: GridSpec, keys: Int[Array, "... 3"]) -> Bool[Array, "..."]:
+def in_grid(grid: GridSpec, keys: Int[Array, "... 3"]) -> Bool[Array, " ..."]:
     dims = jnp.asarray(grid.dims, jnp.int32)
     return jnp.all((keys >= 0) & (keys < dims), axis=-1)
 
 
-def linear_index(grid: GridSpec, keys: Int[Array, "... 3"]) -> Int[Array, "..."]:
+def linear_index(grid: GridSpec, keys: Int[Array, "... 3"]) -> Int[Array, " ..."]:
     """Row-major (x, y, z) linear index; ``grid.num_voxels`` (out of bounds) outside."""
     x, y, z = keys[..., 0], keys[..., 1], keys[..., 2]
     lin = (x * grid.dims[1] + y) * grid.dims[2] + z
@@ -104,7 +105,7 @@ class RayWalk:
     active: Bool[Array, ""]  # the current voxel belongs to the ray
 
 
-def ray_start(grid: GridSpec, start: Float[Array, "3"], end: Float[Array, "3"]) -> RayWalk:
+def ray_start(grid: GridSpec, start: Float[Array, " 3"], end: Float[Array, " 3"]) -> RayWalk:
     """Set up the DDA for the segment start -> end, positioned at its first grid voxel."""
     dtype = jnp.result_type(start, end, jnp.float32)
     start, end = jnp.asarray(start, dtype), jnp.asarray(end, dtype)
@@ -175,7 +176,7 @@ def ray_advance(grid: GridSpec, walk: RayWalk) -> RayWalk:
 
 
 def ray_voxels(
-    grid: GridSpec, start: Float[Array, "3"], end: Float[Array, "3"], max_steps: int
+    grid: GridSpec, start: Float[Array, " 3"], end: Float[Array, " 3"], max_steps: int
 ) -> tuple[Int[Array, "S 3"], Bool[Array, " S"]]:
     """Grid voxels the segment start -> end passes through, in order (S = max_steps).
 
@@ -192,7 +193,7 @@ def ray_voxels(
 
 
 def ray_linear_indices(
-    grid: GridSpec, start: Float[Array, "3"], end: Float[Array, "3"], max_steps: int
+    grid: GridSpec, start: Float[Array, " 3"], end: Float[Array, " 3"], max_steps: int
 ) -> Int[Array, " S"]:
     """``ray_voxels`` as linear indices, ``grid.num_voxels`` where invalid (for mode='drop')."""
     keys, valid = ray_voxels(grid, start, end, max_steps)

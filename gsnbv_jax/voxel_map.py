@@ -26,11 +26,6 @@ from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.traversal import GridSpec, linear_index, point_keys, ray_linear_indices
 from gsnbv_jax.types import AVOCADO, BACKGROUND, PEDUNCLE, UNKNOWN, Pose
 
-# TODO(config): StaticConfig.map_rays_per_chunk. Rays walked per chunk: bounds the
-# chunk's (rays x steps) index block (4096 x 402 int32 = 6.6 MB at 3 mm) and keeps
-# the walk's per-ray state in cache. Results do not depend on it.
-RAYS_PER_CHUNK = 4096
-
 # Observation code of a hit: (quantised confidence << CLASS_BITS) | class, compared
 # with integer max. Confidence is quantised to multiples of 2**-24, which is exact
 # for every float32 in [0.5, 1] (their spacing is 2**-24 or coarser), so detector
@@ -50,11 +45,13 @@ class VoxelMap:
     log_odds: Float[Array, "X Y Z"]  # occupancy log-odds, 0 = unknown (p 0.5)
     semantic_class: UInt8[Array, "X Y Z"]  # types.BACKGROUND / AVOCADO / PEDUNCLE / UNKNOWN
     confidence: Float[Array, "X Y Z"]  # semantic confidence p of that class
-    roi_center: Float[Array, "3"]
-    roi_size: Float[Array, "3"]
+    roi_center: Float[Array, " 3"]
+    roi_size: Float[Array, " 3"]
 
 
-def axis_centers(grid: GridSpec) -> tuple[Float[Array, " X"], Float[Array, " Y"], Float[Array, " Z"]]:
+def axis_centers(
+    grid: GridSpec,
+) -> tuple[Float[Array, " X"], Float[Array, " Y"], Float[Array, " Z"]]:
     """World coordinate of the voxel centres along each axis."""
     r = grid.voxel_size
     return tuple(
@@ -69,7 +66,9 @@ def voxel_centers(grid: GridSpec) -> Float[Array, "X Y Z 3"]:
     return jnp.stack(jnp.meshgrid(cx, cy, cz, indexing="ij"), axis=-1)
 
 
-def _roi_mask(grid: GridSpec, center: Float[Array, "3"], size: Float[Array, "3"]) -> Bool[Array, "X Y Z"]:
+def _roi_mask(
+    grid: GridSpec, center: Float[Array, " 3"], size: Float[Array, " 3"]
+) -> Bool[Array, "X Y Z"]:
     # Per axis, then an outer AND: no (X, Y, Z, 3) temporary.
     inside = [
         jnp.abs(c - center[i]) <= 0.5 * size[i] for i, c in enumerate(axis_centers(grid))
@@ -82,7 +81,7 @@ def in_roi(grid: GridSpec, vmap_: VoxelMap) -> Bool[Array, "X Y Z"]:
     return _roi_mask(grid, vmap_.roi_center, vmap_.roi_size)
 
 
-def init_map(grid: GridSpec, roi_center: Float[Array, "3"], params: Params) -> VoxelMap:
+def init_map(grid: GridSpec, roi_center: Float[Array, " 3"], params: Params) -> VoxelMap:
     """An unobserved map: log-odds 0, class unknown, ROI confidence 0.5, elsewhere 1e-7."""
     roi_center = jnp.asarray(roi_center, jnp.float32)
     roi_size = jnp.broadcast_to(jnp.asarray(params.roi_size, jnp.float32), (3,))
@@ -102,13 +101,18 @@ def occupied(vmap_: VoxelMap) -> Bool[Array, "X Y Z"]:
     return vmap_.log_odds > 0
 
 
-def encode_observation(cls: Int[Array, "..."], confidence: Float[Array, "..."]) -> Int[Array, "..."]:
+def encode_observation(
+    cls: Int[Array, " ..."], confidence: Float[Array, " ..."]
+) -> Int[Array, " ..."]:
     """(class, confidence) as one non-negative int32 ordered by (confidence, class)."""
     q = jnp.round(jnp.clip(confidence, 0.0, 1.0) * CONFIDENCE_SCALE).astype(jnp.int32)
     return (q << CLASS_BITS) | cls.astype(jnp.int32)
 
 
-def decode_observation(code: Int[Array, "..."]) -> tuple[Int[Array, "..."], Float[Array, "..."]]:
+def decode_observation(
+    code: Int[Array, " ..."],
+) -> tuple[Int[Array, " ..."], Float[Array, " ..."]]:
+    """Inverse of ``encode_observation`` (confidence exact for multiples of 2**-24)."""
     cls = code & ((1 << CLASS_BITS) - 1)
     confidence = (code >> CLASS_BITS).astype(jnp.float32) / CONFIDENCE_SCALE
     return cls, confidence
@@ -151,7 +155,7 @@ def frame_observations(
 
     # Misses: rays in chunks; a start == end ray (skipped or padding) walks nothing.
     max_steps = static.derived_dda_steps()
-    chunk = min(RAYS_PER_CHUNK, rays.shape[0])
+    chunk = min(static.map_rays_per_chunk, rays.shape[0])
     pad = (-rays.shape[0]) % chunk
     starts = jnp.concatenate([starts, jnp.zeros((pad, 3), starts.dtype)]).reshape(-1, chunk, 3)
     ends = jnp.concatenate([ends, jnp.zeros((pad, 3), ends.dtype)]).reshape(-1, chunk, 3)
@@ -187,8 +191,15 @@ def update_map(
     missed, hit_code = frame_observations(
         grid, depth, pixel_class, pixel_confidence, pose, static, params
     )
-    hit = (hit_code != NO_HIT).reshape(grid.dims)
-    missed = missed.reshape(grid.dims) & ~hit
+    return fuse_observations(vmap_, missed.reshape(grid.dims), hit_code.reshape(grid.dims), params)
+
+
+def fuse_observations(
+    vmap_: VoxelMap, missed: Bool[Array, "X Y Z"], hit_code: Int[Array, "X Y Z"], params: Params
+) -> VoxelMap:
+    """The dense pass: apply one frame's per-voxel observations to every voxel."""
+    hit = hit_code != NO_HIT
+    missed = missed & ~hit
     observed = hit | missed
 
     # Occupancy: one log-odds increment, clamped as OctoMap clamps after each update.
@@ -200,21 +211,21 @@ def update_map(
     )
 
     # Semantic max-fusion (SPEC §4).
-    hit_cls, hit_conf = decode_observation(hit_code.reshape(grid.dims))
+    hit_cls, hit_conf = decode_observation(hit_code)
     obs_cls = jnp.where(hit, hit_cls, BACKGROUND).astype(jnp.uint8)
     obs_p = jnp.where(hit, hit_conf, params.background_confidence)
     p, cls = vmap_.confidence, vmap_.semantic_class
     same = obs_cls == cls
     take_over = ~same & (obs_p >= p)
-    fused_p = jnp.where(same, (p + obs_p) / 2, jnp.where(take_over, params.semantic_kappa * obs_p, p))
-    confidence = jnp.where(observed, fused_p, p).astype(jnp.float32)
+    fused = jnp.where(same, (p + obs_p) / 2, jnp.where(take_over, params.semantic_kappa * obs_p, p))
+    confidence = jnp.where(observed, fused, p).astype(jnp.float32)
     semantic_class = jnp.where(observed & take_over, obs_cls, cls)
     return dataclasses.replace(
         vmap_, log_odds=log_odds, semantic_class=semantic_class, confidence=confidence
     )
 
 
-def _xlog2x(x: Float[Array, "..."]) -> Float[Array, "..."]:
+def _xlog2x(x: Float[Array, " ..."]) -> Float[Array, " ..."]:
     safe = jnp.where(x > 0, x, 1.0)
     return jnp.where(x > 0, x * jnp.log2(safe), 0.0)
 
