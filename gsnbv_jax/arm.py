@@ -2,9 +2,9 @@
 
 One target per call; batch with ``vmap`` at the edge (``solve_ik_batch`` is that vmap).
 
-* ``camera_fk`` is MJX ``kinematics`` (matches C ``mj_kinematics``). The IK loop uses
-  ``_chain``, the same serial chain in plain jnp built from the model's own body frames
-  (tested against C FK), because it also yields the geometric Jacobian for free.
+* ``camera_fk`` is MJX ``kinematics`` (matches C ``mj_kinematics``). IK uses ``_chain``, the
+  same serial chain in plain jnp from the model's own body frames (tested against C FK),
+  which also gives the geometric Jacobian and compiles and runs far faster.
 * The camera frame is computer-vision (x right, y down, z forward). Its z is the end
   effector's approach axis (local +z of ``end_effector``), pointing from the wrist out
   through the fingertips. That axis is joint 6's axis (reversed) and passes through the
@@ -35,33 +35,9 @@ from gsnbv_jax.types import GEOM_BOX, GEOM_CAPSULE, GEOM_ELLIPSOID, GEOM_SPHERE,
 
 ARM_XML = Path(__file__).resolve().parent.parent / "scenes" / "jaco2.xml"
 N_JOINTS = 6
-LINK_BODIES = tuple(f"link_{i}" for i in range(1, N_JOINTS + 1))
-CANOPY_EXEMPT_GEOMS = ("hand",)  # see module docstring
-OBSTACLE_CAPACITY = 4  # obstacle geoms kept per scene for the keep-out test (overflow: all collide)
-# Spread seeds tried after q_seed (rad). Chosen once by a greedy cover: the solver was run
-# from 256 uniform in-limit configurations on the paper's ring and 800 poses FK'd from
-# uniform in-limit angles, keeping each time the seed that solved most targets still solved
-# fewer than 3 times. On 600 held-out poses the first 7 solve 99.5 % (the 15 solve 99.8 %).
-RESTART_SEEDS = np.array(
-    [
-        [-0.197, 2.719, 4.380, 0.146, 1.450, -2.609],
-        [3.081, 3.509, 0.638, 0.071, 0.026, -0.406],
-        [-2.753, 2.731, 4.625, 1.981, 1.445, -2.430],
-        [-1.527, 2.852, 3.081, -2.251, -0.369, 0.879],
-        [-0.765, 2.769, 0.519, 2.163, 0.266, -0.707],
-        [2.210, 3.984, 4.155, 3.041, -1.773, 0.050],
-        [1.931, 3.336, 2.462, -0.941, -2.705, -1.518],
-        [-0.807, 3.520, 5.659, 2.445, -0.772, -1.465],
-        [1.800, 2.921, 1.327, -2.920, 2.208, 3.001],
-        [-1.608, 4.841, 2.594, -1.185, 0.032, -3.090],
-        [-3.068, 4.141, 1.774, 1.763, -0.072, 0.224],
-        [-2.682, 2.050, 4.899, -0.191, -0.294, 2.944],
-        [-2.215, 3.204, 2.001, 0.310, 1.531, 2.242],
-        [-1.592, 2.650, 1.608, -2.357, -2.934, 0.021],
-        [-0.758, 1.994, 2.897, 0.988, -2.506, -0.750],
-    ],
-    dtype=np.float32,
-)
+CANOPY_EXEMPT_GEOMS = ("hand",)  # see the module docstring
+OBSTACLE_CAPACITY = 4  # obstacle geoms kept per scene (more: every pose collides)
+_BOXED_TYPES = (GEOM_BOX, GEOM_ELLIPSOID, GEOM_SPHERE, GEOM_CAPSULE)
 _STEP_MAX = 0.5  # rad per DLS step: bounds the linearisation error far from the target
 _ROT_WEIGHT = 0.1  # m per rad: 2 deg of axis error weighs like 3.5 mm of position error
 
@@ -80,7 +56,8 @@ class Arm:
     model: mjx.Model
     q_min: Float[Array, " 6"]  # -inf / +inf on continuous joints
     q_max: Float[Array, " 6"]
-    seeds: Float[Array, "S 6"]
+    home: Float[Array, " 6"]  # keyframe "home": a front-facing start inside the limits
+    seeds: Float[Array, "S 6"]  # keyframes "seed_*": IK restarts tried after q_seed
     capsule_a: Float[Array, "L 3"]  # capsule end points in their frame's coordinates
     capsule_b: Float[Array, "L 3"]
     capsule_radius: Float[Array, " L"]
@@ -93,12 +70,12 @@ class Arm:
 
 
 class IKResult(NamedTuple):
-    """IK outcome for one target: joints, achieved pose (FK), flags and errors."""
+    """IK outcome for one target: joints, achieved pose (FK), flag and errors (m, deg)."""
 
     q: Float[Array, " 6"]
     pose: Pose
     reachable: Bool[Array, ""]
-    position_error: Float[Array, ""]  # m
+    position_error: Float[Array, ""]
     axis_error_deg: Float[Array, ""]
 
 
@@ -114,26 +91,26 @@ class ObstacleBoxes(NamedTuple):
 def load_arm(xml_path: Path | str = ARM_XML, base: Consts3 = (0.0, 0.0, 0.0)) -> Arm:
     """Load the arm MJCF on the host; build its MJX model and chain constants."""
     m = mujoco.MjModel.from_xml_path(str(xml_path))
-    bodies = [m.body(name).id for name in (*LINK_BODIES, "end_effector")]
+    bodies = [m.body(f"link_{k}").id for k in range(1, N_JOINTS + 1)] + [m.body("end_effector").id]
     site = m.site("camera").id
     offsets = [m.body_pos[b].copy() for b in bodies]
     rotations = [_quat_mat(m.body_quat[b]) for b in bodies]
     # The camera site's own frame inside end_effector is folded into the last fixed frame.
     offsets[-1] = offsets[-1] + rotations[-1] @ m.site_pos[site]
     rotations[-1] = rotations[-1] @ _quat_mat(m.site_quat[site])
-    joints = [m.joint(f"joint_{i}").id for i in range(1, N_JOINTS + 1)]
+    joints = [m.joint(f"joint_{k}").id for k in range(1, N_JOINTS + 1)]
     limited = m.jnt_limited[joints].astype(bool)
     frame_of_body = {m.body("base_link").id: 0} | {b: k + 1 for k, b in enumerate(bodies[:6])}
     caps = [g for g in range(m.ngeom) if m.geom_type[g] == mujoco.mjtGeom.mjGEOM_CAPSULE]
     half = np.stack([_quat_mat(m.geom_quat[g]) @ [0, 0, m.geom_size[g, 1]] for g in caps])
+    seeds = [m.key_qpos[k] for k in range(m.nkey) if m.key(k).name.startswith("seed_")]
     f32 = lambda x: jnp.asarray(np.asarray(x), jnp.float32)  # noqa: E731
     return Arm(
         model=mjx.put_model(m),
         q_min=f32(np.where(limited, m.jnt_range[joints, 0], -np.inf)),
         q_max=f32(np.where(limited, m.jnt_range[joints, 1], np.inf)),
-        seeds=f32(RESTART_SEEDS),
-        capsule_a=f32(m.geom_pos[caps] - half),
-        capsule_b=f32(m.geom_pos[caps] + half),
+        home=f32(m.key("home").qpos), seeds=f32(seeds),
+        capsule_a=f32(m.geom_pos[caps] - half), capsule_b=f32(m.geom_pos[caps] + half),
         capsule_radius=f32(m.geom_size[caps, 0]),
         canopy_checked=jnp.asarray([m.geom(g).name not in CANOPY_EXEMPT_GEOMS for g in caps]),
         base=f32(base),
@@ -163,9 +140,9 @@ def camera_fk(arm: Arm, q: Float[Array, " 6"]) -> Pose:
                 rotation=data.site_xmat[arm.camera_site])
 
 
-# The IK chain works on nested lists of scalars (rows of 3x3 matrices): under vmap every
-# scalar becomes one batch-wide elementwise op and XLA fuses the whole step, which is ~6x
-# faster on the CPU than batched 3x3 dots, and constant zeros of the URDF frames drop out.
+# The IK chain works on nested lists of scalars (rows of 3x3 matrices): under vmap each
+# scalar is one batch-wide elementwise op, XLA fuses them, and the URDF frames' constant
+# zeros drop out. Batched 3x3 dots instead run as tiny BLAS calls (~6x slower on the CPU).
 def _dot_const(row, consts: Consts3):
     terms = [x if c == 1.0 else -x if c == -1.0 else c * x
              for x, c in zip(row, consts, strict=True) if c != 0.0]
@@ -183,27 +160,24 @@ def _chain(arm: Arm, q: Float[Array, " 6"]) -> tuple[list, list]:
         cols = list(zip(*arm.frame_rotation[k], strict=True))
         r = [[_dot_const(r[i], cols[j]) for j in range(3)] for i in range(3)]
         if k < N_JOINTS:  # joint k turns its frame about z: mixes the x and y columns
-            c, s = cos[k], sin[k]
-            r = [[c * x + s * y, c * y - s * x, z] for x, y, z in r]
+            r = [[cos[k] * x + sin[k] * y, cos[k] * y - sin[k] * x, z] for x, y, z in r]
+        # Materialise each frame once; otherwise XLA's CPU fusion recomputes the chain
+        # inside every consumer (~4x slower).
         p, r = jax.lax.optimization_barrier((p, r))
         positions.append(p)
         rotations.append(r)
     return positions, rotations
 
 
-def chain_frames(arm: Arm, q: Float[Array, " 6"]) -> tuple[Float[Array, "8 3"], Float[Array, "8 3 3"]]:
-    """World frames of the base, the six joints (after turning) and the camera, as arrays."""
+def chain_frames(
+    arm: Arm, q: Float[Array, " 6"]
+) -> tuple[Float[Array, "8 3"], Float[Array, "8 3 3"]]:
+    """World frames of the base, the six joints (after turning) and the camera."""
     positions, rotations = _chain(arm, q)
     zero = jnp.zeros_like(q[0])
     stack = lambda xs: jnp.stack([x + zero for x in xs])  # noqa: E731 (floats -> arrays)
     return (jnp.stack([stack(p) for p in positions]),
             jnp.stack([jnp.stack([stack(row) for row in r]) for r in rotations]))
-
-
-def chain_pose(arm: Arm, q: Float[Array, " 6"]) -> Pose:
-    """Camera pose by the jnp chain: ``camera_fk`` without MJX (tested equal to C FK)."""
-    positions, rotations = chain_frames(arm, q)
-    return Pose(position=positions[-1], rotation=rotations[-1])
 
 
 def _spd_solve(a: list, b: list) -> list:
@@ -228,9 +202,7 @@ def _dls_step(
     target_axis: Float[Array, " 3"], damping: Float[Array, ""],
 ) -> Float[Array, " 6"]:
     """One damped-least-squares step on 5 residuals: position and optical axis, roll free."""
-    # Barriers materialise the chain and the Jacobian once: without them XLA's CPU fusion
-    # recomputes the chain inside each consumer (~4x slower).
-    positions, rotations = jax.lax.optimization_barrier(_chain(arm, q))
+    positions, rotations = _chain(arm, q)
     cam, rc = positions[-1], rotations[-1]
     col = lambda r, j: [r[0][j], r[1][j], r[2][j]]  # noqa: E731
     dot = lambda u, v: u[0] * v[0] + u[1] * v[1] + u[2] * v[2]  # noqa: E731
@@ -241,26 +213,22 @@ def _dls_step(
     # (z x a).x = -a.y and (z x a).y = a.x. Antiparallel axes: turn about camera x.
     sin = jnp.sqrt(ax * ax + ay * ay)
     angle = jnp.arctan2(sin, az)
-    apart = sin > 1e-6
     scale = angle / jnp.maximum(sin, 1e-12)
     err = [target_position[i] - cam[i] for i in range(3)]
-    err += [_ROT_WEIGHT * jnp.where(apart, -ay * scale, angle),
-            _ROT_WEIGHT * jnp.where(apart, ax * scale, 0.0)]
-    jac = [[], [], [], [], []]  # 5 rows x 6 joints
+    err += [_ROT_WEIGHT * jnp.where(sin > 1e-6, -ay * scale, angle),
+            _ROT_WEIGHT * jnp.where(sin > 1e-6, ax * scale, 0.0)]
+    jac = []  # per joint: d(position) = axis x (camera - joint), d(axis) on camera x and y
     for k in range(1, N_JOINTS + 1):
-        axis, o = col(rotations[k], 2), positions[k]
+        w, o = col(rotations[k], 2), positions[k]
         d = [cam[i] - o[i] for i in range(3)]
-        jac[0].append(axis[1] * d[2] - axis[2] * d[1])
-        jac[1].append(axis[2] * d[0] - axis[0] * d[2])
-        jac[2].append(axis[0] * d[1] - axis[1] * d[0])
-        jac[3].append(_ROT_WEIGHT * dot(x, axis))
-        jac[4].append(_ROT_WEIGHT * dot(y, axis))
+        jac.append([w[1] * d[2] - w[2] * d[1], w[2] * d[0] - w[0] * d[2],
+                    w[0] * d[1] - w[1] * d[0], _ROT_WEIGHT * dot(x, w), _ROT_WEIGHT * dot(y, w)])
     jac, err = jax.lax.optimization_barrier((jac, err))
     lam2 = damping * damping
-    lhs = [[sum(jac[i][k] * jac[j][k] for k in range(N_JOINTS)) + (lam2 if i == j else 0.0)
-            for j in range(5)] for i in range(5)]
+    lhs = [[sum(jk[i] * jk[j] for jk in jac) + (lam2 if i == j else 0.0) for j in range(5)]
+           for i in range(5)]
     u = _spd_solve(lhs, err)
-    dq = jnp.stack([sum(jac[i][k] * u[i] for i in range(5)) for k in range(N_JOINTS)])
+    dq = jnp.stack([sum(jk[i] * u[i] for i in range(5)) for jk in jac])
     dq = dq * jnp.minimum(1.0, _STEP_MAX / jnp.maximum(jnp.max(jnp.abs(dq)), 1e-12))
     return jnp.clip(q + dq, arm.q_min, arm.q_max)
 
@@ -270,24 +238,20 @@ def _wrap_continuous(arm: Arm, q: Float[Array, " 6"]) -> Float[Array, " 6"]:
     return jnp.where(jnp.isfinite(arm.q_min), q, wrapped)
 
 
-def within_limits(arm: Arm, q: Float[Array, " 6"]) -> Bool[Array, ""]:
-    """True if every joint angle lies in its range."""
-    return jnp.all((q >= arm.q_min) & (q <= arm.q_max))
-
-
 def _upright_roll(arm: Arm, q: Float[Array, " 6"]) -> Float[Array, " 6"]:
     """Turn joint 6 (about the optical axis) so camera x is horizontal, as in look_at."""
     positions, rotations = chain_frames(arm, q)
-    cam_r = rotations[-1]
-    z = cam_r[:, 2]
+    x, z = rotations[-1][:, 0], rotations[-1][:, 2]
     want_x = geometry.look_at(positions[-1], positions[-1] + z).rotation[:, 0]
-    phi = jnp.arctan2(jnp.dot(jnp.cross(cam_r[:, 0], want_x), z), jnp.dot(cam_r[:, 0], want_x))
+    phi = jnp.arctan2(jnp.dot(jnp.cross(x, want_x), z), jnp.dot(x, want_x))
     # Joint 6 turns about its own z, which is the optical axis up to sign.
     sign = jnp.sign(jnp.dot(rotations[N_JOINTS][:, 2], z))
     return _wrap_continuous(arm, q.at[N_JOINTS - 1].add(sign * phi))
 
 
-def link_capsules(arm: Arm, q: Float[Array, " 6"]) -> tuple[Float[Array, "L 3"], Float[Array, "L 3"]]:
+def link_capsules(
+    arm: Arm, q: Float[Array, " 6"]
+) -> tuple[Float[Array, "L 3"], Float[Array, "L 3"]]:
     """World end points (a, b) of the link capsules at joint angles ``q``."""
     positions, rotations = chain_frames(arm, q)
     idx = np.asarray(arm.capsule_frame)
@@ -301,28 +265,22 @@ def _segment_box_distance(
 ) -> Float[Array, ""]:
     """Exact distance from segment ab to the origin-centred box of half extents ``half``.
 
-    f(t) = squared distance of a + t (b - a) to the box is convex and piecewise quadratic,
-    so f' is monotone and linear between the 6 face-crossing parameters: bracket its root
-    by the signs of f' there and interpolate (no search, no sort).
+    f(t), the squared distance of a + t (b - a) to the box, is convex and piecewise
+    quadratic, so f' is monotone and linear between the 6 face-crossing parameters:
+    bracket its root by the signs of f' there and interpolate (no search, no sort).
     """
     d = b - a
-
-    def excess(t):  # signed distance outside the slab on each axis (0 inside)
-        p = a + t * d
-        return jnp.where(p > half, p - half, jnp.where(p < -half, p + half, 0.0))
-
-    def slope(t):  # f'(t) / 2
-        return jnp.sum(d * excess(t))
-
+    excess = lambda t: (a + t * d) - jnp.clip(a + t * d, -half, half)  # noqa: E731
+    slope = lambda t: jnp.sum(d * excess(t))  # noqa: E731 (f'(t) / 2)
     safe = jnp.where(jnp.abs(d) > 1e-12, d, 1e-12)
-    knots = jnp.clip(jnp.concatenate([(half - a) / safe, (-half - a) / safe]), 0.0, 1.0)
-    knots = jnp.concatenate([jnp.array([0.0, 1.0]), knots])
+    knots = jnp.clip(jnp.concatenate([jnp.array([0.0, 1.0]), (half - a) / safe,
+                                      (-half - a) / safe]), 0.0, 1.0)
     slopes = jax.vmap(slope)(knots)
     lo_t = jnp.max(jnp.where(slopes <= 0.0, knots, 0.0))
     hi_t = jnp.min(jnp.where(slopes >= 0.0, knots, 1.0))
     lo_s, hi_s = slope(lo_t), slope(hi_t)
     frac = jnp.where(hi_s - lo_s > 1e-12, -lo_s / jnp.maximum(hi_s - lo_s, 1e-12), 0.0)
-    t = jnp.clip(lo_t + jnp.clip(frac, 0.0, 1.0) * (hi_t - lo_t), 0.0, 1.0)
+    t = lo_t + jnp.clip(frac, 0.0, 1.0) * (hi_t - lo_t)
     return jnp.sqrt(jnp.sum(excess(t) ** 2))
 
 
@@ -334,23 +292,20 @@ def obstacle_boxes(scene: Scene, capacity: int = OBSTACLE_CAPACITY) -> ObstacleB
     pose collide, so an undersized capacity can only hide solutions, never invent them.
     """
     idx = jnp.nonzero(scene.geom_obstacle, size=capacity, fill_value=0)[0]
-    kind, size = scene.geom_type[idx][:, None], scene.geom_size[idx]
-    r = jnp.broadcast_to(size[:, :1], size.shape)
-    capsule = jnp.concatenate([r[:, :2], size[:, 1:2] + r[:, 2:]], axis=1)
-    half = jnp.where(kind == GEOM_SPHERE, r, jnp.where(kind == GEOM_CAPSULE, capsule, size))
-    boxed = (kind[:, 0] == GEOM_BOX) | (kind[:, 0] == GEOM_ELLIPSOID)
-    boxed = boxed | (kind[:, 0] == GEOM_SPHERE) | (kind[:, 0] == GEOM_CAPSULE)
+    kind, size = scene.geom_type[idx], scene.geom_size[idx]
+    r = size[:, :1] * jnp.ones(3)
+    half = jnp.where((kind == GEOM_SPHERE)[:, None], r, size)
+    half = jnp.where((kind == GEOM_CAPSULE)[:, None], r.at[:, 2].add(size[:, 1]), half)
     count = jnp.sum(scene.geom_obstacle)
-    valid = (jnp.arange(capacity) < count) & boxed
-    # Overflow: one box that swallows the workspace, so every pose collides.
-    half = half.at[0].set(jnp.where(count > capacity, 1e3, half[0]))
+    valid = (jnp.arange(capacity) < count) & jnp.isin(kind, jnp.asarray(_BOXED_TYPES))
+    half = half.at[0].set(jnp.where(count > capacity, 1e3, half[0]))  # overflow: all collide
     valid = valid.at[0].set(valid[0] | (count > capacity))
     return ObstacleBoxes(scene.geom_pos[idx], scene.geom_mat[idx], half, valid)
 
 
 def link_collides(
-    arm: Arm, q: Float[Array, " 6"], canopy_min: Float[Array, " 3"], canopy_max: Float[Array, " 3"],
-    obstacles: ObstacleBoxes,
+    arm: Arm, q: Float[Array, " 6"], canopy_min: Float[Array, " 3"],
+    canopy_max: Float[Array, " 3"], obstacles: ObstacleBoxes,
 ) -> Bool[Array, ""]:
     """True if a link capsule enters the canopy box (hand exempt) or a valid obstacle box."""
     a, b = link_capsules(arm, q)
@@ -362,18 +317,8 @@ def link_collides(
         d = per_link((a - c) @ rot, (b - c) @ rot, h)  # rows times R = R^T (p - c)
         return jnp.any(d < arm.capsule_radius) & valid
 
-    hits = jax.vmap(in_obstacle)(obstacles.center, obstacles.rotation, obstacles.half_size,
-                                 obstacles.valid)
+    hits = jax.vmap(in_obstacle)(*obstacles)
     return jnp.any(in_canopy) | jnp.any(hits)
-
-
-def _pose_errors(
-    arm: Arm, q: Float[Array, " 6"], target_position: Float[Array, " 3"],
-    target_axis: Float[Array, " 3"],
-) -> tuple[Float[Array, ""], Float[Array, ""]]:
-    positions, rotations = chain_frames(arm, q)
-    position_error = jnp.linalg.norm(positions[-1] - target_position)
-    return position_error, jnp.degrees(geometry.angle_between(rotations[-1][:, 2], target_axis))
 
 
 def solve_ik(
@@ -394,7 +339,6 @@ def solve_ik(
     target_position = jnp.asarray(target_position, jnp.float32)
     target_axis = geometry.normalize(jnp.asarray(target_axis, jnp.float32))
     q_seed = jnp.clip(jnp.asarray(q_seed, jnp.float32), arm.q_min, arm.q_max)
-    starts = jnp.concatenate([q_seed[None], arm.seeds[:n_seeds]])
 
     def descend(q0):
         def step(_, q):
@@ -402,11 +346,13 @@ def solve_ik(
 
         return _wrap_continuous(arm, jax.lax.fori_loop(0, static.ik_iterations, step, q0))
 
-    qs = jax.vmap(descend)(starts)
-    pos_err, axis_err = jax.vmap(_pose_errors, in_axes=(None, 0, None, None))(
-        arm, qs, target_position, target_axis)
+    qs = jax.vmap(descend)(jnp.concatenate([q_seed[None], arm.seeds[:n_seeds]]))
+    positions, rotations = jax.vmap(chain_frames, in_axes=(None, 0))(arm, qs)
+    pos_err = jnp.linalg.norm(positions[:, -1] - target_position, axis=-1)
+    axis_err = jnp.degrees(jax.vmap(geometry.angle_between, in_axes=(0, None))(
+        rotations[:, -1, :, 2], target_axis))
     ok = (pos_err <= params.ik_position_tol) & (axis_err <= params.ik_axis_tol_deg)
-    ok = ok & jax.vmap(within_limits, in_axes=(None, 0))(arm, qs)
+    ok = ok & jnp.all((qs >= arm.q_min) & (qs <= arm.q_max), axis=1)
     if scene is not None:
         collides = jax.vmap(link_collides, in_axes=(None, 0, None, None, None))(
             arm, qs, scene.canopy_min, scene.canopy_max, obstacle_boxes(scene))
@@ -415,7 +361,8 @@ def solve_ik(
     miss = pos_err / params.ik_position_tol + axis_err / params.ik_axis_tol_deg
     best = jnp.argmin(jnp.where(ok, motion, 1e6 + miss))
     q = _upright_roll(arm, qs[best])
-    return IKResult(q=q, pose=chain_pose(arm, q), reachable=ok[best],
+    position, rotation = (x[-1] for x in chain_frames(arm, q))
+    return IKResult(q=q, pose=Pose(position=position, rotation=rotation), reachable=ok[best],
                     position_error=pos_err[best], axis_error_deg=axis_err[best])
 
 

@@ -57,6 +57,47 @@ def scene(
     print(f"wrote {out_dir}/stats.json, depth.png, labels.png, rgb.png")
 
 
+@app.command()
+def run(
+    planner: Annotated[str, typer.Option(help="gsnbv, gnbv or scnbvp")] = "gsnbv",
+    group: Annotated[int | None, typer.Option(help="paper scene group: 1 or 2")] = None,
+    scene_file: Annotated[pathlib.Path | None, typer.Option("--scene", help="an MJCF file")] = None,
+    seed: Annotated[int, typer.Option(help="trial seed")] = 0,
+    quick: Annotated[bool, typer.Option(help="the quick preset (320 px, 6 mm)")] = False,
+    noise: Annotated[bool, typer.Option(help="sensor noise on (SPEC §2)")] = True,
+    out: Annotated[pathlib.Path | None, typer.Option(help="output folder")] = None,
+) -> None:
+    """Run one trial; write trial.json, views.csv, every view drawn and a top-down map."""
+    from gsnbv_jax import config, io
+
+    if planner not in config.PLANNERS:
+        raise UserError(f"--planner must be one of {', '.join(config.PLANNERS)}, got {planner!r}")
+    if seed < 0:
+        raise UserError(f"--seed must be >= 0, got {seed}")
+    if group is None and scene_file is None:
+        group = 1
+    loaded = _scene_arg(group, scene_file)
+    cfg = config.preset("quick" if quick else "paper", planner=planner)
+    if not noise:
+        cfg = config.Config(cfg.static, cfg.params.replace(noise_on=0.0))
+    out_dir = out or _new_run_dir(f"{planner}-{loaded.name}-seed{seed}")
+    out_dir = io.prepare_out_dir(out_dir)
+    from gsnbv_jax.run_report import write_run
+
+    row = write_run(loaded, cfg, seed, out_dir)
+    verdict = "pickable view found" if row["success"] else f"failed ({row['failure_reason']})"
+    print(f"{planner} on {loaded.name}, seed {seed}: {verdict} after {row['iterations']} "
+          f"planning iterations; final unoccluded rate {row['final_unoccluded']:.3f}; "
+          f"position error {row['pos_err_m']:.3f} m; axis error {row['axis_err_deg']:.1f} deg")
+    print(f"wrote {out_dir}/trial.json, views.csv, view_*.png, top_down.png")
+
+
+def _new_run_dir(stem: str) -> pathlib.Path:
+    import time
+
+    return pathlib.Path("runs") / f"{time.strftime('%Y%m%d-%H%M%S')}-{stem}"
+
+
 @app.command("build-scenes")
 def build_scenes(
     out: Annotated[pathlib.Path, typer.Option(help="folder for the MJCF files")] = pathlib.Path(

@@ -59,6 +59,7 @@ class StaticConfig:
     gnbv_ray_stride: int = 1  # use every k-th pixel row/col for the GNBV gain
     scnbvp_pool: int = 64  # candidates drawn per sphere before filtering
     scnbvp_candidates_per_sphere: int = 2
+    scnbvp_roi_lattice: tuple[int, int, int] = (8, 8, 12)  # SC's fixed sample of ROI points
     rrt_nodes: int = 10
     rrt_pool: int = 64  # random samples drawn per RRT extension before rejection
     ik_iterations: int = 60
@@ -180,6 +181,8 @@ class Params:
     scnbvp_lambda: jax.Array = dataclasses.field(default_factory=lambda: _f32(1.0))
     rrt_step: jax.Array = dataclasses.field(default_factory=lambda: _f32(0.1))
     rrt_goal_radius: jax.Array = dataclasses.field(default_factory=lambda: _f32(0.1))
+    # SPEC is silent on goal bias; without any, 10 random nodes rarely head for the goal.
+    rrt_goal_bias: jax.Array = dataclasses.field(default_factory=lambda: _f32(0.2))
     rrt_bounds_min: jax.Array = dataclasses.field(default_factory=lambda: _f32([-0.5, -0.5, 0.23]))
     rrt_bounds_max: jax.Array = dataclasses.field(default_factory=lambda: _f32([0.5, 0.5, 1.07]))
     # Arm (SPEC §7).
@@ -241,6 +244,7 @@ PARAM_RANGES: dict[str, tuple[float, float]] = {
     "scnbvp_lambda": (-20.0, 20.0),
     "rrt_step": (0.005, 0.5),
     "rrt_goal_radius": (0.001, 0.5),
+    "rrt_goal_bias": (0.0, 1.0),
     "rrt_bounds_min": (-3.0, 3.0),
     "rrt_bounds_max": (-3.0, 3.0),
     "ik_position_tol": (1e-5, 0.1),
@@ -251,7 +255,7 @@ PARAM_RANGES: dict[str, tuple[float, float]] = {
 # Per-planner defaults where the planners differ (SPEC §4, §6: GNBV uses kappa = 1).
 PLANNER_PARAM_OVERRIDES: dict[str, dict[str, float]] = {
     "gsnbv": {},
-    "gnbv": {"semantic_kappa": 1.0},
+    "gnbv": {"semantic_kappa": 1.0, "fruit_update_gain": 1.0},  # re-estimated, no smoothing
     "scnbvp": {"semantic_kappa": 0.9},
 }
 

@@ -19,7 +19,7 @@ def normalize(v: Float[Array, "... 3"]) -> Float[Array, "... 3"]:
     return v / jnp.maximum(jnp.linalg.norm(v, axis=-1, keepdims=True), _EPS)
 
 
-def look_at(eye: Float[Array, "3"], target: Float[Array, "3"]) -> Pose:
+def look_at(eye: Float[Array, 3], target: Float[Array, 3]) -> Pose:
     """Camera at ``eye`` looking at ``target``, world +z as up (SPEC frames).
 
     Camera z = forward, x = right = forward x up, y = down = z x x. When the view
@@ -35,7 +35,7 @@ def look_at(eye: Float[Array, "3"], target: Float[Array, "3"]) -> Pose:
     return Pose(position=eye, rotation=jnp.stack([right, down, forward], axis=1))
 
 
-def quat_to_mat(q: Float[Array, "4"]) -> Float[Array, "3 3"]:
+def quat_to_mat(q: Float[Array, 4]) -> Float[Array, "3 3"]:
     w, x, y, z = q[0], q[1], q[2], q[3]
     return jnp.array(
         [
@@ -46,7 +46,7 @@ def quat_to_mat(q: Float[Array, "4"]) -> Float[Array, "3 3"]:
     )
 
 
-def mat_to_quat(m: Float[Array, "3 3"]) -> Float[Array, "4"]:
+def mat_to_quat(m: Float[Array, "3 3"]) -> Float[Array, 4]:
     """Rotation matrix to a unit quaternion (w, x, y, z) with w >= 0 (branch-free)."""
     m = jnp.asarray(m)
     t = jnp.trace(m)
@@ -73,18 +73,18 @@ def mat_to_quat(m: Float[Array, "3 3"]) -> Float[Array, "4"]:
 MJ_FROM_CV = jnp.diag(jnp.array([1.0, -1.0, -1.0]))
 
 
-def mujoco_camera_to_pose(position: Float[Array, "3"], xmat: Float[Array, "3 3"]) -> Pose:
+def mujoco_camera_to_pose(position: Float[Array, 3], xmat: Float[Array, "3 3"]) -> Pose:
     return Pose(position=jnp.asarray(position, jnp.float32),
                 rotation=jnp.asarray(xmat, jnp.float32) @ MJ_FROM_CV)
 
 
-def angle_between(a: Float[Array, "3"], b: Float[Array, "3"]) -> Float[Array, ""]:
+def angle_between(a: Float[Array, 3], b: Float[Array, 3]) -> Float[Array, ""]:
     """Angle in radians between two vectors (robust near 0 and pi)."""
     a, b = normalize(a), normalize(b)
     return jnp.arctan2(jnp.linalg.norm(jnp.cross(a, b)), jnp.dot(a, b))
 
 
-def ring_frame(axis: Float[Array, "3"]) -> tuple[Float[Array, "3"], Float[Array, "3"]]:
+def ring_frame(axis: Float[Array, 3]) -> tuple[Float[Array, 3], Float[Array, 3]]:
     """In-plane basis (e0, e1) of the plane normal to ``axis``.
 
     e0 is the projection of world +x, e1 = axis x e0, so azimuth increases from +x
@@ -99,7 +99,7 @@ def ring_frame(axis: Float[Array, "3"]) -> tuple[Float[Array, "3"], Float[Array,
 
 
 def ring_points(
-    center: Float[Array, "3"], axis: Float[Array, "3"], radius: Float[Array, ""],
+    center: Float[Array, 3], axis: Float[Array, 3], radius: Float[Array, ""],
     theta: Float[Array, " N"],
 ) -> Float[Array, "N 3"]:
     """Points of the circle of ``radius`` about ``center`` normal to ``axis`` at azimuths."""
@@ -108,7 +108,7 @@ def ring_points(
 
 
 def ring_azimuth(
-    center: Float[Array, "3"], axis: Float[Array, "3"], points: Float[Array, "N 3"]
+    center: Float[Array, 3], axis: Float[Array, 3], points: Float[Array, "N 3"]
 ) -> Float[Array, " N"]:
     """Azimuth in [0, 2 pi) of points projected onto the ring plane."""
     e0, e1 = ring_frame(axis)
@@ -117,7 +117,7 @@ def ring_azimuth(
 
 
 def sphere_points(
-    center: Float[Array, "3"], radius: Float[Array, ""], azimuth: Float[Array, " N"],
+    center: Float[Array, 3], radius: Float[Array, ""], azimuth: Float[Array, " N"],
     polar: Float[Array, " N"],
 ) -> Float[Array, "N 3"]:
     """Points on a sphere: azimuth from +x toward +y, polar angle from +z."""

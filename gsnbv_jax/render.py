@@ -91,8 +91,8 @@ def _plane_t(o, d, size):
 
 
 def ray_geom_distance(
-    origin: Float[Array, "3"], direction: Float[Array, "3"], gtype: Int[Array, ""],
-    size: Float[Array, "3"], pos: Float[Array, "3"], mat: Float[Array, "3 3"],
+    origin: Float[Array, 3], direction: Float[Array, 3], gtype: Int[Array, ""],
+    size: Float[Array, 3], pos: Float[Array, 3], mat: Float[Array, "3 3"],
 ) -> Float[Array, ""]:
     """Ray parameter of the first hit of one geom (in units of |direction|), inf on a miss."""
     o = (origin - pos) @ mat  # world -> geom frame: R^T (o - p)
@@ -111,7 +111,7 @@ def ray_geom_distance(
 
 
 def cast_rays(
-    scene: Scene, origin: Float[Array, "3"], directions: Float[Array, "N 3"]
+    scene: Scene, origin: Float[Array, 3], directions: Float[Array, "N 3"]
 ) -> tuple[Float[Array, " N"], Int[Array, " N"]]:
     """Nearest hit parameter and geom index per ray (inf / -1 on a miss)."""
     per_geom = jax.vmap(ray_geom_distance, in_axes=(None, None, 0, 0, 0, 0))

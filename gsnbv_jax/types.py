@@ -29,7 +29,7 @@ NO_GEOM = -1
 class Pose:
     """A camera pose: position in world and R_world_cam (CV convention)."""
 
-    position: Float[Array, "3"]
+    position: Float[Array, 3]
     rotation: Float[Array, "3 3"]
 
 
@@ -45,11 +45,11 @@ class Scene:
     geom_class: Int[Array, " G"]
     geom_obstacle: Bool[Array, " G"]  # arm keep-out (`obstacle*` geoms)
     geom_radius: Float[Array, " G"]  # bounding-sphere radius, for culling
-    fruit_position: Float[Array, "3"]
-    fruit_axis: Float[Array, "3"]
+    fruit_position: Float[Array, 3]
+    fruit_axis: Float[Array, 3]
     initial_pose: Pose
-    map_min: Float[Array, "3"]  # the map box as written in the scene
-    map_max: Float[Array, "3"]
-    canopy_min: Float[Array, "3"]
-    canopy_max: Float[Array, "3"]
-    arm_base: Float[Array, "3"]
+    map_min: Float[Array, 3]  # the map box as written in the scene
+    map_max: Float[Array, 3]
+    canopy_min: Float[Array, 3]
+    canopy_max: Float[Array, 3]
+    arm_base: Float[Array, 3]

@@ -74,4 +74,31 @@
       </body>
     </body>
   </worldbody>
+
+  <!--
+    "home": a front-facing start inside the limits (camera near (0.21, -0.26, 0.51)).
+    "seed_*": IK restarts tried after the caller's seed, in this order (arm.py takes the first
+    StaticConfig.ik_restarts - 1). Chosen once by a greedy cover: the solver was run from 256
+    uniform in-limit configurations on the paper's picking ring and on 800 poses FK'd from
+    uniform in-limit angles, keeping each time the seed that solved the most targets still
+    solved fewer than 3 times. On 600 held-out poses the first 7 solve 99.5 %, all 15 99.8 %.
+  -->
+  <keyframe>
+    <key name="home" qpos="4.71 2.90 1.00 4.20 1.40 0"/>
+    <key name="seed_01" qpos="-0.197 2.719 4.380 0.146 1.450 -2.609"/>
+    <key name="seed_02" qpos="3.081 3.509 0.638 0.071 0.026 -0.406"/>
+    <key name="seed_03" qpos="-2.753 2.731 4.625 1.981 1.445 -2.430"/>
+    <key name="seed_04" qpos="-1.527 2.852 3.081 -2.251 -0.369 0.879"/>
+    <key name="seed_05" qpos="-0.765 2.769 0.519 2.163 0.266 -0.707"/>
+    <key name="seed_06" qpos="2.210 3.984 4.155 3.041 -1.773 0.050"/>
+    <key name="seed_07" qpos="1.931 3.336 2.462 -0.941 -2.705 -1.518"/>
+    <key name="seed_08" qpos="-0.807 3.520 5.659 2.445 -0.772 -1.465"/>
+    <key name="seed_09" qpos="1.800 2.921 1.327 -2.920 2.208 3.001"/>
+    <key name="seed_10" qpos="-1.608 4.841 2.594 -1.185 0.032 -3.090"/>
+    <key name="seed_11" qpos="-3.068 4.141 1.774 1.763 -0.072 0.224"/>
+    <key name="seed_12" qpos="-2.682 2.050 4.899 -0.191 -0.294 2.944"/>
+    <key name="seed_13" qpos="-2.215 3.204 2.001 0.310 1.531 2.242"/>
+    <key name="seed_14" qpos="-1.592 2.650 1.608 -2.357 -2.934 0.021"/>
+    <key name="seed_15" qpos="-0.758 1.994 2.897 0.988 -2.506 -0.750"/>
+  </keyframe>
 </mujoco>

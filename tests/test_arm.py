@@ -27,7 +27,7 @@ ROLL_TOL = 1e-4
 SEGMENT_TOL = 1e-3
 PAPER_FRUIT = (0.01, -0.36, 0.559)
 CANOPY_MIN, CANOPY_MAX = (-0.10, -0.715, 0.24), (0.12, -0.285, 0.66)
-HOME = (4.71, 2.90, 1.00, 4.20, 1.40, 0.0)  # a front-facing start, inside the limits
+HOME = (4.71, 2.90, 1.00, 4.20, 1.40, 0.0)  # the model's "home" keyframe
 
 PI = np.pi
 URDF_TABLE = (  # joint origin xyz, rpy (SPEC §7); the last row is the fixed end effector
@@ -283,3 +283,10 @@ def test_restart_count_is_checked(arm):
     with pytest.raises(ValueError, match="ik_restarts"):
         arm_lib.solve_ik(arm, jnp.zeros(3), jnp.array([0.0, 0.0, 1.0]), jnp.asarray(HOME),
                          StaticConfig(ik_restarts=100), Params())
+
+
+def test_home_and_seed_keyframes(arm):
+    np.testing.assert_allclose(arm.home, HOME, atol=1e-6)
+    assert arm.seeds.shape[0] >= StaticConfig().ik_restarts - 1
+    for q in np.asarray(jnp.concatenate([arm.home[None], arm.seeds])):
+        assert np.all((q >= np.asarray(arm.q_min)) & (q <= np.asarray(arm.q_max)))

@@ -1,0 +1,95 @@
+"""GNBV (SPEC §6, Burusa et al. 2024): one AdamW step on a ray-marched semantic gain.
+
+The camera position p is optimised (the look-at rotation is a stop-gradient),
+clamped to a box around the first fruit estimate; the look-at target follows the
+(unsmoothed) fruit estimate, clamped near the first one. One candidate an
+iteration; if its IK fails the camera stays and the iteration still counts.
+"""
+
+from __future__ import annotations
+
+from typing import Any, NamedTuple
+
+import jax
+import jax.numpy as jnp
+import optax
+from jaxtyping import Array, Float
+
+from gsnbv_jax import arm as arm_mod
+from gsnbv_jax import geometry, visibility
+from gsnbv_jax.config import Params
+from gsnbv_jax.planners import base
+from gsnbv_jax.voxel_map import VoxelMap
+
+
+class GNBVState(NamedTuple):
+    position: Float[Array, " 3"]
+    target: Float[Array, " 3"]
+    y_start: Float[Array, ""]
+    opt_state: Any
+
+
+def optimizer(params: Params) -> optax.GradientTransformation:
+    return optax.adamw(learning_rate=params.gnbv_learning_rate,
+                       weight_decay=params.gnbv_weight_decay)
+
+
+def clamp_position(p, first_fruit, y_start, params: Params):
+    """The box GNBV keeps its camera in (SPEC §6), around the first fruit estimate."""
+    lo = jnp.stack([first_fruit[0] - params.gnbv_clamp_x,
+                    first_fruit[1] - params.gnbv_clamp_y_back,
+                    first_fruit[2] + params.gnbv_clamp_z[0]])
+    hi = jnp.stack([first_fruit[0] + params.gnbv_clamp_x, y_start,
+                    first_fruit[2] + params.gnbv_clamp_z[1]])
+    return jnp.clip(p, lo, jnp.maximum(lo, hi))
+
+
+def clamp_target(t, first_fruit, params: Params):
+    return jnp.clip(t, first_fruit - params.gnbv_target_clamp, first_fruit + params.gnbv_target_clamp)
+
+
+def make(ctx: base.PlanContext) -> base.Planner:
+    static = ctx.static
+
+    def init(key, obs: base.Observation, params: Params) -> GNBVState:
+        del key
+        p = obs.pose.position
+        return GNBVState(p, obs.first_fruit.position, p[1], optimizer(params).init(p))
+
+    def plan(key, state: GNBVState, obs: base.Observation, vmap_: VoxelMap, params: Params):
+        del key  # deterministic given the observation
+        first = obs.first_fruit.position
+        target = clamp_target(obs.fruit.position, first, params)
+        fields = visibility.gnbv_fields(vmap_)
+
+        def loss(p):
+            return visibility.gnbv_gain(fields, ctx.grid, p, target, static, params)
+
+        value, grad = jax.value_and_grad(loss)(state.position)
+        grad = jnp.where(jnp.isfinite(grad), grad, 0.0)
+        updates, opt_state = optimizer(params).update(grad, state.opt_state, state.position)
+        position = clamp_position(optax.apply_updates(state.position, updates), first,
+                                  state.y_start, params)
+        ik = arm_mod.solve_ik(ctx.arm, position, geometry.normalize(target - position), obs.q,
+                              static, params, obs.scene)
+        info = base.PlanInfo(
+            positions=position[None],
+            gains=-value[None],
+            utilities=-value[None],
+            status=jnp.where(ik.reachable, base.CAND_CHOSEN, base.CAND_UNREACHABLE)[None].astype(
+                jnp.int32),
+        )
+        result = base.PlanResult(
+            pose=jax.tree.map(lambda new, old: jnp.where(ik.reachable, new, old), ik.pose,
+                              obs.pose),
+            q=jnp.where(ik.reachable, ik.q, obs.q),
+            moved=ik.reachable,
+            failure=jnp.where(ik.reachable, base.OK, base.IK_FAILED).astype(jnp.int32),
+            info=info,
+        )
+        return result, GNBVState(position, target, state.y_start, opt_state)
+
+    return base.Planner(init=init, plan=plan, candidate_capacity=1)
+
+
+base.register("gnbv")(make)

@@ -1,0 +1,201 @@
+"""GS-NBV (SPEC §5): equidistant samples on the picking ring, semantic gain, a queue.
+
+Every iteration the ring is rebuilt around the current fruit estimate; the rear
+arc and the arcs between each view's obstacle points are excluded; the rest is
+filtered by reach and batched IK; n points are sampled at equal arc spacing,
+dissimilar ones are scored by G_sem and queued, and the queue's best utility
+(motion factor refreshed, gain not re-evaluated) is the next view.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import jax
+import jax.numpy as jnp
+from jaxtyping import Array, Bool, Float, Int
+
+from gsnbv_jax import arm as arm_mod
+from gsnbv_jax import geometry, visibility, voxel_map
+from gsnbv_jax.config import Params
+from gsnbv_jax.planners import base
+from gsnbv_jax.types import Pose
+
+RESAMPLE_OFFSETS = (0.0, 0.5, 0.25, 0.75, 0.125)  # fractions of a sample spacing (SPEC §5)
+
+
+class Queue(NamedTuple):
+    position: Float[Array, "Q 3"]
+    rotation: Float[Array, "Q 3 3"]
+    q: Float[Array, "Q 6"]
+    gain: Float[Array, " Q"]
+    valid: Bool[Array, " Q"]
+
+
+class GSNBVState(NamedTuple):
+    queue: Queue
+    history: Float[Array, "H 3"]  # every viewpoint sampled or visited
+    history_valid: Bool[Array, " H"]
+
+
+class RingSamples(NamedTuple):
+    """The ring this iteration: points, which are usable, their arc order and IK."""
+
+    points: Float[Array, "N 3"]
+    usable: Bool[Array, " N"]
+    order: Int[Array, " N"]  # ring indices sorted along the arc from p_b1 (usable first)
+    count: Int[Array, ""]
+    ik: arm_mod.IKResult
+
+
+def _wrap(angle):
+    return jnp.mod(angle + jnp.pi, 2 * jnp.pi) - jnp.pi
+
+
+def excluded_by_obstacles(
+    theta: Float[Array, " N"], center, axis, obstacles
+) -> Bool[Array, " N"]:
+    """Ring azimuths inside the minor arc between any view's two obstacle points."""
+    pair_theta = jax.vmap(lambda pair: geometry.ring_azimuth(center, axis, pair))(obstacles.pairs)
+    a1, a2 = pair_theta[:, 0], pair_theta[:, 1]
+    span = _wrap(a2 - a1)  # signed minor arc from a1 to a2
+    rel = _wrap(theta[None, :] - a1[:, None])
+    safe = jnp.where(jnp.abs(span) < 1e-9, 1.0, span)[:, None]
+    inside = (rel / safe >= 0) & (rel / safe <= 1) & (jnp.abs(span)[:, None] >= 1e-9)
+    return jnp.any(inside & obstacles.valid[:, None], axis=0)
+
+
+def ring_samples(ctx: base.PlanContext, obs: base.Observation, params: Params) -> RingSamples:
+    """Build the current ring and filter it (rear arc, obstacle arcs, reach, IK)."""
+    n_ring = ctx.static.ring_points
+    center, axis = obs.fruit.position, geometry.normalize(obs.fruit.axis)
+    theta = jnp.arange(n_ring, dtype=jnp.float32) * (2 * jnp.pi / n_ring)
+    points = geometry.ring_points(center, axis, params.ring_radius, theta)
+    theta_base = base.arm_azimuth(center, axis, obs.scene.arm_base)
+    half_rear = jnp.deg2rad(params.rear_arc_deg) / 2
+    rear = jnp.abs(_wrap(theta - theta_base)) < half_rear
+    blocked = excluded_by_obstacles(theta, center, axis, obs.obstacles)
+    shoulder_dist = jnp.linalg.norm(points - params.shoulder, axis=1)
+    shell = (shoulder_dist >= params.reach_min) & (shoulder_dist <= params.reach_max)
+    ik = arm_mod.solve_ik_batch(ctx.arm, points, geometry.normalize(center - points), obs.q,
+                                ctx.static, params, obs.scene)
+    usable = ~rear & ~blocked & shell & ik.reachable
+    arc_key = jnp.mod(theta - (theta_base + half_rear), 2 * jnp.pi)
+    order = jnp.argsort(jnp.where(usable, arc_key, jnp.inf))
+    return RingSamples(points, usable, order, jnp.sum(usable).astype(jnp.int32), ik)
+
+
+def sample_indices(count: Int[Array, ""], n: int, offset: float) -> Int[Array, " n"]:
+    """Arc indices floor((i + offset)(N - 1)/(n - 1)), clipped to the arc (SPEC §5)."""
+    i = jnp.arange(n, dtype=jnp.float32) + offset
+    idx = jnp.floor(i * (count - 1).astype(jnp.float32) / (n - 1)).astype(jnp.int32)
+    return jnp.clip(idx, 0, jnp.maximum(count - 1, 0))
+
+
+def _push(queue: Queue, items: Queue) -> Queue:
+    """Insert the valid items into free queue slots (overflow is dropped)."""
+    free_rank = jnp.cumsum(~queue.valid) - 1  # rank of each free slot
+    item_rank = jnp.cumsum(items.valid) - 1
+    # slot for item j: the free slot whose rank equals item j's rank
+    match = (~queue.valid)[:, None] & (free_rank[:, None] == item_rank[None, :]) & items.valid[None]
+    take = jnp.any(match, axis=1)
+    src = jnp.argmax(match, axis=1)
+    pick = lambda old, new: jnp.where(  # noqa: E731
+        take.reshape((-1,) + (1,) * (old.ndim - 1)), new[src], old)
+    return Queue(*(pick(o, n) for o, n in zip(queue, items, strict=True)))
+
+
+def make(ctx: base.PlanContext) -> base.Planner:
+    static = ctx.static
+    n = static.samples_per_iteration
+    tries = min(static.resample_tries, len(RESAMPLE_OFFSETS) - 1) + 1
+    capacity = n * tries
+    history_size = static.queue_capacity + capacity * static.max_iterations + static.views
+
+    def init(key, obs: base.Observation, params: Params) -> GSNBVState:
+        del key, params
+        qcap = static.queue_capacity
+        queue = Queue(jnp.zeros((qcap, 3)), jnp.tile(jnp.eye(3), (qcap, 1, 1)),
+                      jnp.zeros((qcap, 6)), jnp.zeros(qcap), jnp.zeros(qcap, bool))
+        history = jnp.zeros((history_size, 3))
+        return GSNBVState(queue, history, jnp.zeros(history_size, bool))
+
+    def plan(key, state: GSNBVState, obs: base.Observation, vmap_: voxel_map.VoxelMap, params: Params):
+        del key  # GS-NBV is deterministic given the observation
+        ring = ring_samples(ctx, obs, params)
+        targets = visibility.semantic_targets(vmap_, ctx.grid, static)
+        blocking = voxel_map.occupied(vmap_)
+        current = obs.pose.position
+        # The current camera joins the history (visited viewpoints count as sampled).
+        slot = jnp.argmin(state.history_valid)
+        history = state.history.at[slot].set(current)
+        history_valid = state.history_valid.at[slot].set(True)
+
+        def try_once(carry):
+            t, queue, history, history_valid, info = carry
+            offset = jnp.asarray(RESAMPLE_OFFSETS)[t]
+            idx = ring.order[sample_indices(ring.count, n, offset)]
+            exists = jnp.broadcast_to(ring.count > 0, (n,))  # clipped indices may repeat
+            positions = ring.ik.pose.position[idx]
+            rotations = ring.ik.pose.rotation[idx]
+
+            def dissimilar(carry_h, j):
+                hist, hist_valid = carry_h
+                p = positions[j]
+                far = jnp.all(jnp.where(hist_valid, jnp.linalg.norm(hist - p, axis=1), jnp.inf)
+                              >= params.dissimilarity_radius)
+                ok = far & exists[j]
+                put = jnp.argmin(hist_valid)
+                hist = jnp.where(exists[j], hist.at[put].set(p), hist)
+                hist_valid = jnp.where(exists[j], hist_valid.at[put].set(True), hist_valid)
+                return (hist, hist_valid), ok
+
+            (history, history_valid), similar_ok = jax.lax.scan(
+                dissimilar, (history, history_valid), jnp.arange(n))
+            gains = jax.vmap(
+                lambda p, r: visibility.semantic_gain(targets, blocking, ctx.grid, Pose(p, r),
+                                                      static, params))(positions, rotations)
+            keep = similar_ok & (gains > params.gain_min)
+            utilities = gains * base.motion_factor(positions, current, params.motion_lambda)
+            status = jnp.where(~exists, base.CAND_UNREACHABLE,
+                               jnp.where(~similar_ok, base.CAND_SIMILAR,
+                                         jnp.where(keep, base.CAND_QUEUED, base.CAND_LOW_GAIN)))
+            queue = _push(queue, Queue(positions, rotations, ring.ik.q[idx], gains, keep))
+            sl = t * n
+            info = base.PlanInfo(
+                positions=jax.lax.dynamic_update_slice(info.positions, positions, (sl, 0)),
+                gains=jax.lax.dynamic_update_slice(info.gains, gains, (sl,)),
+                utilities=jax.lax.dynamic_update_slice(info.utilities, utilities, (sl,)),
+                status=jax.lax.dynamic_update_slice(info.status, status.astype(jnp.int32), (sl,)),
+            )
+            return t + 1, queue, history, history_valid, info
+
+        def need_more(carry):
+            t, queue = carry[0], carry[1]
+            return (t < tries) & ~jnp.any(queue.valid)
+
+        carry = (jnp.asarray(0), state.queue, history, history_valid, base.empty_info(capacity))
+        carry = try_once(carry)  # the first sampling always runs
+        _, queue, history, history_valid, info = jax.lax.while_loop(need_more, try_once, carry)
+
+        utility = queue.gain * base.motion_factor(queue.position, current, params.motion_lambda)
+        best = jnp.argmax(jnp.where(queue.valid, utility, -jnp.inf))
+        found = jnp.any(queue.valid)
+        chosen = found & jnp.all(info.positions == queue.position[best], axis=1)
+        info = info._replace(status=jnp.where(chosen & (info.status == base.CAND_QUEUED),
+                                              base.CAND_CHOSEN, info.status))
+        queue = queue._replace(valid=queue.valid.at[best].set(queue.valid[best] & ~found))
+        result = base.PlanResult(
+            pose=Pose(jnp.where(found, queue.position[best], obs.pose.position),
+                      jnp.where(found, queue.rotation[best], obs.pose.rotation)),
+            q=jnp.where(found, queue.q[best], obs.q),
+            moved=found,
+            failure=jnp.where(found, base.OK, base.NO_CANDIDATE).astype(jnp.int32),
+            info=info,
+        )
+        return result, GSNBVState(queue, history, history_valid)
+
+    return base.Planner(init=init, plan=plan, candidate_capacity=capacity)
+
+
+base.register("gsnbv")(make)

@@ -1,0 +1,175 @@
+"""SC-NBVP (SPEC §6, Yi et al. 2024): random spherical candidates, a shielding score, an RRT.
+
+SC(v) is the fraction of ROI sample points whose line of sight from v crosses an
+occupied background voxel. Each iteration draws candidates on a sphere around
+the picking point Q and on a small sphere around the camera, keeps the first
+reachable ones, and moves along a short RRT toward the best utility.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import jax
+import jax.numpy as jnp
+from jaxtyping import Array, Bool, Float
+
+from gsnbv_jax import arm as arm_mod
+from gsnbv_jax import geometry, visibility, voxel_map
+from gsnbv_jax.config import Params
+from gsnbv_jax.planners import base
+from gsnbv_jax.types import BACKGROUND
+from gsnbv_jax.voxel_map import VoxelMap
+
+
+class SCNBVPState(NamedTuple):
+    picking_point: Float[Array, " 3"]  # Q, fixed after the first view
+
+
+def in_box(p, lo, hi) -> Bool[Array, ...]:
+    return jnp.all((p >= lo) & (p <= hi), axis=-1)
+
+
+def roi_lattice(vmap_: VoxelMap, shape: tuple[int, int, int]) -> Float[Array, "K 3"]:
+    """A regular lattice of points filling the ROI box (SC's fixed-size ROI sample)."""
+    axes = [(jnp.arange(n, dtype=jnp.float32) + 0.5) / n - 0.5 for n in shape]
+    grid = jnp.stack(jnp.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
+    return vmap_.roi_center + grid * vmap_.roi_size
+
+
+def background_blocking(vmap_: VoxelMap) -> Bool[Array, " N"]:
+    """Occupied background voxels, flattened: fruit and peduncle voxels do not block."""
+    return (voxel_map.occupied(vmap_) & (vmap_.semantic_class == BACKGROUND)).reshape(-1)
+
+
+def shielding(blocking_flat, ctx, targets, position) -> Float[Array, ""]:
+    """SC(v): fraction of ROI points whose line of sight from v is blocked."""
+    steps = visibility.los_max_steps(ctx.grid)
+    clear = jax.vmap(lambda end: visibility.segment_clear(blocking_flat, ctx.grid, position, end,
+                                                          steps))(targets)
+    return 1.0 - jnp.mean(clear.astype(jnp.float32))
+
+
+def global_candidates(key, q_point, arm_base, pool: int, rear_wedge: bool, params: Params):
+    """Pool on the sphere around Q: azimuth in the half facing the arm base (or the rear wedge)."""
+    k_az, k_pol = jax.random.split(key)
+    toward_base = arm_base - q_point
+    facing = jnp.arctan2(toward_base[1], toward_base[0])
+    if rear_wedge:  # the implementation's draw: theta in [225, 315] deg
+        az = jnp.deg2rad(jax.random.uniform(k_az, (pool,), minval=225.0, maxval=315.0))
+    else:
+        az = facing + jax.random.uniform(k_az, (pool,), minval=-jnp.pi / 2, maxval=jnp.pi / 2)
+    polar = jax.random.uniform(k_pol, (pool,), minval=0.0, maxval=jnp.pi)
+    return geometry.sphere_points(q_point, params.scnbvp_sphere_radius, az, polar)
+
+
+def local_candidates(key, camera, pool: int, params: Params):
+    """Pool uniform on the small sphere around the current camera."""
+    k_az, k_z = jax.random.split(key)
+    az = jax.random.uniform(k_az, (pool,), minval=0.0, maxval=2 * jnp.pi)
+    polar = jnp.arccos(jax.random.uniform(k_z, (pool,), minval=-1.0, maxval=1.0))
+    return geometry.sphere_points(camera, params.scnbvp_local_radius, az, polar)
+
+
+def rrt_toward(key, start, goal, canopy_min, canopy_max, q_point, ctx, params: Params):
+    """Grow an RRT from start toward goal; return the goal if reached, else the last node."""
+    static = ctx.static
+    n_nodes = static.rrt_nodes + 1
+
+    def allowed(p):
+        inside = in_box(p, canopy_min, canopy_max)
+        if static.scnbvp_rrt_local_reject:  # the implementation: only near Q counts
+            inside = inside & (jnp.linalg.norm(p - q_point, axis=-1) < params.scnbvp_sphere_radius)
+        return ~inside
+
+    def extend(carry, key_k):
+        nodes, count, last, reached = carry
+        k_pool, k_bias = jax.random.split(key_k)
+        pool = jax.random.uniform(k_pool, (static.rrt_pool, 3), minval=params.rrt_bounds_min,
+                                  maxval=params.rrt_bounds_max)
+        ok = allowed(pool)
+        sample = jnp.where(jax.random.uniform(k_bias) < params.rrt_goal_bias, goal,
+                           pool[jnp.argmax(ok)])
+        valid_nodes = jnp.arange(n_nodes) < count
+        dist = jnp.where(valid_nodes, jnp.linalg.norm(nodes - sample, axis=1), jnp.inf)
+        near = nodes[jnp.argmin(dist)]
+        step = sample - near
+        length = jnp.linalg.norm(step)
+        new = near + step * jnp.minimum(1.0, params.rrt_step / jnp.maximum(length, 1e-9))
+        add = allowed(new) & ~reached & (count < n_nodes)
+        nodes = jnp.where(add, nodes.at[count].set(new), nodes)
+        last = jnp.where(add, new, last)
+        reached = reached | (add & (jnp.linalg.norm(new - goal) <= params.rrt_goal_radius))
+        return (nodes, count + add.astype(jnp.int32), last, reached), None
+
+    nodes = jnp.zeros((n_nodes, 3)).at[0].set(start)
+    init = (nodes, jnp.asarray(1, jnp.int32), start, jnp.linalg.norm(start - goal)
+            <= params.rrt_goal_radius)
+    (nodes, count, last, reached), _ = jax.lax.scan(extend, init,
+                                                    jax.random.split(key, static.rrt_nodes))
+    return jnp.where(reached, goal, last), nodes, count
+
+
+def make(ctx: base.PlanContext) -> base.Planner:
+    static = ctx.static
+    per_sphere = static.scnbvp_candidates_per_sphere
+    capacity = 2 * per_sphere
+
+    def init(key, obs: base.Observation, params: Params) -> SCNBVPState:
+        del key
+        fruit = obs.first_fruit
+        return SCNBVPState(fruit.position + params.scnbvp_picking_offset
+                           * geometry.normalize(fruit.axis))
+
+    def first_reachable(positions, obs, q_point, params):
+        """The first ``per_sphere`` pool points within reach and reachable by IK."""
+        dist = jnp.linalg.norm(positions - params.shoulder, axis=1)
+        shell = (dist >= params.reach_min) & (dist <= params.reach_max)
+        ik = arm_mod.solve_ik_batch(ctx.arm, positions, geometry.normalize(q_point - positions),
+                                    obs.q, static, params, obs.scene)
+        ok = shell & ik.reachable
+        rank = jnp.cumsum(ok) - 1
+        slots = jnp.arange(per_sphere)
+        pick = jnp.argmax(ok[None, :] & (rank[None, :] == slots[:, None]), axis=1)
+        return positions[pick], ok[pick] & (rank[pick] == slots)
+
+    def plan(key, state: SCNBVPState, obs: base.Observation, vmap_: VoxelMap, params: Params):
+        k_global, k_local, k_rrt = jax.random.split(key, 3)
+        q_point = state.picking_point
+        blocking = background_blocking(vmap_)
+        targets = roi_lattice(vmap_, static.scnbvp_roi_lattice)
+        pool_g = global_candidates(k_global, q_point, obs.scene.arm_base, static.scnbvp_pool,
+                                   static.scnbvp_rear_wedge, params)
+        pool_l = local_candidates(k_local, obs.pose.position, static.scnbvp_pool, params)
+        cand_g, ok_g = first_reachable(pool_g, obs, q_point, params)
+        cand_l, ok_l = first_reachable(pool_l, obs, q_point, params)
+        positions = jnp.concatenate([cand_g, cand_l])
+        ok = jnp.concatenate([ok_g, ok_l])
+        sc_now = shielding(blocking, ctx, targets, obs.pose.position)
+        sc = jax.vmap(lambda p: shielding(blocking, ctx, targets, p))(positions)
+        utility = (sc_now - sc) * base.motion_factor(positions, obs.pose.position,
+                                                     params.scnbvp_lambda)
+        best = jnp.argmax(jnp.where(ok, utility, -jnp.inf))
+        any_ok = jnp.any(ok)
+        goal, _, _ = rrt_toward(k_rrt, obs.pose.position, positions[best], obs.scene.canopy_min,
+                                obs.scene.canopy_max, q_point, ctx, params)
+        ik = arm_mod.solve_ik(ctx.arm, goal, geometry.normalize(q_point - goal), obs.q, static,
+                              params, obs.scene)
+        moved = any_ok & ik.reachable
+        status = jnp.where(~ok, base.CAND_UNREACHABLE, base.CAND_QUEUED)
+        status = jnp.where((jnp.arange(capacity) == best) & any_ok, base.CAND_CHOSEN, status)
+        info = base.PlanInfo(positions=positions, gains=1.0 - sc, utilities=utility,
+                             status=status.astype(jnp.int32))
+        result = base.PlanResult(
+            pose=jax.tree.map(lambda new, old: jnp.where(moved, new, old), ik.pose, obs.pose),
+            q=jnp.where(moved, ik.q, obs.q),
+            moved=moved,
+            failure=jnp.where(moved, base.OK, base.IK_FAILED).astype(jnp.int32),
+            info=info,
+        )
+        return result, state
+
+    return base.Planner(init=init, plan=plan, candidate_capacity=capacity)
+
+
+base.register("scnbvp")(make)

@@ -1,0 +1,401 @@
+"""Visibility: GS-NBV's line-of-sight semantic gain (SPEC §5) and GNBV's ray-marched gain (§6).
+
+Both are written for one candidate and ``vmap`` over candidate poses; what depends on
+the map only is computed once per map and shared by every candidate:
+
+* ``semantic_targets`` gathers a fixed-capacity list of the ROI's semantic voxels
+  (centre, entropy, validity); ``semantic_gain`` walks the segment from the camera
+  to each of them with the one traversal (``traversal.ray_start`` /
+  ``ray_advance``, the walk inside ``ray_voxels``), stopping a segment at its first
+  occupied voxel and the whole walk once every segment has stopped.
+* ``gnbv_fields`` pads the occupancy probability and the semantic confidence with a
+  layer of zeros (the value outside the grid) and packs them, so one gather per
+  trilinear corner fetches both; ``gnbv_gain`` marches the candidate image's rays
+  through them. Its derivative w.r.t. the camera position is computed in the same
+  single march (forward mode: the position is 3 numbers), so ``value_and_grad``
+  costs about 1.5x the value instead of a reverse pass through a cumprod.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import math
+
+import jax
+import jax.numpy as jnp
+from jaxtyping import Array, Bool, Float, Int
+
+from gsnbv_jax import camera, geometry
+from gsnbv_jax import voxel_map as vm
+from gsnbv_jax.config import Params, StaticConfig
+from gsnbv_jax.traversal import GridSpec, ray_advance, ray_start
+from gsnbv_jax.types import AVOCADO, PEDUNCLE, Pose
+
+# TODO(config): StaticConfig.semantic_target_capacity (0 = this default per voxel size).
+# Measured on the paper scene (group 1) after 5 views, init + 4 ring views: 270
+# semantic ROI voxels at 6 mm, ~1.1 k at 3 mm; a whole fruit's surface at 3 mm is
+# ~1-2 k. 1024 at 6 mm scaled by (6 mm / r)^2 (a surface count) gives 4096 at 3 mm.
+TARGETS_AT_6MM = 1024
+# TODO(config): StaticConfig.los_steps_per_chunk. The line-of-sight walk checks after
+# every chunk whether any segment still runs; 32 steps is ~10 cm at 3 mm.
+LOS_STEPS_PER_CHUNK = 32
+# TODO(config): StaticConfig.gnbv_rays_per_chunk is not needed: the march scans over
+# samples and keeps O(rays) state, so memory is ~100 bytes a ray.
+_ENTROPY_EPS = 1e-7  # p_s is clipped to [eps, 1 - eps] for H's slope (infinite at 0 and 1)
+_LOSS_EPS = 1e-7  # SPEC §6: loss = -log(mean gain + 1e-7)
+
+
+def target_capacity(static: StaticConfig) -> int:
+    """Static cap K on the semantic ROI voxels considered (a surface count: ~1 / r^2)."""
+    k = TARGETS_AT_6MM * (0.006 / static.voxel_size) ** 2
+    return int(2 ** math.ceil(math.log2(max(k, 64.0)) - 1e-9))
+
+
+def los_max_steps(grid: GridSpec) -> int:
+    """Voxels a segment can visit inside the grid: a staircase visits <= X + Y + Z - 2.
+
+    The traversal clips segments to the grid, so this bound holds for any camera and
+    any far limit (at 3 mm it is 570, below the frustum bound of sqrt(3) 1.01 m / r).
+    """
+    return max(1, sum(grid.dims) - 2)
+
+
+@jax.tree_util.register_dataclass
+@dataclasses.dataclass(frozen=True)
+class Targets:
+    """The ROI's semantic voxels, highest entropy first (fixed capacity K, masked)."""
+
+    centers: Float[Array, "K 3"]  # world voxel centres
+    entropy: Float[Array, " K"]  # I_sem(x) in bits; 0 where not valid
+    valid: Bool[Array, " K"]
+    count: Int[Array, ""]  # semantic ROI voxels in the map; those past K are dropped
+
+
+def semantic_targets(
+    vmap_: vm.VoxelMap, grid: GridSpec, static: StaticConfig, capacity: int = 0
+) -> Targets:
+    """The K = ``capacity`` (0: ``target_capacity``) semantic ROI voxels of highest entropy.
+
+    Semantic means class avocado or peduncle; ROI membership is ``voxel_map.in_roi``.
+    If the map holds more than K of them, the lowest-entropy ones are dropped (ties
+    broken by the lower linear index, so the choice is deterministic); ``count``
+    says how many there were. Computed once per map, shared by all candidates.
+    """
+    k = capacity or target_capacity(static)
+    k = min(k, grid.num_voxels)
+    semantic = (vmap_.semantic_class == AVOCADO) | (vmap_.semantic_class == PEDUNCLE)
+    member = (semantic & vm.in_roi(grid, vmap_)).reshape(-1)
+    # Entropy >= 0, so -1 ranks every non-member below every member.
+    score = jnp.where(member, vm.semantic_entropy(vmap_).reshape(-1), -1.0)
+    top, index = jax.lax.top_k(score, k)
+    valid = top >= 0
+    yz = grid.dims[1] * grid.dims[2]
+    keys = jnp.stack([index // yz, (index // grid.dims[2]) % grid.dims[1], index % grid.dims[2]])
+    key_min = jnp.asarray(grid.key_min, jnp.int32)[:, None]
+    centers = ((keys + key_min).astype(jnp.float32) + 0.5) * grid.voxel_size
+    return Targets(
+        centers=centers.T,
+        entropy=jnp.where(valid, top, 0.0),
+        valid=valid,
+        count=jnp.sum(member, dtype=jnp.int32),
+    )
+
+
+def in_frustum(
+    pose: Pose, points: Float[Array, "N 3"], static: StaticConfig, params: Params
+) -> Bool[Array, " N"]:
+    """Points that project into [0, W) x [0, H) with z-depth in [near, far]."""
+    uv, z = camera.project(pose, points, static, params)
+    size = static.image_size
+    inside = jnp.all((uv >= 0) & (uv < size), axis=-1)
+    return inside & (z >= params.near) & (z <= params.far)
+
+
+def segment_clear(
+    occupied_flat: Bool[Array, " N"],
+    grid: GridSpec,
+    start: Float[Array, " 3"],
+    end: Float[Array, " 3"],
+    max_steps: int,
+    steps_per_chunk: int = LOS_STEPS_PER_CHUNK,
+) -> Bool[Array, ""]:
+    """True iff no occupied voxel lies on start -> end, the end point's voxel excluded.
+
+    The voxels are exactly ``traversal.ray_voxels(grid, start, end, max_steps)``'s;
+    the walk stops at the first occupied one, and the chunked ``while_loop`` ends
+    once no segment (of the whole vmapped batch) still runs.
+    """
+    n_chunks = -(-max_steps // steps_per_chunk)
+    strides = (grid.dims[1] * grid.dims[2], grid.dims[2], 1)
+
+    def step(carry, _):
+        walk, blocked, i = carry
+        live = walk.active & (i < max_steps)
+        index = sum(jnp.where(live, k, 0) * s for k, s in zip(walk.key, strides, strict=True))
+        blocked = blocked | (live & occupied_flat[index])
+        walk = ray_advance(grid, walk)
+        walk = dataclasses.replace(walk, active=walk.active & ~blocked)
+        return (walk, blocked, i + 1), None
+
+    def chunk(carry):
+        carry, _ = jax.lax.scan(step, carry[:3], None, length=steps_per_chunk)
+        return (*carry, carry[2] < max_steps)
+
+    def running(carry):
+        walk, blocked, _, more = carry
+        return walk.active & ~blocked & more
+
+    init = (ray_start(grid, start, end), jnp.asarray(False), jnp.asarray(0, jnp.int32))
+    _, blocked, _, _ = jax.lax.while_loop(running, chunk, (*init, jnp.asarray(n_chunks > 0)))
+    return ~blocked
+
+
+@jax.tree_util.register_dataclass
+@dataclasses.dataclass(frozen=True)
+class SemanticGain:
+    """G_sem of one candidate and what it counted."""
+
+    gain: Float[Array, ""]  # bits
+    visible: Bool[Array, " K"]  # valid, in the frustum and unoccluded
+    in_view: Bool[Array, " K"]  # valid and in the frustum
+
+
+def semantic_gain_info(
+    targets: Targets,
+    occupied: Bool[Array, "X Y Z"],
+    grid: GridSpec,
+    pose: Pose,
+    static: StaticConfig,
+    params: Params,
+) -> SemanticGain:
+    """G_sem(v) of SPEC §5 with the per-target masks behind it.
+
+    ``occupied`` is ``voxel_map.occupied(map)``. A target counts if it is in the
+    frustum and no occupied voxel lies on the segment from the camera position to
+    its centre, its own voxel excluded (the traversal never visits the end voxel).
+    """
+    in_view = targets.valid & in_frustum(pose, targets.centers, static, params)
+    occupied_flat = occupied.reshape(-1)
+    max_steps = los_max_steps(grid)
+
+    def clear(center, look):
+        # Out-of-view targets start with an empty segment, so they never hold the
+        # while_loop open.
+        end = jnp.where(look, center, pose.position)
+        return segment_clear(occupied_flat, grid, pose.position, end, max_steps)
+
+    visible = in_view & jax.vmap(clear)(targets.centers, in_view)
+    gain = jnp.sum(jnp.where(visible, targets.entropy, 0.0))
+    return SemanticGain(gain=gain, visible=visible, in_view=in_view)
+
+
+def semantic_gain(
+    targets: Targets,
+    occupied: Bool[Array, "X Y Z"],
+    grid: GridSpec,
+    pose: Pose,
+    static: StaticConfig,
+    params: Params,
+) -> Float[Array, ""]:
+    """G_sem(v) in bits: entropy of the visible semantic ROI voxels (0 if none)."""
+    return semantic_gain_info(targets, occupied, grid, pose, static, params).gain
+
+
+# --------------------------------------------------------------------------- GNBV
+
+
+@jax.tree_util.register_dataclass
+@dataclasses.dataclass(frozen=True)
+class GnbvFields:
+    """p_o = sigmoid(log-odds) and p_s, padded by one zero voxel on every side, packed."""
+
+    values: Float[Array, "X2 Y2 Z2 2"]  # [..., 0] = p_o, [..., 1] = p_s; X2 = X + 2
+
+
+def gnbv_fields(vmap_: vm.VoxelMap) -> GnbvFields:
+    """Precompute GNBV's lookup fields once per map (zero outside the grid, SPEC §6)."""
+    packed = jnp.stack([jax.nn.sigmoid(vmap_.log_odds), vmap_.confidence], axis=-1)
+    return GnbvFields(values=jnp.pad(packed.astype(jnp.float32), ((1, 1),) * 3 + ((0, 0),)))
+
+
+def _trilinear(
+    fields: GnbvFields, grid: GridSpec, x: Float[Array, "R 3"], with_gradient: bool
+) -> tuple[Float[Array, "R 2"], Float[Array, "R 3 2"] | None]:
+    """Trilinear (p_o, p_s) at world points and, optionally, their gradient (per metre).
+
+    Padded index i has its centre at origin + (i - 0.5) r, so a point's continuous
+    index is (x - origin) / r + 0.5; clipping both corners into the padding gives 0
+    anywhere outside the grid.
+    """
+    dims = fields.values.shape[:3]
+    flat = fields.values.reshape(-1, 2)
+    origin = jnp.asarray(grid.origin, x.dtype)
+    u = (x - origin) / grid.voxel_size + 0.5
+    base = jnp.floor(u)
+    frac = u - base
+    base = base.astype(jnp.int32)
+    hi = jnp.asarray(dims, jnp.int32) - 1
+    lo_i, hi_i = jnp.clip(base, 0, hi), jnp.clip(base + 1, 0, hi)
+
+    def corner(a, b, c):
+        ix = (lo_i[:, 0], hi_i[:, 0])[a]
+        iy = (lo_i[:, 1], hi_i[:, 1])[b]
+        iz = (lo_i[:, 2], hi_i[:, 2])[c]
+        return flat[(ix * dims[1] + iy) * dims[2] + iz]
+
+    fx, fy, fz = (frac[:, i : i + 1] for i in range(3))
+    # Lerp along z, then y, then x; the slopes ride along for the gradient.
+    c = {(a, b): corner(a, b, 0) for a in (0, 1) for b in (0, 1)}
+    c1 = {(a, b): corner(a, b, 1) for a in (0, 1) for b in (0, 1)}
+    cz = {ab: c[ab] + fz * (c1[ab] - c[ab]) for ab in c}
+    cy = {a: cz[a, 0] + fy * (cz[a, 1] - cz[a, 0]) for a in (0, 1)}
+    value = cy[0] + fx * (cy[1] - cy[0])
+    if not with_gradient:
+        return value, None
+    dz_ab = {ab: c1[ab] - c[ab] for ab in c}
+    dz_a = {a: dz_ab[a, 0] + fy * (dz_ab[a, 1] - dz_ab[a, 0]) for a in (0, 1)}
+    dy_a = {a: cz[a, 1] - cz[a, 0] for a in (0, 1)}
+    grad = jnp.stack(
+        [cy[1] - cy[0], dy_a[0] + fx * (dy_a[1] - dy_a[0]), dz_a[0] + fx * (dz_a[1] - dz_a[0])],
+        axis=1,
+    )
+    return value, grad / grid.voxel_size
+
+
+def _entropy_bits(p: Float[Array, " R"]) -> Float[Array, " R"]:
+    return -(vm._xlog2x(p) + vm._xlog2x(1.0 - p))
+
+
+def _march(
+    fields: GnbvFields,
+    grid: GridSpec,
+    position: Float[Array, " 3"],
+    rays_world: Float[Array, "R 3"],
+    depths: Float[Array, " S"],
+    beta: Float[Array, ""],
+    threshold: Float[Array, ""],
+    with_gradient: bool,
+) -> tuple[Float[Array, ""], Float[Array, " 3"] | None]:
+    """Mean over rays x samples of T_k H(p_s), and its gradient w.r.t. the position.
+
+    log T_k = sum_{j<k} log(1 - alpha_j) with log(1 - sigmoid(a)) = -softplus(a),
+    finite for any beta. A sample at p + d z moves with p, so its spatial gradient
+    is its gradient w.r.t. p; d log T_k / dp accumulates along the scan.
+    """
+    n_rays = rays_world.shape[0]
+
+    def step(carry, depth):
+        log_t, gain, d_log_t, d_gain = carry
+        x = position + rays_world * depth
+        value, grad = _trilinear(fields, grid, x, with_gradient)
+        p_o, p_s = value[:, 0], value[:, 1]
+        a = beta * (p_o - threshold)
+        transmittance = jnp.exp(log_t)
+        entropy = _entropy_bits(p_s)
+        gain = gain + transmittance * entropy
+        if with_gradient:
+            q = jnp.clip(p_s, _ENTROPY_EPS, 1.0 - _ENTROPY_EPS)
+            d_entropy = jnp.log2((1.0 - q) / q)
+            d_sample = entropy[:, None] * d_log_t + d_entropy[:, None] * grad[:, :, 1]
+            d_gain = d_gain + transmittance[:, None] * d_sample
+            d_log_t = d_log_t - (beta * jax.nn.sigmoid(a))[:, None] * grad[:, :, 0]
+        log_t = log_t - jax.nn.softplus(a)
+        return (log_t, gain, d_log_t, d_gain), None
+
+    zeros = jnp.zeros((n_rays,), jnp.float32)
+    zeros3 = jnp.zeros((n_rays, 3), jnp.float32) if with_gradient else jnp.zeros((0, 3))
+    (_, gain, _, d_gain), _ = jax.lax.scan(step, (zeros, zeros, zeros3, zeros3), depths)
+    count = n_rays * depths.shape[0]
+    mean = jnp.sum(gain) / count
+    return mean, (jnp.sum(d_gain, axis=0) / count if with_gradient else None)
+
+
+@functools.partial(jax.custom_jvp, nondiff_argnums=(0,))
+def _march_loss(grid, fields, position, rays_world, depths, beta, threshold):
+    mean, _ = _march(fields, grid, position, rays_world, depths, beta, threshold, False)
+    return -jnp.log(mean + _LOSS_EPS)
+
+
+def _is_symbolic_zero(tangent) -> bool:
+    zero = jax.custom_derivatives.SymbolicZero
+    return all(
+        isinstance(leaf, zero)
+        for leaf in jax.tree.leaves(tangent, is_leaf=lambda x: isinstance(x, zero))
+    )
+
+
+def _march_loss_jvp(grid, primals, tangents):
+    fields, position, rays_world, depths, beta, threshold = primals
+    for name, t in zip(("fields", "rays", "depths", "beta", "threshold"),
+                       (tangents[0], *tangents[2:]), strict=True):
+        if not _is_symbolic_zero(t):
+            raise NotImplementedError(
+                f"gnbv_gain is differentiable w.r.t. the camera position only, not {name}"
+            )
+    mean, d_mean = _march(fields, grid, position, rays_world, depths, beta, threshold, True)
+    loss = -jnp.log(mean + _LOSS_EPS)
+    d_loss = -d_mean / (mean + _LOSS_EPS)
+    t_pos = tangents[1]
+    t_loss = (
+        jnp.zeros_like(loss)
+        if _is_symbolic_zero(t_pos)
+        else jnp.dot(d_loss, t_pos)
+    )
+    return loss, t_loss
+
+
+_march_loss.defjvp(_march_loss_jvp, symbolic_zeros=True)
+
+
+def gnbv_rays(static: StaticConfig, params: Params, ray_stride: int = 0) -> Float[Array, "R 3"]:
+    """Camera-frame pixel rays (unit z) of every ``ray_stride``-th row and column.
+
+    ``ray_stride`` 0 takes ``static.gnbv_ray_stride``; the kept pixels start at
+    stride // 2 so the subsample is centred.
+    """
+    stride = ray_stride or static.gnbv_ray_stride
+    rays = camera.pixel_rays_cam(static, params)[stride // 2 :: stride, stride // 2 :: stride]
+    return rays.reshape(-1, 3)
+
+
+def gnbv_loss_from_rays(
+    fields: GnbvFields,
+    grid: GridSpec,
+    position: Float[Array, " 3"],
+    rotation: Float[Array, "3 3"],
+    rays_cam: Float[Array, "R 3"],
+    static: StaticConfig,
+    params: Params,
+) -> Float[Array, ""]:
+    """GNBV's loss for given camera-frame rays (unit z) and R_world_cam, held constant."""
+    s = static.gnbv_samples_per_ray
+    depths = params.near + (params.far - params.near) * (
+        jnp.arange(s, dtype=jnp.float32) / max(s - 1, 1)
+    )
+    rays_world = rays_cam @ jax.lax.stop_gradient(rotation).T
+    return _march_loss(
+        grid, fields, position, rays_world, depths, params.gnbv_beta, params.gnbv_opacity_threshold
+    )
+
+
+def gnbv_gain(
+    fields: GnbvFields,
+    grid: GridSpec,
+    position: Float[Array, " 3"],
+    target: Float[Array, " 3"],
+    static: StaticConfig,
+    params: Params,
+    ray_stride: int = 0,
+) -> Float[Array, ""]:
+    """GNBV's loss (SPEC §6): -log(mean over rays x samples of T_k H(p_s) + 1e-7).
+
+    The camera sits at ``position`` looking at ``target`` (``geometry.look_at``),
+    the rotation under a stop-gradient; samples are uniform in z-depth from near
+    to far, ``static.gnbv_samples_per_ray`` per ray. Differentiable w.r.t.
+    ``position`` only (other tangents raise): ``jax.value_and_grad`` runs one march
+    that carries d/dp along.
+    """
+    pose = geometry.look_at(position, jax.lax.stop_gradient(target))
+    rays_cam = gnbv_rays(static, params, ray_stride)
+    return gnbv_loss_from_rays(fields, grid, position, pose.rotation, rays_cam, static, params)
