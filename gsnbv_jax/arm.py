@@ -58,14 +58,14 @@ class Arm:
     q_max: Float[Array, " 6"]
     home: Float[Array, " 6"]  # keyframe "home": a front-facing start inside the limits
     seeds: Float[Array, "S 6"]  # keyframes "seed_*": IK restarts tried after q_seed
-    capsule_a: Float[Array, "L 3"]  # capsule end points in their frame's coordinates
-    capsule_b: Float[Array, "L 3"]
-    capsule_radius: Float[Array, " L"]
-    canopy_checked: Bool[Array, " L"]
     base: Float[Array, " 3"]  # world position of the arm base
     frame_offset: tuple[Consts3, ...] = _static()  # frame k origin in frame k-1, k = 1..7
     frame_rotation: tuple[tuple[Consts3, ...], ...] = _static()  # R_{k-1,k} before joint k
     capsule_frame: tuple[int, ...] = _static()  # 0 = base, k = after joint k
+    capsule_a: tuple[Consts3, ...] = _static()  # capsule end points in their frame
+    capsule_b: tuple[Consts3, ...] = _static()
+    capsule_radius: tuple[float, ...] = _static()
+    canopy_checked: tuple[bool, ...] = _static()
     camera_site: int = _static()
 
 
@@ -110,13 +110,14 @@ def load_arm(xml_path: Path | str = ARM_XML, base: Consts3 = (0.0, 0.0, 0.0)) ->
         q_min=f32(np.where(limited, m.jnt_range[joints, 0], -np.inf)),
         q_max=f32(np.where(limited, m.jnt_range[joints, 1], np.inf)),
         home=f32(m.key("home").qpos), seeds=f32(seeds),
-        capsule_a=f32(m.geom_pos[caps] - half), capsule_b=f32(m.geom_pos[caps] + half),
-        capsule_radius=f32(m.geom_size[caps, 0]),
-        canopy_checked=jnp.asarray([m.geom(g).name not in CANOPY_EXEMPT_GEOMS for g in caps]),
         base=f32(base),
         frame_offset=tuple(_consts(v) for v in offsets),
         frame_rotation=tuple(tuple(_consts(row) for row in r) for r in rotations),
         capsule_frame=tuple(frame_of_body[int(m.geom_bodyid[g])] for g in caps),
+        capsule_a=tuple(_consts(v) for v in m.geom_pos[caps] - half),
+        capsule_b=tuple(_consts(v) for v in m.geom_pos[caps] + half),
+        capsule_radius=tuple(float(r) for r in m.geom_size[caps, 0]),
+        canopy_checked=tuple(m.geom(g).name not in CANOPY_EXEMPT_GEOMS for g in caps),
         camera_site=int(site),
     )
 
@@ -249,15 +250,23 @@ def _upright_roll(arm: Arm, q: Float[Array, " 6"]) -> Float[Array, " 6"]:
     return _wrap_continuous(arm, q.at[N_JOINTS - 1].add(sign * phi))
 
 
+def _capsules(arm: Arm, q: Float[Array, " 6"]) -> list[tuple[list, list]]:
+    """World end points of each link capsule, as lists of scalars (see ``_chain``)."""
+    positions, rotations = _chain(arm, q)
+    ends = []
+    for k, a, b in zip(arm.capsule_frame, arm.capsule_a, arm.capsule_b, strict=True):
+        p, r = positions[k], rotations[k]
+        ends.append(tuple([p[i] + _dot_const(r[i], end) for i in range(3)] for end in (a, b)))
+    return ends
+
+
 def link_capsules(
     arm: Arm, q: Float[Array, " 6"]
 ) -> tuple[Float[Array, "L 3"], Float[Array, "L 3"]]:
     """World end points (a, b) of the link capsules at joint angles ``q``."""
-    positions, rotations = chain_frames(arm, q)
-    idx = np.asarray(arm.capsule_frame)
-    p, r = positions[idx], rotations[idx]
-    return (p + jnp.sum(r * arm.capsule_a[:, None, :], axis=-1),
-            p + jnp.sum(r * arm.capsule_b[:, None, :], axis=-1))
+    zero = jnp.zeros_like(q[0])
+    ends = _capsules(arm, q)
+    return tuple(jnp.stack([jnp.stack([x + zero for x in e[j]]) for e in ends]) for j in (0, 1))
 
 
 def _segment_box_distance(
@@ -268,20 +277,30 @@ def _segment_box_distance(
     f(t), the squared distance of a + t (b - a) to the box, is convex and piecewise
     quadratic, so f' is monotone and linear between the 6 face-crossing parameters:
     bracket its root by the signs of f' there and interpolate (no search, no sort).
+    Written per coordinate, as the chain is, so that it vectorises over the batch.
     """
-    d = b - a
-    excess = lambda t: (a + t * d) - jnp.clip(a + t * d, -half, half)  # noqa: E731
-    slope = lambda t: jnp.sum(d * excess(t))  # noqa: E731 (f'(t) / 2)
-    safe = jnp.where(jnp.abs(d) > 1e-12, d, 1e-12)
-    knots = jnp.clip(jnp.concatenate([jnp.array([0.0, 1.0]), (half - a) / safe,
-                                      (-half - a) / safe]), 0.0, 1.0)
-    slopes = jax.vmap(slope)(knots)
-    lo_t = jnp.max(jnp.where(slopes <= 0.0, knots, 0.0))
-    hi_t = jnp.min(jnp.where(slopes >= 0.0, knots, 1.0))
+    a, d = [a[i] for i in range(3)], [b[i] - a[i] for i in range(3)]
+    h = [half[i] for i in range(3)]
+
+    def excess(t):  # per axis, how far a + t d lies outside the box's slab
+        return [a[i] + t * d[i] - jnp.clip(a[i] + t * d[i], -h[i], h[i]) for i in range(3)]
+
+    def slope(t):  # f'(t) / 2
+        e = excess(t)
+        return d[0] * e[0] + d[1] * e[1] + d[2] * e[2]
+
+    lo_t, hi_t = jnp.zeros_like(a[0]), jnp.ones_like(a[0])
+    for i in range(3):
+        safe = jnp.where(jnp.abs(d[i]) > 1e-12, d[i], 1e-12)
+        for face in (h[i], -h[i]):
+            t = jnp.clip((face - a[i]) / safe, 0.0, 1.0)
+            s = slope(t)
+            lo_t = jnp.where(s <= 0.0, jnp.maximum(lo_t, t), lo_t)
+            hi_t = jnp.where(s >= 0.0, jnp.minimum(hi_t, t), hi_t)
     lo_s, hi_s = slope(lo_t), slope(hi_t)
     frac = jnp.where(hi_s - lo_s > 1e-12, -lo_s / jnp.maximum(hi_s - lo_s, 1e-12), 0.0)
-    t = lo_t + jnp.clip(frac, 0.0, 1.0) * (hi_t - lo_t)
-    return jnp.sqrt(jnp.sum(excess(t) ** 2))
+    e = excess(lo_t + jnp.clip(frac, 0.0, 1.0) * (hi_t - lo_t))
+    return jnp.sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2])
 
 
 def obstacle_boxes(scene: Scene, capacity: int = OBSTACLE_CAPACITY) -> ObstacleBoxes:
@@ -308,17 +327,22 @@ def link_collides(
     canopy_max: Float[Array, " 3"], obstacles: ObstacleBoxes,
 ) -> Bool[Array, ""]:
     """True if a link capsule enters the canopy box (hand exempt) or a valid obstacle box."""
-    a, b = link_capsules(arm, q)
-    per_link = jax.vmap(_segment_box_distance, in_axes=(0, 0, None))
+    ends = _capsules(arm, q)
     centre, half = 0.5 * (canopy_min + canopy_max), 0.5 * (canopy_max - canopy_min)
-    in_canopy = (per_link(a - centre, b - centre, half) < arm.capsule_radius) & arm.canopy_checked
-
-    def in_obstacle(c, rot, h, valid):
-        d = per_link((a - c) @ rot, (b - c) @ rot, h)  # rows times R = R^T (p - c)
-        return jnp.any(d < arm.capsule_radius) & valid
-
-    hits = jax.vmap(in_obstacle)(*obstacles)
-    return jnp.any(in_canopy) | jnp.any(hits)
+    hit = jnp.zeros((), bool)
+    for (a, b), radius, checked in zip(ends, arm.capsule_radius, arm.canopy_checked,
+                                       strict=True):
+        if checked:
+            local = [[p[i] - centre[i] for i in range(3)] for p in (a, b)]
+            hit = hit | (_segment_box_distance(*local, half) < radius)
+        for box in range(obstacles.valid.shape[0]):
+            c, rot = obstacles.center[box], obstacles.rotation[box]
+            # Into the box frame: R^T (p - c), one coordinate at a time.
+            local = [[sum(rot[j, i] * (p[j] - c[j]) for j in range(3)) for i in range(3)]
+                     for p in (a, b)]
+            dist = _segment_box_distance(*local, obstacles.half_size[box])
+            hit = hit | (obstacles.valid[box] & (dist < radius))
+    return hit
 
 
 def solve_ik(
