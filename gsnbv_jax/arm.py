@@ -327,22 +327,19 @@ def link_collides(
     canopy_max: Float[Array, " 3"], obstacles: ObstacleBoxes,
 ) -> Bool[Array, ""]:
     """True if a link capsule enters the canopy box (hand exempt) or a valid obstacle box."""
-    ends = _capsules(arm, q)
+    a, b = link_capsules(arm, q)
+    radius = jnp.asarray(arm.capsule_radius)
+    per_link = jax.vmap(_segment_box_distance, in_axes=(0, 0, None))
     centre, half = 0.5 * (canopy_min + canopy_max), 0.5 * (canopy_max - canopy_min)
-    hit = jnp.zeros((), bool)
-    for (a, b), radius, checked in zip(ends, arm.capsule_radius, arm.canopy_checked,
-                                       strict=True):
-        if checked:
-            local = [[p[i] - centre[i] for i in range(3)] for p in (a, b)]
-            hit = hit | (_segment_box_distance(*local, half) < radius)
-        for box in range(obstacles.valid.shape[0]):
-            c, rot = obstacles.center[box], obstacles.rotation[box]
-            # Into the box frame: R^T (p - c), one coordinate at a time.
-            local = [[sum(rot[j, i] * (p[j] - c[j]) for j in range(3)) for i in range(3)]
-                     for p in (a, b)]
-            dist = _segment_box_distance(*local, obstacles.half_size[box])
-            hit = hit | (obstacles.valid[box] & (dist < radius))
-    return hit
+    in_canopy = (per_link(a - centre, b - centre, half) < radius) & jnp.asarray(arm.canopy_checked)
+
+    def in_obstacle(c, rot, h, valid):
+        # Into the box frame, R^T (p - c), per coordinate (no 3-wide minor axis; see _chain).
+        local = lambda p: jnp.stack(  # noqa: E731
+            [sum(rot[j, i] * (p[:, j] - c[j]) for j in range(3)) for i in range(3)], axis=1)
+        return jnp.any(per_link(local(a), local(b), h) < radius) & valid
+
+    return jnp.any(in_canopy) | jnp.any(jax.vmap(in_obstacle)(*obstacles))
 
 
 def solve_ik(

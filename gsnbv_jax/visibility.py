@@ -42,7 +42,7 @@ TARGETS_AT_6MM = 1024
 LOS_STEPS_PER_CHUNK = 32
 # TODO(config): StaticConfig.gnbv_rays_per_chunk is not needed: the march scans over
 # samples and keeps O(rays) state, so memory is ~100 bytes a ray.
-_ENTROPY_EPS = 1e-7  # p_s is clipped to [eps, 1 - eps] for H's slope (infinite at 0 and 1)
+_ENTROPY_EPS = 1e-7  # log2 arguments floor: H's slope is infinite at p_s = 0 and 1
 _LOSS_EPS = 1e-7  # SPEC §6: loss = -log(mean gain + 1e-7)
 
 
@@ -133,7 +133,9 @@ def segment_clear(
         walk, blocked, i = carry
         live = walk.active & (i < max_steps)
         index = sum(jnp.where(live, k, 0) * s for k, s in zip(walk.key, strides, strict=True))
-        blocked = blocked | (live & occupied_flat[index])
+        # `index` is in range (a live walk is inside the grid): no bounds check.
+        hit = occupied_flat.at[index].get(mode="promise_in_bounds")
+        blocked = blocked | (live & hit)
         walk = ray_advance(grid, walk)
         walk = dataclasses.replace(walk, active=walk.active & ~blocked)
         return (walk, blocked, i + 1), None
@@ -242,12 +244,17 @@ def _trilinear(
         ix = (lo_i[:, 0], hi_i[:, 0])[a]
         iy = (lo_i[:, 1], hi_i[:, 1])[b]
         iz = (lo_i[:, 2], hi_i[:, 2])[c]
-        return flat[(ix * dims[1] + iy) * dims[2] + iz]
+        # Indices are clipped in range: skipping the bounds check is ~4x faster on the CPU.
+        return flat.at[(ix * dims[1] + iy) * dims[2] + iz].get(mode="promise_in_bounds")
 
     fx, fy, fz = (frac[:, i : i + 1] for i in range(3))
+    # The barrier keeps XLA from fusing the gathers into the arithmetic below: on the
+    # CPU such a fusion runs scalar (and re-gathers per consumer), 3-4x slower.
+    c, c1 = jax.lax.optimization_barrier((
+        {(a, b): corner(a, b, 0) for a in (0, 1) for b in (0, 1)},
+        {(a, b): corner(a, b, 1) for a in (0, 1) for b in (0, 1)},
+    ))
     # Lerp along z, then y, then x; the slopes ride along for the gradient.
-    c = {(a, b): corner(a, b, 0) for a in (0, 1) for b in (0, 1)}
-    c1 = {(a, b): corner(a, b, 1) for a in (0, 1) for b in (0, 1)}
     cz = {ab: c[ab] + fz * (c1[ab] - c[ab]) for ab in c}
     cy = {a: cz[a, 0] + fy * (cz[a, 1] - cz[a, 0]) for a in (0, 1)}
     value = cy[0] + fx * (cy[1] - cy[0])
@@ -263,10 +270,6 @@ def _trilinear(
     return value, grad / grid.voxel_size
 
 
-def _entropy_bits(p: Float[Array, " R"]) -> Float[Array, " R"]:
-    return -(vm._xlog2x(p) + vm._xlog2x(1.0 - p))
-
-
 def _march(
     fields: GnbvFields,
     grid: GridSpec,
@@ -279,33 +282,34 @@ def _march(
 ) -> tuple[Float[Array, ""], Float[Array, " 3"] | None]:
     """Mean over rays x samples of T_k H(p_s), and its gradient w.r.t. the position.
 
-    log T_k = sum_{j<k} log(1 - alpha_j) with log(1 - sigmoid(a)) = -softplus(a),
-    finite for any beta. A sample at p + d z moves with p, so its spatial gradient
-    is its gradient w.r.t. p; d log T_k / dp accumulates along the scan.
+    A scan over the samples carries T_k = prod_{j<k} (1 - alpha_j) per ray (O(rays)
+    memory, no cumprod to differentiate). A sample at p + d z moves with p, so its
+    spatial gradient is its gradient w.r.t. p, and d log T_k / dp = -sum_{j<k} beta
+    alpha_j grad p_o(x_j) rides along. Three transcendentals a sample: one exp gives
+    both 1 - alpha = 1 / (1 + e^a) and alpha (finite for any beta: e^a = inf gives
+    1 - alpha = 0), two log2 give H and its slope log2((1 - p) / p).
     """
     n_rays = rays_world.shape[0]
 
     def step(carry, depth):
-        log_t, gain, d_log_t, d_gain = carry
-        x = position + rays_world * depth
-        value, grad = _trilinear(fields, grid, x, with_gradient)
-        p_o, p_s = value[:, 0], value[:, 1]
-        a = beta * (p_o - threshold)
-        transmittance = jnp.exp(log_t)
-        entropy = _entropy_bits(p_s)
+        transmittance, gain, d_log_t, d_gain = carry
+        value, grad = _trilinear(fields, grid, position + rays_world * depth, with_gradient)
+        keep = 1.0 / (1.0 + jnp.exp(beta * (value[:, 0] - threshold)))  # 1 - alpha
+        p_s = jnp.clip(value[:, 1], 0.0, 1.0)
+        log_p = jnp.log2(jnp.maximum(p_s, _ENTROPY_EPS))
+        log_q = jnp.log2(jnp.maximum(1.0 - p_s, _ENTROPY_EPS))
+        entropy = -(p_s * log_p + (1.0 - p_s) * log_q)  # exactly 0 at p_s = 0 and 1
         gain = gain + transmittance * entropy
         if with_gradient:
-            q = jnp.clip(p_s, _ENTROPY_EPS, 1.0 - _ENTROPY_EPS)
-            d_entropy = jnp.log2((1.0 - q) / q)
-            d_sample = entropy[:, None] * d_log_t + d_entropy[:, None] * grad[:, :, 1]
+            d_sample = entropy[:, None] * d_log_t + (log_q - log_p)[:, None] * grad[:, :, 1]
             d_gain = d_gain + transmittance[:, None] * d_sample
-            d_log_t = d_log_t - (beta * jax.nn.sigmoid(a))[:, None] * grad[:, :, 0]
-        log_t = log_t - jax.nn.softplus(a)
-        return (log_t, gain, d_log_t, d_gain), None
+            d_log_t = d_log_t - (beta * (1.0 - keep))[:, None] * grad[:, :, 0]
+        return (transmittance * keep, gain, d_log_t, d_gain), None
 
-    zeros = jnp.zeros((n_rays,), jnp.float32)
-    zeros3 = jnp.zeros((n_rays, 3), jnp.float32) if with_gradient else jnp.zeros((0, 3))
-    (_, gain, _, d_gain), _ = jax.lax.scan(step, (zeros, zeros, zeros3, zeros3), depths)
+    ones = jnp.ones((n_rays,), jnp.float32)
+    zeros3 = jnp.zeros((n_rays if with_gradient else 0, 3), jnp.float32)
+    init = (ones, jnp.zeros_like(ones), zeros3, zeros3)
+    (_, gain, _, d_gain), _ = jax.lax.scan(step, init, depths)
     count = n_rays * depths.shape[0]
     mean = jnp.sum(gain) / count
     return mean, (jnp.sum(d_gain, axis=0) / count if with_gradient else None)

@@ -57,6 +57,19 @@ def solve():
     return jax.jit(arm_lib.solve_ik_batch, static_argnames="static")
 
 
+@pytest.fixture(scope="module")
+def mjx_fk():
+    return jax.jit(jax.vmap(arm_lib.camera_fk, in_axes=(None, 0)))
+
+
+@pytest.fixture(scope="module")
+def frames():
+    return jax.jit(jax.vmap(arm_lib.chain_frames, in_axes=(None, 0)))
+
+
+N_RANDOM = 200  # one batch size for FK and IK tests, so each kernel compiles once
+
+
 def _random_q(arm, n: int, seed: int) -> np.ndarray:
     lo = np.where(np.isfinite(arm.q_min), arm.q_min, -np.pi)
     hi = np.where(np.isfinite(arm.q_max), arm.q_max, np.pi)
@@ -136,10 +149,10 @@ def test_camera_axis_points_away_from_the_wrist(arm, mj):
                                    atol=URDF_TOL)
 
 
-def test_fk_matches_c_mj_kinematics(arm, mj):
-    qs = _random_q(arm, 64, seed=2)
-    mjx_pose = jax.jit(jax.vmap(lambda q: arm_lib.camera_fk(arm, q)))(qs)
-    positions, rotations = jax.jit(jax.vmap(lambda q: arm_lib.chain_frames(arm, q)))(qs)
+def test_fk_matches_c_mj_kinematics(arm, mj, mjx_fk, frames):
+    qs = _random_q(arm, N_RANDOM, seed=2)
+    mjx_pose = mjx_fk(arm, qs)
+    positions, rotations = frames(arm, qs)
     a, b = jax.jit(jax.vmap(lambda q: arm_lib.link_capsules(arm, q)))(qs)
     m = mj[0]
     bodies = [m.body("base_link").id] + [m.body(f"link_{i}").id for i in range(1, 7)]
@@ -159,13 +172,13 @@ def test_fk_matches_c_mj_kinematics(arm, mj):
         np.testing.assert_allclose(b[i], d.geom_xpos[caps] + half, atol=FK_TOL)
 
 
-def test_ik_round_trip_of_reachable_poses(arm, solve):
+def test_ik_round_trip_of_reachable_poses(arm, solve, mjx_fk, frames):
     """FK(IK(pose)) within 1 mm / 2 deg for >= 99 % of poses FK'd from in-limit joints."""
-    qs = _random_q(arm, 200, seed=3)
-    positions, rotations = jax.jit(jax.vmap(lambda q: arm_lib.chain_frames(arm, q)))(qs)
+    qs = _random_q(arm, N_RANDOM, seed=3)
+    positions, rotations = frames(arm, qs)
     targets, axes = positions[:, -1], rotations[:, -1, :, 2]
     result = solve(arm, targets, axes, jnp.asarray(HOME), static=StaticConfig(), params=Params())
-    achieved = jax.jit(jax.vmap(lambda q: arm_lib.camera_fk(arm, q)))(result.q)  # MJX, not IK's
+    achieved = mjx_fk(arm, result.q)  # MJX FK, not the IK's own chain
     pos_err = np.linalg.norm(np.asarray(achieved.position) - np.asarray(targets), axis=1)
     axis_err = _axis_error_deg(achieved.rotation, axes)
     solved = (pos_err <= POSITION_TOL) & (axis_err <= AXIS_TOL_DEG)

@@ -1,0 +1,179 @@
+"""G_sem candidate evaluations and the GNBV gain (value, value + grad) on a rendered map.
+
+    JAX_PLATFORMS=cpu python benchmarks/bench_visibility.py [--out PATH] [--profiles quick paper]
+
+The map is the paper scene (group 1) seen from the initial camera and four ring
+views (azimuth 45, 135, 0, 180 deg), integrated with the real perception chain:
+render -> label detector -> pixel semantics -> map update. Candidates are ring
+points (radius 0.21 m about the true fruit, azimuth 0-185 deg) looking at the fruit.
+Every figure is one jitted function, compile time apart, run time the median of
+``--repeats`` calls. The GNBV peer is the plain formulation (trilinear, cumprod,
+reverse-mode autodiff) in the same process, so the ratio is per device.
+"""
+
+from __future__ import annotations
+
+import argparse
+import pathlib
+import statistics
+import time
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from gsnbv_jax import config, detector, geometry, io, render, scene
+from gsnbv_jax import visibility as vis
+from gsnbv_jax import voxel_map as vm
+from gsnbv_jax.traversal import grid_spec
+
+BUILD_AZIMUTHS_DEG = (45.0, 135.0, 0.0, 180.0)
+CANDIDATE_BATCHES = (1, 4, 64, 1024)
+GNBV_WIDTHS = (160, 320)
+UP = (0.0, 0.0, 1.0)
+
+
+def timed(fn, *args, repeats):
+    """(compile s, median run s, all run s) of ``jit(fn)`` on ``args``."""
+    t0 = time.perf_counter()
+    compiled = jax.jit(fn).lower(*args).compile()
+    compile_s = time.perf_counter() - t0
+    jax.block_until_ready(compiled(*args))  # first call may still allocate
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        jax.block_until_ready(compiled(*args))
+        times.append(time.perf_counter() - t0)
+    return compile_s, statistics.median(times), times
+
+
+def ring_poses(fruit, azimuths_deg):
+    theta = jnp.deg2rad(jnp.asarray(azimuths_deg, jnp.float32))
+    points = geometry.ring_points(fruit, jnp.asarray(UP), jnp.float32(0.21), theta)
+    return jax.vmap(lambda p: geometry.look_at(p, fruit))(points)
+
+
+def build_map(loaded, grid, static, params):
+    """The map after the initial view and four ring views; returns (map, build s)."""
+    sc = loaded.scene
+    fruit = sc.fruit_position
+
+    @jax.jit
+    def view(m, pose, key):
+        depth, labels = render.render(sc, pose, static, params)
+        dets = detector.detect_from_labels(key, labels, static, params)
+        pixel_class, pixel_conf = detector.pixel_semantics(dets, params)
+        return vm.update_map(m, depth, pixel_class, pixel_conf, pose, static, params, grid)
+
+    ring = ring_poses(fruit, BUILD_AZIMUTHS_DEG)
+    poses = [sc.initial_pose] + [jax.tree.map(lambda x, i=i: x[i], ring) for i in range(4)]
+    m = vm.init_map(grid, fruit, params)
+    t0 = time.perf_counter()
+    for i, pose in enumerate(poses):
+        m = view(m, pose, jax.random.key(i))
+    jax.block_until_ready(m)
+    return m, time.perf_counter() - t0
+
+
+def naive_gnbv_loss(fields, grid, position, target, static, params, stride):
+    """The plain formulation: all samples at once, cumprod, reverse-mode autodiff."""
+    pose = geometry.look_at(position, target)
+    rays = vis.gnbv_rays(static, params, stride) @ jax.lax.stop_gradient(pose.rotation).T
+    s = static.gnbv_samples_per_ray
+    depths = params.near + (params.far - params.near) * jnp.arange(s, dtype=jnp.float32) / (s - 1)
+    x = position + rays[:, None, :] * depths[None, :, None]
+    value, _ = vis._trilinear(fields, grid, x.reshape(-1, 3), False)
+    value = value.reshape(rays.shape[0], s, 2)
+    alpha = jax.nn.sigmoid(params.gnbv_beta * (value[..., 0] - params.gnbv_opacity_threshold))
+    t = jnp.cumprod(1 - alpha, axis=1)
+    t = jnp.concatenate([jnp.ones_like(t[:, :1]), t[:, :-1]], axis=1)
+    p_s = value[..., 1]
+    entropy = -(vm._xlog2x(p_s) + vm._xlog2x(1.0 - p_s))
+    return -jnp.log(jnp.mean(t * entropy) + 1e-7)
+
+
+def bench_profile(name, repeats, group):
+    cfg = config.preset(name)
+    static, params = cfg.static, cfg.params
+    loaded = scene.load_paper_scene(group)
+    sc = loaded.scene
+    grid = grid_spec(sc.map_min, sc.map_max, static.voxel_size)
+    m, build_s = build_map(loaded, grid, static, params)
+    row = {"profile": name, "image_size": static.image_size, "voxel_size_m": static.voxel_size,
+           "grid_dims": list(grid.dims), "map_build_s": build_s}
+
+    capacity = vis.target_capacity(static)
+    c_s, run_s, _ = timed(lambda m_: vis.semantic_targets(m_, grid, static), m, repeats=repeats)
+    targets = jax.jit(lambda m_: vis.semantic_targets(m_, grid, static))(m)
+    occupied = vm.occupied(m)
+    row.update(target_capacity=capacity, semantic_roi_voxels=int(targets.count),
+               occupied_voxels=int(occupied.sum()), los_max_steps=vis.los_max_steps(grid),
+               los_steps_per_chunk=vis.LOS_STEPS_PER_CHUNK,
+               targets_compile_s=c_s, targets_s=run_s)
+
+    def gains(t, occ, poses):
+        info = jax.vmap(lambda p: vis.semantic_gain_info(t, occ, grid, p, static, params))(poses)
+        return info.gain, jnp.sum(info.visible, axis=1), jnp.sum(info.in_view, axis=1)
+
+    batches = []
+    for b in CANDIDATE_BATCHES:
+        poses = ring_poses(sc.fruit_position, np.linspace(0.0, 185.0, b))
+        reps = repeats if b <= 64 else max(1, repeats // 3)
+        c_s, run_s, times = timed(gains, targets, occupied, poses, repeats=reps)
+        gain, visible, in_view = jax.jit(gains)(targets, occupied, poses)
+        batches.append({
+            "candidates": b, "compile_s": c_s, "run_s": run_s, "run_s_all": times,
+            "per_candidate_ms": 1e3 * run_s / b, "evaluations_per_s": b / run_s,
+            "gain_bits_mean": float(jnp.mean(gain)), "visible_mean": float(jnp.mean(visible)),
+            "in_view_mean": float(jnp.mean(in_view)),
+        })
+        print(f"{name} G_sem x{b}: {1e3 * run_s:.2f} ms ({b / run_s:.0f} eval/s), "
+              f"compile {c_s:.1f} s, visible {float(jnp.mean(visible)):.0f} / "
+              f"in view {float(jnp.mean(in_view)):.0f}", flush=True)
+    row["semantic_gain"] = batches
+
+    fields = jax.jit(vis.gnbv_fields)(m)
+    c_s, run_s, _ = timed(vis.gnbv_fields, m, repeats=repeats)
+    row.update(gnbv_fields_compile_s=c_s, gnbv_fields_s=run_s)
+    start = sc.initial_pose.position
+    target = sc.fruit_position
+    gnbv = []
+    for width in GNBV_WIDTHS:
+        stride = static.image_size // width
+        entry = {"width_px": width, "ray_stride": stride,
+                 "samples_per_ray": static.gnbv_samples_per_ray, "beta": float(params.gnbv_beta)}
+        for label, fn in (("fused", vis.gnbv_gain), ("naive", naive_gnbv_loss)):
+            def loss(p, f=fields, fn=fn, stride=stride):
+                return fn(f, grid, p, target, static, params, stride)
+
+            c_v, t_v, _ = timed(loss, start, repeats=repeats)
+            c_g, t_g, _ = timed(jax.value_and_grad(loss), start, repeats=repeats)
+            value, grad = jax.jit(jax.value_and_grad(loss))(start)
+            entry[label] = {"value_s": t_v, "value_and_grad_s": t_g, "grad_over_value": t_g / t_v,
+                            "compile_value_s": c_v, "compile_grad_s": c_g,
+                            "loss": float(value), "grad": np.asarray(grad).tolist()}
+            print(f"{name} GNBV {width}^2 {label}: value {1e3 * t_v:.1f} ms, value+grad "
+                  f"{1e3 * t_g:.1f} ms ({t_g / t_v:.2f}x)", flush=True)
+        gnbv.append(entry)
+    row["gnbv"] = gnbv
+    return row
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", default="results/perception-cpu/visibility.json")
+    parser.add_argument("--profiles", nargs="+", default=["quick", "paper"])
+    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--group", type=int, default=1)
+    args = parser.parse_args()
+    rows = [bench_profile(p, args.repeats, args.group) for p in args.profiles]
+    payload = {"benchmark": "visibility", "environment": io.environment(),
+               "scene": f"paper_group{args.group}", "repeats": args.repeats, "profiles": rows}
+    out = pathlib.Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    io.write_json(out, payload)
+    print(f"wrote {out}")
+
+
+if __name__ == "__main__":
+    main()
