@@ -248,18 +248,16 @@ def _trilinear(
         return flat.at[(ix * dims[1] + iy) * dims[2] + iz].get(mode="promise_in_bounds")
 
     fx, fy, fz = (frac[:, i : i + 1] for i in range(3))
-    # The barrier keeps XLA from fusing the gathers into the arithmetic below: on the
-    # CPU such a fusion runs scalar (and re-gathers per consumer), 3-4x slower.
-    c, c1 = jax.lax.optimization_barrier((
-        {(a, b): corner(a, b, 0) for a in (0, 1) for b in (0, 1)},
-        {(a, b): corner(a, b, 1) for a in (0, 1) for b in (0, 1)},
-    ))
+    c = {(a, b): corner(a, b, 0) for a in (0, 1) for b in (0, 1)}
+    c1 = {(a, b): corner(a, b, 1) for a in (0, 1) for b in (0, 1)}
     # Lerp along z, then y, then x; the slopes ride along for the gradient.
     cz = {ab: c[ab] + fz * (c1[ab] - c[ab]) for ab in c}
     cy = {a: cz[a, 0] + fy * (cz[a, 1] - cz[a, 0]) for a in (0, 1)}
     value = cy[0] + fx * (cy[1] - cy[0])
+    # The barriers end the gather fusion here: on the CPU XLA otherwise fuses the
+    # transcendentals that follow into the (scalar) gather loop, ~1.5x slower.
     if not with_gradient:
-        return value, None
+        return jax.lax.optimization_barrier(value), None
     dz_ab = {ab: c1[ab] - c[ab] for ab in c}
     dz_a = {a: dz_ab[a, 0] + fy * (dz_ab[a, 1] - dz_ab[a, 0]) for a in (0, 1)}
     dy_a = {a: cz[a, 1] - cz[a, 0] for a in (0, 1)}
@@ -267,7 +265,7 @@ def _trilinear(
         [cy[1] - cy[0], dy_a[0] + fx * (dy_a[1] - dy_a[0]), dz_a[0] + fx * (dz_a[1] - dz_a[0])],
         axis=1,
     )
-    return value, grad / grid.voxel_size
+    return jax.lax.optimization_barrier((value, grad / grid.voxel_size))
 
 
 def _march(

@@ -1,0 +1,202 @@
+"""Interface tests over every registered planner, plus each planner's own guarantees."""
+
+from __future__ import annotations
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+from gsnbv_jax import config, trial
+from gsnbv_jax.planners import PLANNERS, base, gnbv, gsnbv, scnbvp
+
+# Small shapes keep compiles short; the planners' logic does not depend on them.
+TEST_STATIC = dict(ik_iterations=30, ik_restarts=4, scnbvp_pool=16, gnbv_ray_stride=4)
+
+
+@pytest.fixture(scope="module", params=sorted(PLANNERS))
+def planner_setup(request, paper_scenes):
+    name = request.param
+    cfg = config.preset("quick", planner=name, **TEST_STATIC)
+    loaded = paper_scenes[1]
+    ctx = trial.make_context(cfg.static, loaded.scene)
+    state = jax.jit(lambda k, s, p: trial.reset(k, ctx, s, p))(jax.random.key(0), loaded.scene,
+                                                               cfg.params)
+    obs = trial._observation(state, loaded.scene)
+    plan = jax.jit(ctx.planner.plan)
+    return name, cfg, ctx, state, obs, plan
+
+
+def _perturbed(params: config.Params) -> config.Params:
+    """Every traced leaf moved a little, staying inside its allowed range."""
+    changes = {}
+    for name in config.param_names():
+        value = np.asarray(getattr(params, name), np.float64)
+        lo, hi = config.PARAM_RANGES[name]
+        changes[name] = np.clip(value * 1.01 + 1e-4, lo, hi)
+    changes["near"] = 0.031
+    return params.replace(**changes)
+
+
+def test_plan_outputs_are_finite_and_shaped(planner_setup):
+    name, cfg, ctx, state, obs, plan = planner_setup
+    result, new_state = plan(jax.random.key(1), state.planner_state, obs, state.vmap, cfg.params)
+    cap = ctx.planner.candidate_capacity
+    assert result.info.positions.shape == (cap, 3)
+    assert result.info.status.shape == (cap,)
+    assert result.q.shape == (6,)
+    assert result.pose.rotation.shape == (3, 3)
+    for leaf in jax.tree.leaves((result, new_state)):
+        if jnp.issubdtype(leaf.dtype, jnp.floating):
+            assert np.all(np.isfinite(np.asarray(leaf))), name
+    rot = np.asarray(result.pose.rotation)
+    np.testing.assert_allclose(rot @ rot.T, np.eye(3), atol=1e-4)
+
+
+def test_plan_is_deterministic_per_key(planner_setup):
+    _, cfg, _, state, obs, plan = planner_setup
+    a = plan(jax.random.key(3), state.planner_state, obs, state.vmap, cfg.params)
+    b = plan(jax.random.key(3), state.planner_state, obs, state.vmap, cfg.params)
+    for x, y in zip(jax.tree.leaves(a), jax.tree.leaves(b), strict=True):
+        assert np.array_equal(np.asarray(x), np.asarray(y))
+
+
+def test_new_traced_values_do_not_recompile(planner_setup):
+    _, cfg, _, state, obs, plan = planner_setup
+    plan(jax.random.key(1), state.planner_state, obs, state.vmap, cfg.params)
+    before = plan._cache_size()
+    out = plan(jax.random.key(2), state.planner_state, obs, state.vmap, _perturbed(cfg.params))
+    jax.block_until_ready(out)
+    assert plan._cache_size() == before
+
+
+def test_registry_holds_the_three_planners():
+    assert sorted(PLANNERS) == ["gnbv", "gsnbv", "scnbvp"]
+    with pytest.raises(ValueError, match="planner must be one of"):
+        config.StaticConfig(planner="random")
+
+
+# ----------------------------------------------------------------------------- GS-NBV
+
+
+@pytest.fixture(scope="module")
+def gsnbv_setup(paper_scenes):
+    cfg = config.preset("quick", planner="gsnbv", **TEST_STATIC)
+    loaded = paper_scenes[1]
+    ctx = trial.make_context(cfg.static, loaded.scene)
+    state = jax.jit(lambda k, s, p: trial.reset(k, ctx, s, p))(jax.random.key(0), loaded.scene,
+                                                               cfg.params)
+    return cfg, ctx, state, trial._observation(state, loaded.scene)
+
+
+def test_rear_arc_is_never_usable(gsnbv_setup):
+    cfg, ctx, state, obs = gsnbv_setup
+    ring = jax.jit(lambda o, p: gsnbv.ring_samples(ctx.plan, o, p))(obs, cfg.params)
+    n = cfg.static.ring_points
+    theta = np.arange(n) * 360.0 / n
+    theta_base = np.degrees(float(base.arm_azimuth(obs.fruit.position, obs.fruit.axis,
+                                                   obs.scene.arm_base)))
+    rel = (theta - theta_base + 180.0) % 360.0 - 180.0
+    rear = np.abs(rel) < float(cfg.params.rear_arc_deg) / 2
+    assert rear.sum() > 100
+    assert not np.any(np.asarray(ring.usable)[rear])
+    assert int(ring.count) > 4
+    # Usable points come first in arc order, which starts at p_b1 = theta_base + rear/2.
+    order = np.asarray(ring.order)[: int(ring.count)]
+    key = (theta[order] - (theta_base + float(cfg.params.rear_arc_deg) / 2)) % 360.0
+    assert np.all(np.diff(key) > 0)
+
+
+def test_obstacle_arcs_follow_the_fruit_estimate():
+    axis = jnp.array([0.0, 0.0, 1.0])
+    pairs = jnp.zeros((3, 2, 3)).at[0].set(jnp.array([[0.1, 0.1, 0.5], [-0.1, 0.1, 0.5]]))
+    buffer = type("B", (), {})()
+    buffer.pairs, buffer.valid = pairs, jnp.array([True, False, False])
+    theta = jnp.radians(jnp.arange(0.0, 360.0, 1.0))
+    at_origin = np.asarray(gsnbv.excluded_by_obstacles(theta, jnp.zeros(3), axis, buffer))
+    # Seen from the origin the pair spans azimuths 45..135 deg (the minor arc).
+    assert at_origin[46:135].all() and not at_origin[:44].any() and not at_origin[137:].any()
+    moved = np.asarray(gsnbv.excluded_by_obstacles(theta, jnp.array([0.0, 0.2, 0.5]), axis,
+                                                   buffer))
+    # From (0, 0.2) the same points lie at 315 and 225 deg: the arc re-projects.
+    assert moved[226:315].all() and not moved[:224].any() and not moved[317:].any()
+
+
+def test_similar_candidates_are_dropped_and_queue_refreshes(gsnbv_setup):
+    cfg, ctx, state, obs = gsnbv_setup
+    plan = jax.jit(ctx.planner.plan)
+    result, st1 = plan(jax.random.key(0), state.planner_state, obs, state.vmap, cfg.params)
+    status = np.asarray(result.info.status)
+    positions = np.asarray(result.info.positions)
+    sampled = status != base.CAND_EMPTY
+    # Candidates within 0.1 m of the current camera are dropped as similar.
+    near_camera = np.linalg.norm(positions - np.asarray(obs.pose.position), axis=1) < 0.1
+    assert np.all(status[sampled & near_camera] == base.CAND_SIMILAR)
+    assert np.any(status == base.CAND_CHOSEN)
+    # A second plan from the moved camera: queued gains are kept, utilities refreshed.
+    queued_before = np.asarray(st1.queue.valid)
+    gains_before = np.asarray(st1.queue.gain)
+    obs2 = obs._replace(pose=result.pose, q=result.q)
+    _, st2 = plan(jax.random.key(1), st1, obs2, state.vmap, cfg.params)
+    still = queued_before & np.asarray(st2.queue.valid)
+    np.testing.assert_array_equal(np.asarray(st2.queue.gain)[still], gains_before[still])
+    # Every new sample of the second call is far from every earlier sampled viewpoint.
+    hist = np.asarray(st1.history)[np.asarray(st1.history_valid)]
+    res2, _ = plan(jax.random.key(1), st1, obs2, state.vmap, cfg.params)
+    new = np.asarray(res2.info.status) == base.CAND_QUEUED
+    for p in np.asarray(res2.info.positions)[new]:
+        assert np.min(np.linalg.norm(hist - p, axis=1)) >= float(cfg.params.dissimilarity_radius)
+
+
+def test_sample_indices_are_equidistant_and_clipped():
+    idx = np.asarray(gsnbv.sample_indices(jnp.asarray(101), 4, 0.0))
+    np.testing.assert_array_equal(idx, [0, 33, 66, 100])
+    np.testing.assert_array_equal(np.asarray(gsnbv.sample_indices(jnp.asarray(101), 4, 0.5)),
+                                  [16, 50, 83, 100])
+
+
+# ----------------------------------------------------------------------------- baselines
+
+
+def test_rrt_nodes_stay_out_of_the_canopy(paper_scenes):
+    cfg = config.preset("quick", planner="scnbvp", **TEST_STATIC)
+    scene = paper_scenes[1].scene
+    ctx = trial.make_context(cfg.static, scene)
+    rrt = jax.jit(lambda k, s, g: scnbvp.rrt_toward(k, s, g, scene.canopy_min, scene.canopy_max,
+                                                    scene.fruit_position, ctx.plan, cfg.params))
+    start = jnp.array([0.01, -0.10, 0.575])
+    for seed in range(20):
+        goal = jnp.array([0.2, -0.36, 0.56])
+        _, nodes, count = rrt(jax.random.key(seed), start, goal)
+        nodes = np.asarray(nodes)[: int(count)]
+        inside = np.all((nodes >= np.asarray(scene.canopy_min))
+                        & (nodes <= np.asarray(scene.canopy_max)), axis=1)
+        assert not inside.any()
+
+
+def test_gnbv_clamps_hold(paper_scenes):
+    params = config.Params()
+    fruit = jnp.array([0.01, -0.36, 0.559])
+    rng = np.random.default_rng(0)
+    for p in rng.uniform(-1.0, 1.0, (50, 3)):
+        c = np.asarray(gnbv.clamp_position(jnp.asarray(p, jnp.float32), fruit, -0.10, params))
+        assert abs(c[0] - 0.01) <= 0.26 + 1e-6
+        assert -0.36 - 0.148 - 1e-6 <= c[1] <= -0.10 + 1e-6
+        assert 0.559 - 0.11 - 1e-6 <= c[2] <= 0.559 + 0.21 + 1e-6
+        t = np.asarray(gnbv.clamp_target(jnp.asarray(p, jnp.float32), fruit, params))
+        assert np.all(np.abs(t - np.asarray(fruit)) <= np.array([0.03, 0.03, 0.045]) + 1e-6)
+
+
+def test_gnbv_trial_poses_stay_in_clamps(paper_scenes):
+    cfg = config.preset("quick", planner="gnbv", **TEST_STATIC, max_iterations=3)
+    loaded = paper_scenes[1]
+    ctx = trial.make_context(cfg.static, loaded.scene)
+    run = jax.jit(lambda k, s, p: trial.run_trial(k, ctx, s, p))
+    result, log = run(jax.random.key(0), loaded.scene, cfg.params)
+    taken = np.asarray(log.taken)
+    first = np.asarray(log.fruit_position)[0]
+    # The achieved camera is FK of an IK solution for a clamped target: within IK's 1 mm.
+    for p in np.asarray(log.position)[taken][1:]:
+        assert abs(p[0] - first[0]) <= 0.26 + 2e-3
+        assert first[1] - 0.148 - 2e-3 <= p[1] <= -0.10 + 2e-3
+    assert int(result.iterations) <= 3
