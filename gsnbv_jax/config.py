@@ -62,7 +62,7 @@ class StaticConfig:
     scnbvp_roi_lattice: tuple[int, int, int] = (8, 8, 12)  # SC's fixed sample of ROI points
     rrt_nodes: int = 10
     rrt_pool: int = 64  # random samples drawn per RRT extension before rejection
-    ik_iterations: int = 60
+    ik_iterations: int = 30  # 30 and 60 solve the same share of poses (bench_arm)
     ik_restarts: int = 8
     # The implementation's choices, behind flags (SPEC names them).
     scnbvp_rear_wedge: bool = False  # draw SC-NBVP global azimuths from [225, 315] deg

@@ -66,7 +66,8 @@ def paper_layout(group: int) -> TreeLayout:
         Branch((TRUNK_X, TRUNK_Y, 0.60), (-0.06, -0.62, 0.64), 0.004),
     )
     boards = (Board(**PAPER_BOARD),) if group == 2 else ()
-    return TreeLayout(branches=branches, leaves=(FRONT_LEAF, SIDE_LEAF, *CANOPY_LEAVES), boards=boards)
+    leaves = (FRONT_LEAF, SIDE_LEAF, *CANOPY_LEAVES)
+    return TreeLayout(branches=branches, leaves=leaves, boards=boards)
 
 
 def write_paper_scenes(directory: pathlib.Path) -> list[pathlib.Path]:

@@ -223,8 +223,8 @@ def layout_to_mjcf(layout: TreeLayout, name: str = "avocado_tree") -> str:
         )
     for i in range(layout.padding_geoms):
         lines.append(
-            f'    <geom name="spare_{i}" type="sphere" size="0.001" pos="{_fmt([50.0 + i, 50, -50])}"'
-            ' rgba="0 0 0 0"/>'
+            f'    <geom name="spare_{i}" type="sphere" size="0.001" '
+            f'pos="{_fmt([50.0 + i, 50, -50])}" rgba="0 0 0 0"/>'
         )
     lines.append(f'    <body name="avocado" pos="{_fmt(layout.fruit_center)}" '
                  f'quat="{_fmt(_fruit_quat(layout))}">')

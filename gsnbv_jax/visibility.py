@@ -126,7 +126,6 @@ def segment_clear(
     the walk stops at the first occupied one, and the chunked ``while_loop`` ends
     once no segment (of the whole vmapped batch) still runs.
     """
-    n_chunks = -(-max_steps // steps_per_chunk)
     strides = (grid.dims[1] * grid.dims[2], grid.dims[2], 1)
 
     def step(carry, _):
@@ -149,7 +148,7 @@ def segment_clear(
         return walk.active & ~blocked & more
 
     init = (ray_start(grid, start, end), jnp.asarray(False), jnp.asarray(0, jnp.int32))
-    _, blocked, _, _ = jax.lax.while_loop(running, chunk, (*init, jnp.asarray(n_chunks > 0)))
+    _, blocked, _, _ = jax.lax.while_loop(running, chunk, (*init, jnp.asarray(True)))
     return ~blocked
 
 
@@ -339,11 +338,7 @@ def _march_loss_jvp(grid, primals, tangents):
     loss = -jnp.log(mean + _LOSS_EPS)
     d_loss = -d_mean / (mean + _LOSS_EPS)
     t_pos = tangents[1]
-    t_loss = (
-        jnp.zeros_like(loss)
-        if _is_symbolic_zero(t_pos)
-        else jnp.dot(d_loss, t_pos)
-    )
+    t_loss = jnp.zeros_like(loss) if _is_symbolic_zero(t_pos) else jnp.dot(d_loss, t_pos)
     return loss, t_loss
 
 

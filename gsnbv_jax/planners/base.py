@@ -72,7 +72,8 @@ class PlanResult(NamedTuple):
 
 
 class Planner(NamedTuple):
-    """init(key, obs, params) -> state; plan(key, state, obs, voxel_map, params) -> (result, state)."""
+    """Pure functions: ``init(key, obs, params) -> state`` and
+    ``plan(key, state, obs, voxel_map, params) -> (PlanResult, state)``."""
 
     init: Callable[[jax.Array, Observation, Params], Any]
     plan: Callable[[jax.Array, Any, Observation, VoxelMap, Params], tuple[PlanResult, Any]]

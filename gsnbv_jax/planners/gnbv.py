@@ -45,7 +45,8 @@ def clamp_position(p, first_fruit, y_start, params: Params):
 
 
 def clamp_target(t, first_fruit, params: Params):
-    return jnp.clip(t, first_fruit - params.gnbv_target_clamp, first_fruit + params.gnbv_target_clamp)
+    box = params.gnbv_target_clamp
+    return jnp.clip(t, first_fruit - box, first_fruit + box)
 
 
 def make(ctx: base.PlanContext) -> base.Planner:

@@ -120,7 +120,8 @@ def make(ctx: base.PlanContext) -> base.Planner:
         history = jnp.zeros((history_size, 3))
         return GSNBVState(queue, history, jnp.zeros(history_size, bool))
 
-    def plan(key, state: GSNBVState, obs: base.Observation, vmap_: voxel_map.VoxelMap, params: Params):
+    def plan(key, state: GSNBVState, obs: base.Observation, vmap_: voxel_map.VoxelMap,
+             params: Params):
         del key  # GS-NBV is deterministic given the observation
         ring = ring_samples(ctx, obs, params)
         targets = visibility.semantic_targets(vmap_, ctx.grid, static)

@@ -110,6 +110,20 @@ def rrt_toward(key, start, goal, canopy_min, canopy_max, q_point, ctx, params: P
     return jnp.where(reached, goal, last), nodes, count
 
 
+def first_reachable(ctx: base.PlanContext, positions, obs: base.Observation, q_point,
+                    per_sphere: int, params: Params):
+    """The first ``per_sphere`` pool points within reach and reachable by IK (and a mask)."""
+    dist = jnp.linalg.norm(positions - params.shoulder, axis=1)
+    shell = (dist >= params.reach_min) & (dist <= params.reach_max)
+    ik = arm_mod.solve_ik_batch(ctx.arm, positions, geometry.normalize(q_point - positions),
+                                obs.q, ctx.static, params, obs.scene)
+    ok = shell & ik.reachable
+    rank = jnp.cumsum(ok) - 1
+    slots = jnp.arange(per_sphere)
+    pick = jnp.argmax(ok[None, :] & (rank[None, :] == slots[:, None]), axis=1)
+    return positions[pick], ok[pick] & (rank[pick] == slots)
+
+
 def make(ctx: base.PlanContext) -> base.Planner:
     static = ctx.static
     per_sphere = static.scnbvp_candidates_per_sphere
@@ -121,18 +135,6 @@ def make(ctx: base.PlanContext) -> base.Planner:
         return SCNBVPState(fruit.position + params.scnbvp_picking_offset
                            * geometry.normalize(fruit.axis))
 
-    def first_reachable(positions, obs, q_point, params):
-        """The first ``per_sphere`` pool points within reach and reachable by IK."""
-        dist = jnp.linalg.norm(positions - params.shoulder, axis=1)
-        shell = (dist >= params.reach_min) & (dist <= params.reach_max)
-        ik = arm_mod.solve_ik_batch(ctx.arm, positions, geometry.normalize(q_point - positions),
-                                    obs.q, static, params, obs.scene)
-        ok = shell & ik.reachable
-        rank = jnp.cumsum(ok) - 1
-        slots = jnp.arange(per_sphere)
-        pick = jnp.argmax(ok[None, :] & (rank[None, :] == slots[:, None]), axis=1)
-        return positions[pick], ok[pick] & (rank[pick] == slots)
-
     def plan(key, state: SCNBVPState, obs: base.Observation, vmap_: VoxelMap, params: Params):
         k_global, k_local, k_rrt = jax.random.split(key, 3)
         q_point = state.picking_point
@@ -141,8 +143,8 @@ def make(ctx: base.PlanContext) -> base.Planner:
         pool_g = global_candidates(k_global, q_point, obs.scene.arm_base, static.scnbvp_pool,
                                    static.scnbvp_rear_wedge, params)
         pool_l = local_candidates(k_local, obs.pose.position, static.scnbvp_pool, params)
-        cand_g, ok_g = first_reachable(pool_g, obs, q_point, params)
-        cand_l, ok_l = first_reachable(pool_l, obs, q_point, params)
+        cand_g, ok_g = first_reachable(ctx, pool_g, obs, q_point, per_sphere, params)
+        cand_l, ok_l = first_reachable(ctx, pool_l, obs, q_point, per_sphere, params)
         positions = jnp.concatenate([cand_g, cand_l])
         ok = jnp.concatenate([ok_g, ok_l])
         sc_now = shielding(blocking, ctx, targets, obs.pose.position)

@@ -1,0 +1,108 @@
+"""The one batched entry point: ``jit(vmap(run_trial))`` over trials x scenes x param points.
+
+A batch is a flat list of items (seed, scene index, param index). Items run in
+chunks of a fixed size (one compile for all chunks), each chunk sharded over all
+local devices along its batch axis; a short last chunk is padded with copies of
+its first item and the padding is dropped. Returns numpy arrays.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from collections.abc import Callable, Sequence
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+from jax.sharding import Mesh, NamedSharding, PartitionSpec
+
+from gsnbv_jax import trial
+from gsnbv_jax.config import Params
+from gsnbv_jax.types import Scene
+
+
+@dataclasses.dataclass(frozen=True)
+class BatchItem:
+    seed: int
+    scene: int  # index into the stacked scenes
+    point: int = 0  # index into the stacked params
+
+
+@dataclasses.dataclass
+class BatchTiming:
+    compile_s: float = 0.0
+    run_s: float = 0.0
+    chunks: int = 0
+    chunk_size: int = 0
+    devices: int = 1
+
+
+def stack(trees: Sequence) -> object:
+    """Stack pytrees of equal structure along a new leading axis."""
+    return jax.tree.map(lambda *xs: jnp.stack(xs), *trees)
+
+
+def _pick(tree, index: np.ndarray):
+    return jax.tree.map(lambda a: a[index], tree)
+
+
+def default_chunk_size(static, n_items: int, n_devices: int) -> int:
+    """Trials per compiled call: bounded by map memory (~9 B a voxel and a trial)."""
+    budget = 2e9 * n_devices if jax.default_backend() != "cpu" else 1.5e9
+    voxels = (0.42 * 0.45 * 0.84) / static.voxel_size**3
+    per_trial = voxels * 9 * 3 + static.image_size**2 * 64  # map + loop copies + images
+    cap = max(1, int(budget // per_trial))
+    size = min(cap, n_items)
+    return int(-(-size // n_devices) * n_devices)  # a multiple of the device count
+
+
+def _mesh() -> Mesh:
+    return Mesh(np.array(jax.local_devices()), ("batch",))
+
+
+def make_batched(ctx: trial.TrialContext) -> Callable:
+    """jit(vmap(run_trial)) for one context; the batch axis is sharded over local devices."""
+
+    def one(key, scene: Scene, params: Params):
+        return trial.run_trial(key, ctx, scene, params)
+
+    return jax.jit(jax.vmap(one))
+
+
+def run_trials(
+    ctx: trial.TrialContext, scenes: Scene, params: Params, items: Sequence[BatchItem],
+    chunk_size: int = 0, progress: Callable[[int], None] | None = None,
+) -> tuple[trial.TrialResult, trial.ViewLog, BatchTiming]:
+    """Run every item; ``scenes``/``params`` are stacked (leading axis) pytrees."""
+    devices = jax.local_device_count()
+    chunk = chunk_size or default_chunk_size(ctx.static, len(items), devices)
+    chunk = int(-(-chunk // devices) * devices)
+    batched = make_batched(ctx)
+    sharding = NamedSharding(_mesh(), PartitionSpec("batch"))
+    timing = BatchTiming(chunk_size=chunk, devices=devices)
+    seeds = np.array([it.seed for it in items], np.uint32)
+    scene_idx = np.array([it.scene for it in items], np.int64)
+    point_idx = np.array([it.point for it in items], np.int64)
+    outputs = []
+    compiled = None
+    for lo in range(0, len(items), chunk):
+        idx = np.arange(lo, min(lo + chunk, len(items)))
+        pad = np.concatenate([idx, np.full(chunk - len(idx), idx[0])])
+        keys = jax.vmap(jax.random.key)(jnp.asarray(seeds[pad]))
+        args = (keys, _pick(scenes, scene_idx[pad]), _pick(params, point_idx[pad]))
+        args = jax.device_put(args, sharding)
+        if compiled is None:
+            t0 = time.perf_counter()
+            compiled = batched.lower(*args).compile()
+            timing.compile_s = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        out = jax.block_until_ready(compiled(*args))
+        timing.run_s += time.perf_counter() - t0
+        timing.chunks += 1
+        real = len(idx)
+        outputs.append(jax.tree.map(lambda a: np.asarray(a)[:real], out))  # noqa: B023
+        if progress is not None:
+            progress(len(idx))
+    result, log = jax.tree.map(lambda *xs: np.concatenate(xs), *outputs)
+    return result, log, timing
