@@ -85,9 +85,9 @@ def naive_gnbv_loss(fields, grid, position, target, static, params, stride):
     value, _ = vis._trilinear(fields, grid, x.reshape(-1, 3), False)
     value = value.reshape(rays.shape[0], s, 2)
     alpha = jax.nn.sigmoid(params.gnbv_beta * (value[..., 0] - params.gnbv_opacity_threshold))
+    p_s = value[..., 1]
     t = jnp.cumprod(1 - alpha, axis=1)
     t = jnp.concatenate([jnp.ones_like(t[:, :1]), t[:, :-1]], axis=1)
-    p_s = value[..., 1]
     entropy = -(vm._xlog2x(p_s) + vm._xlog2x(1.0 - p_s))
     return -jnp.log(jnp.mean(t * entropy) + 1e-7)
 
@@ -123,7 +123,7 @@ def bench_profile(name, repeats, group):
         gain, visible, in_view = jax.jit(gains)(targets, occupied, poses)
         batches.append({
             "candidates": b, "compile_s": c_s, "run_s": run_s, "run_s_all": times,
-            "per_candidate_ms": 1e3 * run_s / b, "evaluations_per_s": b / run_s,
+            "per_candidate_ms": 1e3 * run_s / b, "per_candidate_min_ms": 1e3 * min(times) / b, "evaluations_per_s": b / run_s,
             "gain_bits_mean": float(jnp.mean(gain)), "visible_mean": float(jnp.mean(visible)),
             "in_view_mean": float(jnp.mean(in_view)),
         })
@@ -146,10 +146,11 @@ def bench_profile(name, repeats, group):
             def loss(p, f=fields, fn=fn, stride=stride):
                 return fn(f, grid, p, target, static, params, stride)
 
-            c_v, t_v, _ = timed(loss, start, repeats=repeats)
-            c_g, t_g, _ = timed(jax.value_and_grad(loss), start, repeats=repeats)
             value, grad = jax.jit(jax.value_and_grad(loss))(start)
+            c_v, t_v, all_v = timed(loss, start, repeats=repeats)
+            c_g, t_g, all_g = timed(jax.value_and_grad(loss), start, repeats=repeats)
             entry[label] = {"value_s": t_v, "value_and_grad_s": t_g, "grad_over_value": t_g / t_v,
+                            "value_min_s": min(all_v), "value_and_grad_min_s": min(all_g),
                             "compile_value_s": c_v, "compile_grad_s": c_g,
                             "loss": float(value), "grad": np.asarray(grad).tolist()}
             print(f"{name} GNBV {width}^2 {label}: value {1e3 * t_v:.1f} ms, value+grad "

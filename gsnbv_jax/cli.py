@@ -98,6 +98,70 @@ def _new_run_dir(stem: str) -> pathlib.Path:
     return pathlib.Path("runs") / f"{time.strftime('%Y%m%d-%H%M%S')}-{stem}"
 
 
+def _csv_list(value: str, name: str, allowed=None) -> tuple[str, ...]:
+    items = tuple(v.strip() for v in value.split(",") if v.strip())
+    if not items:
+        raise UserError(f"{name} must name at least one value")
+    if allowed is not None:
+        for item in items:
+            if item not in allowed:
+                raise UserError(f"{name}: {item!r} is not one of {', '.join(allowed)}")
+    return items
+
+
+@app.command()
+def bench(
+    quick: Annotated[bool, typer.Option(help="the quick preset (320 px, 6 mm voxels)")] = False,
+    trials: Annotated[int, typer.Option(help="seeded trials per planner and scene")] = 10,
+    planners: Annotated[str, typer.Option(help="comma-separated planners")] = "gsnbv,scnbvp,gnbv",
+    groups: Annotated[str, typer.Option(help="comma-separated paper groups")] = "1,2",
+    scene_file: Annotated[pathlib.Path | None, typer.Option(
+        "--scene", help="an MJCF file instead of the paper groups")] = None,
+    out: Annotated[pathlib.Path | None, typer.Option(
+        help="output folder (default results/paper[-quick]-<cpu|gpu>)")] = None,
+    chunk: Annotated[int, typer.Option(help="trials per compiled call (0 = automatic)")] = 0,
+    noise: Annotated[bool, typer.Option(help="sensor noise on (SPEC §2)")] = True,
+    stages: Annotated[bool, typer.Option(help="time Table II's sub-processes")] = True,
+) -> None:
+    """The paper's study: planners x groups x seeded trials, batched; tables and figures."""
+    import jax
+
+    from gsnbv_jax import config, io, study
+    from gsnbv_jax import scene as scene_mod
+
+    names = _csv_list(planners, "--planners", config.PLANNERS)
+    if scene_file is not None:
+        scenes = (scene_mod.load_scene(scene_file),)
+    else:
+        group_ids = _csv_list(groups, "--groups", ("1", "2"))
+        scenes = tuple(scene_mod.load_paper_scene(int(g)) for g in group_ids)
+    plan = study.StudyPlan(planners=names, scenes=scenes, trials=trials,
+                           preset="quick" if quick else "paper", noise=noise, chunk_size=chunk,
+                           time_stages=stages)
+    study.check_plan(plan)
+    device = "cpu" if jax.default_backend() == "cpu" else "gpu"
+    out_dir = io.prepare_out_dir(out or pathlib.Path("results") / (
+        f"paper-{'quick-' if quick else ''}{device}"))
+    from tqdm import tqdm
+
+    total = len(names) * len(scenes) * trials
+    bar = tqdm(total=total, unit="trial", desc="study", dynamic_ncols=True)
+
+    def progress(planner: str, n: int) -> None:
+        bar.set_postfix_str(planner)
+        bar.update(n)
+
+    try:
+        manifest = study.run_study(plan, out_dir, " ".join(["gsnbv", *sys.argv[1:]]), progress)
+    finally:
+        bar.close()
+    print((out_dir / "table3.md").read_text())
+    print(f"{total} trials on {manifest['device_kind']}: compile {manifest['compile_s']:.1f} s, "
+          f"batched run {manifest['run_s']:.1f} s, wall {manifest['wall_s']:.1f} s")
+    print(f"wrote {out_dir}/manifest.json, trials.csv, views.csv, table3.md, table2.md, "
+          "fig_unoccluded.png, fig_views.png")
+
+
 @app.command("build-scenes")
 def build_scenes(
     out: Annotated[pathlib.Path, typer.Option(help="folder for the MJCF files")] = pathlib.Path(

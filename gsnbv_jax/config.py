@@ -289,7 +289,10 @@ def preset(name: str, planner: str = "gsnbv", **static_changes: Any) -> Config:
     if name == "paper":
         base = {"image_size": 640, "voxel_size": 0.003, "ring_points": 440}
     elif name == "quick":
-        base = {"image_size": 320, "voxel_size": 0.006, "ring_points": 440}
+        # GNBV's gain on every 2nd pixel row and column: its gradient is the CPU's
+        # costliest kernel (1.3 s at 320² vs 0.17 s at 160², 2 cores).
+        base = {"image_size": 320, "voxel_size": 0.006, "ring_points": 440,
+                "gnbv_ray_stride": 2}
     else:
         raise ValueError(f"preset must be 'paper' or 'quick', got {name!r}")
     base.update(planner=planner, **static_changes)

@@ -36,6 +36,7 @@ class BatchTiming:
     chunks: int = 0
     chunk_size: int = 0
     devices: int = 1
+    trials: int = 0
 
 
 def stack(trees: Sequence) -> object:
@@ -80,7 +81,7 @@ def run_trials(
     chunk = int(-(-chunk // devices) * devices)
     batched = make_batched(ctx)
     sharding = NamedSharding(_mesh(), PartitionSpec("batch"))
-    timing = BatchTiming(chunk_size=chunk, devices=devices)
+    timing = BatchTiming(chunk_size=chunk, devices=devices, trials=len(items))
     seeds = np.array([it.seed for it in items], np.uint32)
     scene_idx = np.array([it.scene for it in items], np.int64)
     point_idx = np.array([it.point for it in items], np.int64)

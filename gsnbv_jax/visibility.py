@@ -12,8 +12,10 @@ the map only is computed once per map and shared by every candidate:
   layer of zeros (the value outside the grid) and packs them, so one gather per
   trilinear corner fetches both; ``gnbv_gain`` marches the candidate image's rays
   through them. Its derivative w.r.t. the camera position is computed in the same
-  single march (forward mode: the position is 3 numbers), so ``value_and_grad``
-  costs about 1.5x the value instead of a reverse pass through a cumprod.
+  single march (forward mode: the position is 3 numbers), with O(rays) state and
+  no reverse pass through a cumprod: on the 2-core CPU value + grad measured 3-4x
+  the value, against 6-8x for plain reverse-mode autodiff of the cumprod form
+  (benchmarks/bench_visibility.py).
 """
 
 from __future__ import annotations

@@ -23,8 +23,10 @@ from jaxtyping import Array, Bool, Float, Int, UInt8
 
 from gsnbv_jax import camera
 from gsnbv_jax.config import Params, StaticConfig
-from gsnbv_jax.traversal import GridSpec, linear_index, point_keys, ray_linear_indices
+from gsnbv_jax.traversal import GridSpec, linear_index, point_keys, ray_advance, ray_start
 from gsnbv_jax.types import AVOCADO, BACKGROUND, PEDUNCLE, UNKNOWN, Pose
+
+STEP_BLOCK = 32  # voxels walked between checks for rays still running (speed only)
 
 # Observation code of a hit: (quantised confidence << CLASS_BITS) | class, compared
 # with integer max. Confidence is quantised to multiples of 2**-24, which is exact
@@ -159,11 +161,31 @@ def frame_observations(
     pad = (-rays.shape[0]) % chunk
     starts = jnp.concatenate([starts, jnp.zeros((pad, 3), starts.dtype)]).reshape(-1, chunk, 3)
     ends = jnp.concatenate([ends, jnp.zeros((pad, 3), ends.dtype)]).reshape(-1, chunk, 3)
-    walk = jax.vmap(lambda s, e: ray_linear_indices(grid, s, e, max_steps))
+    strides = (grid.dims[1] * grid.dims[2], grid.dims[2], 1)
+    start_walks = jax.vmap(lambda s, e: ray_start(grid, s, e))
+    advance = jax.vmap(lambda w: ray_advance(grid, w))
 
     def mark_chunk(missed, chunk_rays):
-        index = walk(*chunk_rays)
-        return missed.at[index.reshape(-1)].set(True, mode="drop"), None
+        # Walk the chunk's rays STEP_BLOCK voxels at a time and stop once none is
+        # active: most rays end long before the worst-case bound max_steps.
+        def block(carry):
+            missed, walks, done = carry
+
+            def body(inner, _):
+                w, i = inner
+                live = w.active & (i < max_steps)
+                index = sum(k * st for k, st in zip(w.key, strides, strict=True))
+                return (advance(w), i + 1), jnp.where(live, index, n)
+
+            (walks, done), index = jax.lax.scan(body, (walks, done), None, length=STEP_BLOCK)
+            return missed.at[index.reshape(-1)].set(True, mode="drop"), walks, done
+
+        def more(carry):
+            return jnp.any(carry[1].active) & (carry[2] < max_steps)
+
+        init = (missed, start_walks(*chunk_rays), jnp.asarray(0, jnp.int32))
+        missed, _, _ = jax.lax.while_loop(more, block, init)
+        return missed, None
 
     missed, _ = jax.lax.scan(mark_chunk, jnp.zeros((n,), jnp.bool_), (starts, ends))
     return missed, hit_code

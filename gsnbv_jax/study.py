@@ -1,0 +1,109 @@
+"""``gsnbv bench``: the paper's study (planners x groups x seeded trials) in batched calls.
+
+Writes manifest.json, trials.csv, views.csv, table3.md, table2.md and the figures
+(figures and tables are made from the written files, never from memory).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import pathlib
+import time
+
+import numpy as np
+
+from gsnbv_jax import config, io, records, runner, stage_timing, trial
+from gsnbv_jax.scene import LoadedScene
+
+
+@dataclasses.dataclass(frozen=True)
+class StudyPlan:
+    planners: tuple[str, ...]
+    scenes: tuple[LoadedScene, ...]
+    trials: int
+    preset: str
+    noise: bool = True
+    chunk_size: int = 0
+    time_stages: bool = True
+    first_seed: int = 0
+
+
+def check_plan(plan: StudyPlan) -> None:
+    """Reject bad input by name before anything compiles."""
+    for name in plan.planners:
+        if name not in config.PLANNERS:
+            raise ValueError(f"--planners: {name!r} is not one of {', '.join(config.PLANNERS)}")
+    if not plan.planners:
+        raise ValueError("--planners: give at least one planner")
+    if not 1 <= plan.trials <= 100_000:
+        raise ValueError(f"--trials must be in [1, 100000], got {plan.trials}")
+    if plan.chunk_size < 0:
+        raise ValueError(f"--chunk must be >= 0 (0 = automatic), got {plan.chunk_size}")
+    if not plan.scenes:
+        raise ValueError("--groups: give at least one scene")
+    first = plan.scenes[0].scene
+    for loaded in plan.scenes[1:]:
+        for field in ("map_min", "map_max", "arm_base"):
+            if not np.allclose(np.asarray(getattr(first, field)),
+                               np.asarray(getattr(loaded.scene, field))):
+                raise ValueError(f"scene {loaded.name}: its {field} differs from "
+                                 f"{plan.scenes[0].name}'s; scenes of one batch share it")
+
+
+def stacked_scenes(scenes: tuple[LoadedScene, ...]):
+    """All scenes padded to one geom capacity and stacked on a leading axis."""
+    from gsnbv_jax.scene import load_model
+
+    capacity = max(s.model.ngeom for s in scenes)
+    padded = [load_model(s.model, s.name, capacity).scene for s in scenes]
+    return runner.stack(padded)
+
+
+def run_study(plan: StudyPlan, out_dir: pathlib.Path, command: str, progress=None) -> dict:
+    """Run the study and write its files; returns the manifest."""
+    check_plan(plan)
+    import jax
+
+    scenes = stacked_scenes(plan.scenes)
+    trial_rows, view_rows, timings, stage_times = [], [], {}, {}
+    t_start = time.perf_counter()
+    for planner in plan.planners:
+        cfg = config.preset(plan.preset, planner=planner)
+        params = cfg.params if plan.noise else cfg.params.replace(noise_on=0.0)
+        ctx = trial.make_context(cfg.static, plan.scenes[0].scene)
+        items = [runner.BatchItem(seed=plan.first_seed + t, scene=s)
+                 for s in range(len(plan.scenes)) for t in range(plan.trials)]
+        result, log, timing = runner.run_trials(
+            ctx, scenes, runner.stack([params]), items, plan.chunk_size,
+            progress=None if progress is None else lambda n, p=planner: progress(p, n))
+        timings[planner] = dataclasses.asdict(timing)
+        for i, item in enumerate(items):
+            name = plan.scenes[item.scene].name
+            trial_rows.append(records.trial_row(result, planner, name, item.seed, index=i))
+            view_rows += records.view_rows(log, planner, name, item.seed, index=i)
+        if plan.time_stages:
+            first_scene = jax.tree.map(lambda a: a[0], scenes)
+            stage_times[planner] = stage_timing.time_stages(ctx, first_scene, params)
+    wall = time.perf_counter() - t_start
+    io.atomic_write_text(out_dir / "trials.csv", records.csv_text(trial_rows,
+                                                                 records.TRIAL_FIELDS))
+    io.atomic_write_text(out_dir / "views.csv", records.csv_text(view_rows, records.VIEW_FIELDS))
+    static = config.preset(plan.preset).static
+    manifest = io.manifest(
+        command, preset=plan.preset, image_size=static.image_size, voxel_size=static.voxel_size,
+        max_iterations=static.max_iterations, noise=plan.noise, planners=list(plan.planners),
+        scenes=[s.name for s in plan.scenes],
+        seeds=list(range(plan.first_seed, plan.first_seed + plan.trials)),
+        batch={p: t for p, t in timings.items()},
+        compile_s=sum(t["compile_s"] for t in timings.values()),
+        run_s=sum(t["run_s"] for t in timings.values()),
+        wall_s=wall, stage_times=stage_times,
+        chunking="trials of one planner run in chunks of chunk_size per compiled call; "
+                 "each chunk's batch axis is sharded over all local devices",
+    )
+    io.write_json(out_dir / "manifest.json", manifest)
+    from gsnbv_jax import plots, tables
+
+    tables.write_tables(out_dir)
+    plots.write_study_figures(out_dir, {s.name: s for s in plan.scenes})
+    return manifest
