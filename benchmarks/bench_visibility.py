@@ -123,7 +123,8 @@ def bench_profile(name, repeats, group):
         gain, visible, in_view = jax.jit(gains)(targets, occupied, poses)
         batches.append({
             "candidates": b, "compile_s": c_s, "run_s": run_s, "run_s_all": times,
-            "per_candidate_ms": 1e3 * run_s / b, "per_candidate_min_ms": 1e3 * min(times) / b, "evaluations_per_s": b / run_s,
+            "per_candidate_ms": 1e3 * run_s / b, "per_candidate_min_ms": 1e3 * min(times) / b,
+            "evaluations_per_s": b / run_s,
             "gain_bits_mean": float(jnp.mean(gain)), "visible_mean": float(jnp.mean(visible)),
             "in_view_mean": float(jnp.mean(in_view)),
         })

@@ -122,6 +122,8 @@ def bench(
     chunk: Annotated[int, typer.Option(help="trials per compiled call (0 = automatic)")] = 0,
     noise: Annotated[bool, typer.Option(help="sensor noise on (SPEC §2)")] = True,
     stages: Annotated[bool, typer.Option(help="time Table II's sub-processes")] = True,
+    figures: Annotated[bool, typer.Option(
+        help="draw the figures (off: tables only; `gsnbv report DIR` draws them later)")] = True,
 ) -> None:
     """The paper's study: planners x groups x seeded trials, batched; tables and figures."""
     import jax
@@ -137,7 +139,7 @@ def bench(
         scenes = tuple(scene_mod.load_paper_scene(int(g)) for g in group_ids)
     plan = study.StudyPlan(planners=names, scenes=scenes, trials=trials,
                            preset="quick" if quick else "paper", noise=noise, chunk_size=chunk,
-                           time_stages=stages)
+                           time_stages=stages, figures=figures)
     study.check_plan(plan)
     device = "cpu" if jax.default_backend() == "cpu" else "gpu"
     out_dir = io.prepare_out_dir(out or pathlib.Path("results") / (
@@ -158,8 +160,33 @@ def bench(
     print((out_dir / "table3.md").read_text())
     print(f"{total} trials on {manifest['device_kind']}: compile {manifest['compile_s']:.1f} s, "
           f"batched run {manifest['run_s']:.1f} s, wall {manifest['wall_s']:.1f} s")
-    print(f"wrote {out_dir}/manifest.json, trials.csv, views.csv, table3.md, table2.md, "
-          "fig_unoccluded.png, fig_views.png")
+    print(f"wrote {out_dir}/manifest.json, trials.csv, views.csv, table3.md, table2.md"
+          + (", fig_unoccluded.png, fig_views.png" if figures else ""))
+
+
+@app.command()
+def report(
+    folder: Annotated[pathlib.Path, typer.Argument(help="a study folder written by gsnbv bench")],
+) -> None:
+    """Re-make a study folder's tables and figures from its files (e.g. after a GPU run)."""
+    import json
+
+    from gsnbv_jax import scene as scene_mod
+    from gsnbv_jax import study
+
+    manifest_path = folder / "manifest.json"
+    if not manifest_path.is_file():
+        raise UserError(f"{folder}: no manifest.json (not a study folder)")
+    names = json.loads(manifest_path.read_text()).get("scenes", [])
+    scenes = {}
+    for name in names:
+        if name.startswith("paper_group"):
+            scenes[name] = scene_mod.load_paper_scene(int(name[-1]))
+        else:
+            path = scene_mod.SCENES_DIR / f"{name}.xml"
+            scenes[name] = scene_mod.load_scene(path)
+    study.write_report(folder, scenes)
+    print(f"wrote {folder}/table3.md, table2.md, fig_unoccluded.png, fig_views.png")
 
 
 @app.command("build-scenes")

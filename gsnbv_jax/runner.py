@@ -49,8 +49,15 @@ def _pick(tree, index: np.ndarray):
 
 
 def default_chunk_size(static, n_items: int, n_devices: int) -> int:
-    """Trials per compiled call: bounded by map memory (~9 B a voxel and a trial)."""
-    budget = 2e9 * n_devices if jax.default_backend() != "cpu" else 1.5e9
+    """Trials per compiled call: bounded by map memory (~9 B a voxel and a trial).
+
+    On the CPU one trial a call: a vmapped ``while_loop`` runs every trial of a chunk
+    until the slowest is done, and a CPU gains nothing from the wider batch, so the
+    cost would be the chunk size times the longest trial instead of the sum.
+    """
+    if jax.default_backend() == "cpu":
+        return n_devices
+    budget = 2e9 * n_devices
     voxels = (0.42 * 0.45 * 0.84) / static.voxel_size**3
     per_trial = voxels * 9 * 3 + static.image_size**2 * 64  # map + loop copies + images
     cap = max(1, int(budget // per_trial))

@@ -52,7 +52,8 @@ def _gsnbv_stages(ctx, obs, state, params):
         targets = visibility.semantic_targets(vmap_, grid, static)
         occ = voxel_map.occupied(vmap_)
         return jax.vmap(lambda p, r: visibility.semantic_gain(targets, occ, grid, Pose(p, r),
-                                                              static, params))(*poses)
+                                                              static, params))(
+            poses.position, poses.rotation)
 
     one = Pose(poses.position[:1], poses.rotation[:1])
 

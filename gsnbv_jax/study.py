@@ -26,6 +26,7 @@ class StudyPlan:
     chunk_size: int = 0
     time_stages: bool = True
     first_seed: int = 0
+    figures: bool = True
 
 
 def check_plan(plan: StudyPlan) -> None:
@@ -102,8 +103,16 @@ def run_study(plan: StudyPlan, out_dir: pathlib.Path, command: str, progress=Non
                  "each chunk's batch axis is sharded over all local devices",
     )
     io.write_json(out_dir / "manifest.json", manifest)
-    from gsnbv_jax import plots, tables
+    write_report(out_dir, {s.name: s for s in plan.scenes}, plan.figures)
+    return manifest
+
+
+def write_report(out_dir: pathlib.Path, scenes: dict, figures: bool = True) -> None:
+    """Tables (and figures) of a study folder, from its files alone."""
+    from gsnbv_jax import tables
 
     tables.write_tables(out_dir)
-    plots.write_study_figures(out_dir, {s.name: s for s in plan.scenes})
-    return manifest
+    if figures:
+        from gsnbv_jax import plots
+
+        plots.write_study_figures(out_dir, scenes)

@@ -1,0 +1,172 @@
+"""DESIGN.md's performance figures: per-view kernels, batched throughput, and the peers.
+
+Each figure is compiled apart (compile time reported) and timed as the median of
+repeated calls. Peers run in the same process: MuJoCo's C ``mj_multiRay`` (one CPU
+thread) for rendering and OctoMap's ``insertPointCloud`` for the map update.
+
+    python benchmarks/bench_perf.py --out results/perf-gpu/perf.json          # paper fidelity
+    python benchmarks/bench_perf.py --quick --out results/perf-cpu/perf.json  # laptop sizes
+"""
+
+from __future__ import annotations
+
+import argparse
+import pathlib
+import sys
+import time
+
+import jax
+import jax.numpy as jnp
+import mujoco
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
+
+from gsnbv_jax import (  # noqa: E402
+    config, detector, geometry, io, perception, render, runner, scene, trial, visibility,
+    voxel_map,
+)
+from gsnbv_jax.types import Pose  # noqa: E402
+
+
+def timed(fn, *args, repeats=5):
+    t0 = time.perf_counter()
+    compiled = jax.jit(fn).lower(*args).compile()
+    compile_s = time.perf_counter() - t0
+    jax.block_until_ready(compiled(*args))
+    runs = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        jax.block_until_ready(compiled(*args))
+        runs.append(time.perf_counter() - t0)
+    return {"compile_s": compile_s, "run_s": float(np.median(runs))}
+
+
+def ring_poses(s, n: int) -> Pose:
+    theta = jnp.linspace(0.0, jnp.pi, n)
+    eyes = geometry.ring_points(s.fruit_position, s.fruit_axis, 0.21, theta)
+    poses = [geometry.look_at(e, s.fruit_position) for e in eyes]
+    return runner.stack(poses)
+
+
+def c_multiray_s(loaded, pose, static, params) -> float:
+    from gsnbv_jax.camera import pixel_rays_world
+
+    model = loaded.model
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    rays = np.asarray(pixel_rays_world(pose, static, params), np.float64).reshape(-1, 3)
+    n = len(rays)
+    dist, geom = np.zeros(n), np.zeros(n, np.int32)
+    t0 = time.perf_counter()
+    mujoco.mj_multiRay(model, data, np.asarray(pose.position, np.float64), rays.ravel(), None,
+                       1, -1, geom, dist, None, n, 10.0)
+    return time.perf_counter() - t0
+
+
+def octomap_insert_s(depth, pose, static, params, voxel) -> float | None:
+    try:
+        import pyoctomap
+    except ImportError:
+        return None
+    from gsnbv_jax.camera import backproject
+
+    pts = np.asarray(backproject(pose, jnp.asarray(depth), static, params)).reshape(-1, 3)
+    d = np.asarray(depth).reshape(-1)
+    pts = pts[np.isfinite(d)].astype(np.float64)
+    tree = pyoctomap.OcTree(voxel)
+    t0 = time.perf_counter()
+    tree.insertPointCloud(pts, np.asarray(pose.position, np.float64), maxrange=0.72)
+    return time.perf_counter() - t0
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--quick", action="store_true", help="quick preset and small batches")
+    ap.add_argument("--out", type=pathlib.Path, default=None)
+    ap.add_argument("--trial-batches", default="", help="comma list; default by preset")
+    args = ap.parse_args()
+    cfg = config.preset("quick" if args.quick else "paper")
+    static, params = cfg.static, cfg.params
+    loaded = scene.load_paper_scene(1)
+    s = loaded.scene
+    ctx = trial.make_context(static, s)
+    grid = ctx.plan.grid
+    out: dict = {"preset": "quick" if args.quick else "paper", **io.environment()}
+    pose = s.initial_pose
+
+    # One view: render + detect + perceive + map update, batch 1.
+    def one_view(key, vmap_, pose, params):
+        depth, dets, seen = trial.sense(key, ctx, s, pose, params)
+        cls, conf = detector.pixel_semantics(dets, params)
+        return voxel_map.update_map(vmap_, depth, cls, conf, pose, static, params, grid), seen
+
+    vmap0 = voxel_map.init_map(grid, s.fruit_position, params)
+    out["render_1"] = timed(lambda p, pa: render.render(s, p, static, pa), pose, params)
+    depth, labels = jax.jit(lambda p, pa: render.render(s, p, static, pa))(pose, params)
+    dets = detector.detect_from_labels(jax.random.key(0), labels, static, params)
+    cls, conf = detector.pixel_semantics(dets, params)
+    out["perception_1"] = timed(lambda d, pa: perception.perceive(dets, d, pose, static, pa),
+                                depth, params)
+    out["map_update_1"] = timed(
+        lambda m, d, pa: voxel_map.update_map(m, d, cls, conf, pose, static, pa, grid),
+        vmap0, depth, params)
+    out["one_view_1"] = timed(one_view, jax.random.key(0), vmap0, pose, params)
+    out["c_multiray_s"] = c_multiray_s(loaded, pose, static, params)
+    out["octomap_insert_s"] = octomap_insert_s(depth, pose, static, params, static.voxel_size)
+
+    # Batched rendering: views per second.
+    for b in ([1, 8] if args.quick else [1, 8, 64]):
+        poses = ring_poses(s, b)
+        out[f"render_batch_{b}"] = timed(
+            jax.vmap(lambda p, pa: render.render(s, p, static, pa), in_axes=(0, None)),
+            poses, params)
+
+    # Candidate evaluations per second: G_sem over N candidates on a map after 3 views.
+    state = jax.jit(lambda k, sc, pa: trial.reset(k, ctx, sc, pa))(jax.random.key(0), s, params)
+    vmap_ = state.vmap
+    for p in ring_poses(s, 3).position:
+        pp = geometry.look_at(p, s.fruit_position)
+        vmap_, _ = jax.jit(one_view)(jax.random.key(1), vmap_, pp, params)
+    targets = jax.jit(lambda m: visibility.semantic_targets(m, grid, static))(vmap_)
+    occ = voxel_map.occupied(vmap_)
+    out["semantic_targets"] = int(targets.count)
+    for n in ([1, 4, 64, 1024] if args.quick else [1, 4, 64, 1024, 16384]):
+        poses = ring_poses(s, n)
+        gain = jax.vmap(lambda p, r, pa: visibility.semantic_gain(targets, occ, grid, Pose(p, r),
+                                                                  static, pa),
+                        in_axes=(0, 0, None))
+        t = timed(gain, poses.position, poses.rotation, params)
+        t["evaluations_per_s"] = n / t["run_s"]
+        out[f"gain_batch_{n}"] = t
+
+    # Trials per second (GS-NBV, the paper study's planner) at several batch sizes.
+    batches = [int(b) for b in args.trial_batches.split(",") if b] or (
+        [1, 4] if args.quick else [1, 64, 256, 1024])
+    scenes = runner.stack([s])
+    for b in batches:
+        items = [runner.BatchItem(seed=i, scene=0) for i in range(b)]
+        try:
+            _, log, timing = runner.run_trials(ctx, scenes, runner.stack([params]), items,
+                                               chunk_size=b)
+        except Exception as err:  # noqa: BLE001 - out of device memory is a result too
+            out[f"trials_batch_{b}"] = {"error": f"{type(err).__name__}: {str(err)[:200]}"}
+            continue
+        views = int(np.asarray(log.taken).sum())
+        out[f"trials_batch_{b}"] = {"compile_s": timing.compile_s, "run_s": timing.run_s,
+                                    "trials_per_s": b / timing.run_s,
+                                    "views_per_s": views / timing.run_s}
+        print(f"trials batch {b}: {out[f'trials_batch_{b}']}", flush=True)
+    path = args.out or pathlib.Path("results") / (
+        f"perf-{'cpu' if jax.default_backend() == 'cpu' else 'gpu'}") / "perf.json"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    io.write_json(path, out)
+    for k, v in out.items():
+        if isinstance(v, dict) and "run_s" in v:
+            print(f"{k:24s} run {1e3 * v['run_s']:10.3f} ms  compile {v['compile_s']:6.1f} s")
+    print(f"c_multiray {out['c_multiray_s']:.4f} s, octomap {out['octomap_insert_s']} s")
+    print(f"wrote {path}")
+
+
+if __name__ == "__main__":
+    main()

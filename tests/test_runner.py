@@ -1,0 +1,116 @@
+"""The batched runner: batch == one at a time, device count and seeds do not change results."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+
+from gsnbv_jax import config, records, runner, trial
+
+FLOAT_TOL = 1e-5  # DESIGN.md: across batch layouts floats agree within 1e-5
+SMALL = dict(max_iterations=2, ik_iterations=30, ik_restarts=4, scnbvp_pool=16)
+DISCRETE = ("success", "iterations", "failure_reason")
+
+
+def _rows(result, log, planner, items, names):
+    trials = [records.trial_row(result, planner, names[it.scene], it.seed, index=i)
+              for i, it in enumerate(items)]
+    views = [r for i, it in enumerate(items)
+             for r in records.view_rows(log, planner, names[it.scene], it.seed, index=i)]
+    return trials, views
+
+
+def _same(a: list[dict], b: list[dict]):
+    assert len(a) == len(b)
+    for x, y in zip(a, b, strict=True):
+        assert x.keys() == y.keys()
+        for k in x:
+            if isinstance(x[k], float):
+                assert abs(x[k] - y[k]) <= FLOAT_TOL, (k, x[k], y[k])
+            else:
+                assert x[k] == y[k], (k, x[k], y[k])
+
+
+@pytest.fixture(scope="module")
+def setup(paper_scenes):
+    cfg = config.preset("quick", planner="gsnbv", **SMALL)
+    from gsnbv_jax.study import stacked_scenes
+
+    loaded = (paper_scenes[1], paper_scenes[2])
+    scenes = stacked_scenes(loaded)
+    ctx = trial.make_context(cfg.static, loaded[0].scene)
+    names = [s.name for s in loaded]
+    return cfg, ctx, scenes, names
+
+
+def test_batch_equals_one_at_a_time(setup):
+    cfg, ctx, scenes, names = setup
+    items = [runner.BatchItem(seed=s, scene=g) for g in (0, 1) for s in (0, 1)]
+    params = runner.stack([cfg.params])
+    batched = runner.run_trials(ctx, scenes, params, items, chunk_size=4)
+    single = runner.run_trials(ctx, scenes, params, items, chunk_size=1)
+    t_b, v_b = _rows(*batched[:2], "gsnbv", items, names)
+    t_s, v_s = _rows(*single[:2], "gsnbv", items, names)
+    _same(t_b, t_s)
+    _same(v_b, v_s)
+    assert batched[2].chunks == 1 and single[2].chunks == 4
+    # Same seed, same layout: identical CSV text.
+    again = runner.run_trials(ctx, scenes, params, items, chunk_size=4)
+    t_a, v_a = _rows(*again[:2], "gsnbv", items, names)
+    assert records.csv_text(t_a, records.TRIAL_FIELDS) == records.csv_text(t_b,
+                                                                          records.TRIAL_FIELDS)
+    assert records.csv_text(v_a, records.VIEW_FIELDS) == records.csv_text(v_b,
+                                                                         records.VIEW_FIELDS)
+
+
+def test_noise_off_makes_gsnbv_trials_identical(setup):
+    cfg, ctx, scenes, names = setup
+    items = [runner.BatchItem(seed=s, scene=0) for s in range(3)]
+    params = runner.stack([cfg.params.replace(noise_on=0.0)])
+    result, log, _ = runner.run_trials(ctx, scenes, params, items, chunk_size=3)
+    trials, views = _rows(result, log, "gsnbv", items, names)
+    strip = lambda r: {k: v for k, v in r.items() if k != "seed"}  # noqa: E731
+    assert all(strip(t) == strip(trials[0]) for t in trials)
+    per_seed = [[strip(v) for v in views if v["seed"] == s] for s in range(3)]
+    assert per_seed[0] == per_seed[1] == per_seed[2]
+
+
+SCRIPT = textwrap.dedent("""
+    import json, sys
+    from gsnbv_jax import config, records, runner, scene, trial
+    from gsnbv_jax.study import stacked_scenes
+    import jax
+    assert jax.local_device_count() == 4, jax.local_device_count()
+    cfg = config.preset("quick", planner="gsnbv", **json.loads(sys.argv[1]))
+    loaded = (scene.load_paper_scene(1), scene.load_paper_scene(2))
+    ctx = trial.make_context(cfg.static, loaded[0].scene)
+    items = [runner.BatchItem(seed=s, scene=g) for g in (0, 1) for s in (0, 1)]
+    result, log, timing = runner.run_trials(ctx, stacked_scenes(loaded),
+                                            runner.stack([cfg.params]), items, chunk_size=4)
+    rows = [records.trial_row(result, "gsnbv", loaded[it.scene].name, it.seed, index=i)
+            for i, it in enumerate(items)]
+    print("ROWS" + json.dumps({"rows": rows, "devices": timing.devices}))
+""")
+
+
+def test_four_host_devices_give_the_same_trials(setup):
+    cfg, ctx, scenes, names = setup
+    items = [runner.BatchItem(seed=s, scene=g) for g in (0, 1) for s in (0, 1)]
+    result, log, _ = runner.run_trials(ctx, scenes, runner.stack([cfg.params]), items,
+                                       chunk_size=4)
+    here, _ = _rows(result, log, "gsnbv", items, names)
+    env = dict(os.environ, XLA_FLAGS="--xla_force_host_platform_device_count=4",
+               JAX_PLATFORMS="cpu")
+    out = subprocess.run([sys.executable, "-c", SCRIPT, json.dumps(SMALL)], env=env,
+                         capture_output=True, text=True, timeout=900)
+    assert out.returncode == 0, out.stderr[-2000:]
+    payload = json.loads(out.stdout.split("ROWS", 1)[1])
+    assert payload["devices"] == 4
+    _same(here, payload["rows"])
+    assert np.all([r["success"] in (True, False) for r in here])
