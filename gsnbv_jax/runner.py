@@ -57,7 +57,8 @@ def default_chunk_size(static, n_items: int, n_devices: int) -> int:
     """
     if jax.default_backend() == "cpu":
         return n_devices
-    budget = 2e9 * n_devices
+    stats = jax.local_devices()[0].memory_stats() or {}
+    budget = 0.4 * stats.get("bytes_limit", 16e9) * n_devices
     voxels = (0.42 * 0.45 * 0.84) / static.voxel_size**3
     per_trial = voxels * 9 * 3 + static.image_size**2 * 64  # map + loop copies + images
     cap = max(1, int(budget // per_trial))
