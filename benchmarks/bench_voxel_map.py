@@ -109,7 +109,7 @@ def bench_profile(name, repeats):
         "rays": rays_n,
         "returns": int(np.isfinite(depth).sum()),
         "max_steps": static.derived_dda_steps(),
-        "rays_per_chunk": static.map_rays_per_chunk,
+        "rays_per_chunk": static.map_chunk(rays_n),
         "compile_s": compile_s,
         "update_s_median": run_s,
         "update_s_all": times,

@@ -8,6 +8,10 @@ from __future__ import annotations
 
 import contextlib
 import io as _io
+import os
+
+# Headless rendering by default; set before mujoco is imported, which reads it then.
+os.environ.setdefault("MUJOCO_GL", "egl")
 
 # mujoco.mjx prints "Failed to import warp" on stdout when imported; keep it out of
 # machine-read output (TOOLCHAIN.md).

@@ -54,7 +54,10 @@ class StaticConfig:
     resample_tries: int = 4  # offsets 1/2, 1/4, 3/4, 1/8 of a spacing
     queue_capacity: int = 4 * 5 * 10
     dda_max_steps: int = 0  # 0 = derived from far range, field of view and voxel size
-    map_rays_per_chunk: int = 1024  # rays traversed at once in the map update (speed only)
+    # Work sizes (speed only, never results). 0 = by backend: small chunks keep the
+    # CPU's caches warm; a GPU wants every ray at once (each chunk is a kernel launch).
+    map_rays_per_chunk: int = 0
+    render_rows_per_chunk: int = 0
     gnbv_samples_per_ray: int = 128
     gnbv_ray_stride: int = 1  # use every k-th pixel row/col for the GNBV gain
     scnbvp_pool: int = 64  # candidates drawn per sphere before filtering
@@ -81,6 +84,20 @@ class StaticConfig:
 
     def kernel(self, name: str) -> int:
         return scaled_kernel(getattr(self, f"{name}_kernel_640"), self.image_size)
+
+    def map_chunk(self, n_rays: int) -> int:
+        if self.map_rays_per_chunk:
+            return min(self.map_rays_per_chunk, n_rays)
+        return min(1024, n_rays) if jax.default_backend() == "cpu" else n_rays
+
+    def render_chunk(self) -> int:
+        """Image rows ray-cast per step; always a divisor of image_size."""
+        rows = self.render_rows_per_chunk or (
+            32 if jax.default_backend() == "cpu" else self.image_size)
+        rows = min(rows, self.image_size)
+        while self.image_size % rows:
+            rows -= 1
+        return rows
 
     def derived_dda_steps(
         self, far: float = 0.72, near: float = 0.03, focal_640: float = 462.14

@@ -28,12 +28,12 @@ TRUNK_X, TRUNK_Y = PAPER_ROOT[0], PAPER_ROOT[1]
 # The occluder: a leaf hanging 5 cm in front of the fruit (seen from the initial
 # camera), facing the camera, whose upper edge crosses the fruit so about 28 % of
 # the fruit silhouette (its narrow top) stays visible above it.
-FRONT_LEAF = Leaf(center=(FX + 0.004, FY + 0.050, FZ - 0.0140), half_length=0.056,
+FRONT_LEAF = Leaf(center=(FX - 0.008, FY + 0.050, FZ - 0.0130), half_length=0.048,
                   half_width=0.023, yaw=0.08, pitch=0.0, roll=HALF_PI)
 
 # A second leaf 7 cm to the fruit's +x side hides it from the start of the
 # reachable arc (theta near 0), so the ring's first sample is not a free win.
-SIDE_LEAF = Leaf(center=(FX + 0.07, FY - 0.022, FZ + 0.004), half_length=0.032,
+SIDE_LEAF = Leaf(center=(FX + 0.07, FY - 0.055, FZ + 0.004), half_length=0.032,
                  half_width=0.03, yaw=HALF_PI + 0.15, pitch=0.0, roll=HALF_PI)
 
 # The rest of the canopy: kept away from the fruit (>= 8 cm) so that, beyond the

@@ -26,7 +26,6 @@ from gsnbv_jax.types import (
 )
 
 _MIN_VAL = 1e-12  # MuJoCo's mjMINVAL: directions closer to parallel than this never hit
-ROW_CHUNK = 32  # image rows ray-cast at once: bounds the rays x geoms temporaries
 
 
 def _closest_approach_root(o, d, radius_sq, dims):
@@ -129,7 +128,7 @@ def render(
     """Noise-free z-depth (inf = no return before ``far``) and class labels for one pose."""
     size = static.image_size
     rays = camera.pixel_rays_world(pose, static, params)
-    chunk = ROW_CHUNK if size % ROW_CHUNK == 0 else 1
+    chunk = static.render_chunk()
     rays = rays.reshape(size // chunk, chunk * size, 3)
 
     def cast_block(block):

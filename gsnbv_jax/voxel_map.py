@@ -157,7 +157,7 @@ def frame_observations(
 
     # Misses: rays in chunks; a start == end ray (skipped or padding) walks nothing.
     max_steps = static.derived_dda_steps()
-    chunk = min(static.map_rays_per_chunk, rays.shape[0])
+    chunk = static.map_chunk(rays.shape[0])
     pad = (-rays.shape[0]) % chunk
     starts = jnp.concatenate([starts, jnp.zeros((pad, 3), starts.dtype)]).reshape(-1, chunk, 3)
     ends = jnp.concatenate([ends, jnp.zeros((pad, 3), ends.dtype)]).reshape(-1, chunk, 3)

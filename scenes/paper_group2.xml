@@ -20,8 +20,8 @@
     <geom name="branch_2" type="capsule" size="0.005" fromto="0.01 -0.5 0.45 -0.06 -0.42 0.4" material="bark"/>
     <geom name="branch_3" type="capsule" size="0.005" fromto="0.01 -0.5 0.38 0.07 -0.45 0.36" material="bark"/>
     <geom name="branch_4" type="capsule" size="0.004" fromto="0.01 -0.5 0.6 -0.06 -0.62 0.64" material="bark"/>
-    <geom name="leaf_0" type="ellipsoid" size="0.056 0.023 0.001" pos="0.014 -0.31 0.545" quat="0.706541 0.706541 0.0282767 0.0282767" material="leaf"/>
-    <geom name="leaf_1" type="ellipsoid" size="0.032 0.03 0.001" pos="0.08 -0.382 0.563" quat="0.46113 0.46113 0.536059 0.536059" material="leaf"/>
+    <geom name="leaf_0" type="ellipsoid" size="0.048 0.023 0.001" pos="0.002 -0.31 0.546" quat="0.706541 0.706541 0.0282767 0.0282767" material="leaf"/>
+    <geom name="leaf_1" type="ellipsoid" size="0.032 0.03 0.001" pos="0.08 -0.415 0.563" quat="0.46113 0.46113 0.536059 0.536059" material="leaf"/>
     <geom name="leaf_2" type="ellipsoid" size="0.07 0.028 0.001" pos="0.07 -0.47 0.64" quat="0.961256 0.165339 -0.0672043 0.210079" material="leaf"/>
     <geom name="leaf_3" type="ellipsoid" size="0.065 0.025 0.001" pos="-0.05 -0.45 0.63" quat="0.363945 0.0262454 0.202686 0.908721" material="leaf"/>
     <geom name="leaf_4" type="ellipsoid" size="0.075 0.03 0.001" pos="0.04 -0.58 0.62" quat="0.811574 -0.120142 -0.257629 0.510432" material="leaf"/>

@@ -32,12 +32,15 @@ def _check(loaded, static, params, render_fn):
     for pose in _poses(loaded):
         depth, labels = (np.asarray(a) for a in render_fn(loaded.scene, pose, static, params))
         ref_depth, ref_labels = c_depth_and_labels(loaded, pose, static, params)
-        # A pixel agrees when its label and its return / no-return state both match;
-        # where it has a return, the depth must then be within DEPTH_TOL_M.
-        agree = (labels == ref_labels) & (np.isfinite(depth) == np.isfinite(ref_depth))
+        # A pixel agrees when its label matches and both have no return or both have
+        # returns within DEPTH_TOL_M. Grazing rays at a thin leaf's rim may hit the leaf
+        # in one and what lies behind it in the other: such pixels spend the same
+        # 0.1 % budget as label flips.
+        both = np.isfinite(depth) & np.isfinite(ref_depth)
+        close = np.where(both, np.abs(np.where(both, depth - ref_depth, 0.0)) <= DEPTH_TOL_M,
+                         np.isfinite(depth) == np.isfinite(ref_depth))
+        agree = (labels == ref_labels) & close
         assert agree.mean() >= MIN_LABEL_AGREEMENT
-        both = agree & np.isfinite(depth)
-        assert np.abs(depth[both] - ref_depth[both]).max() <= DEPTH_TOL_M
         assert (labels == 1).sum() > 0 or pose is not loaded.scene.initial_pose
 
 
