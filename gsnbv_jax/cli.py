@@ -189,6 +189,36 @@ def report(
     print(f"wrote {folder}/table3.md, table2.md, fig_unoccluded.png, fig_views.png")
 
 
+@app.command()
+def family(
+    seed: Annotated[int, typer.Option(help="family seed")] = 0,
+    count: Annotated[int, typer.Option(help="trees to generate")] = 10,
+    quick: Annotated[bool, typer.Option(help="judge solvability at the quick preset")] = False,
+    out: Annotated[pathlib.Path | None, typer.Option(help="output folder")] = None,
+) -> None:
+    """Generate a seeded scene family; keep the trees with an oracle view (SPEC §1, §8)."""
+    from gsnbv_jax import config, io, scene_family
+
+    if seed < 0:
+        raise UserError(f"--seed must be >= 0, got {seed}")
+    if not 1 <= count <= 100_000:
+        raise UserError(f"--count must be in [1, 100000], got {count}")
+    out_dir = io.prepare_out_dir(out or pathlib.Path("runs") / f"family{seed}")
+    cfg = config.preset("quick" if quick else "paper")
+    layouts = scene_family.generate_family(seed, count)
+
+    def progress(name: str, views: int) -> None:
+        print(f"{name}: {views} oracle views" + ("" if views else " (dropped)"), flush=True)
+
+    kept = scene_family.keep_solvable(layouts, cfg.static, cfg.params, progress)
+    for item in kept:
+        io.atomic_write_text(out_dir / f"{item.name}.xml", item.xml)
+    io.write_json(out_dir / "family.json", {
+        "seed": seed, "generated": count, "kept": len(kept), "preset": "quick" if quick else
+        "paper", "scenes": [{k: v for k, v in vars(item).items() if k != "xml"} for item in kept]})
+    print(f"kept {len(kept)} of {count}; wrote {out_dir}/family.json and {len(kept)} MJCF files")
+
+
 @app.command("build-scenes")
 def build_scenes(
     out: Annotated[pathlib.Path, typer.Option(help="folder for the MJCF files")] = pathlib.Path(
