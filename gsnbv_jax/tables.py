@@ -58,7 +58,10 @@ def table2(manifest: dict) -> str:
         for stage in STAGES:
             ours = stages[stage]["run_s"]
             paper = ref.get(stage)
-            ratio = (f"{paper / ours:,.0f}×" if paper and ours > 0 else "—")
+            ratio = "—"
+            if paper and ours > 0:
+                r = paper / ours
+                ratio = f"{r:,.0f}×" if r >= 10 else f"{r:.2f}×"
             lines.append(f"| {metrics.PLANNER_TITLES.get(planner, planner)} | "
                          f"{STAGE_TITLES[stage]} | {1e3 * ours:.3f} | "
                          f"{stages[stage]['compile_s']:.2f} | "
