@@ -23,7 +23,16 @@ import numpy as np
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
 
 from gsnbv_jax import (  # noqa: E402
-    config, detector, geometry, io, perception, render, runner, scene, trial, visibility,
+    config,
+    detector,
+    geometry,
+    io,
+    perception,
+    render,
+    runner,
+    scene,
+    trial,
+    visibility,
     voxel_map,
 )
 from gsnbv_jax.types import Pose  # noqa: E402
