@@ -32,10 +32,12 @@ def main() -> None:
         cfg = config.preset("paper")
         static = dataclasses.replace(cfg.static, image_size=size)
         params = cfg.params
-        one = timed(lambda p, pa: render.render(s, p, static, pa), s.initial_pose, params)
+        def view(pose, params, static=static):
+            return render.render(s, pose, static, params)
+
+        one = timed(view, s.initial_pose, params)
         poses = ring_poses(s, args.batch)
-        many = timed(jax.vmap(lambda p, pa: render.render(s, p, static, pa), in_axes=(0, None)),
-                     poses, params, repeats=3)
+        many = timed(jax.vmap(view, in_axes=(0, None)), poses, params, repeats=3)
         c_s = min(c_multiray_s(loaded, s.initial_pose, static, params) for _ in range(3))
         out[f"{size}"] = {"one_pose": one, "batch": many,
                           "batch_per_view_s": many["run_s"] / args.batch,
