@@ -124,9 +124,19 @@ def bench(
     stages: Annotated[bool, typer.Option(help="time Table II's sub-processes")] = True,
     figures: Annotated[bool, typer.Option(
         help="draw the figures (off: tables only; `gsnbv report DIR` draws them later)")] = True,
+    distributed: Annotated[bool, typer.Option(
+        help="join a multi-process run through jax.distributed")] = False,
+    coordinator: Annotated[str, typer.Option(help="host:port of process 0")] = "127.0.0.1:12355",
+    num_processes: Annotated[int, typer.Option(help="processes in the run")] = 1,
+    process_id: Annotated[int, typer.Option(help="this process, 0 .. num-processes - 1")] = 0,
 ) -> None:
     """The paper's study: planners x groups x seeded trials, batched; tables and figures."""
     import jax
+
+    if distributed:
+        from gsnbv_jax.runner import init_distributed
+
+        init_distributed(coordinator, num_processes, process_id)
 
     from gsnbv_jax import config, io, study
     from gsnbv_jax import scene as scene_mod
@@ -157,6 +167,8 @@ def bench(
         manifest = study.run_study(plan, out_dir, " ".join(["gsnbv", *sys.argv[1:]]), progress)
     finally:
         bar.close()
+    if jax.process_index() != 0:
+        return
     print((out_dir / "table3.md").read_text())
     print(f"{total} trials on {manifest['device_kind']}: compile {manifest['compile_s']:.1f} s, "
           f"batched run {manifest['run_s']:.1f} s, wall {manifest['wall_s']:.1f} s")

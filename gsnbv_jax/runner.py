@@ -79,11 +79,47 @@ def make_batched(ctx: trial.TrialContext) -> Callable:
     return jax.jit(jax.vmap(one))
 
 
+def init_distributed(coordinator: str, num_processes: int, process_id: int) -> None:
+    """Join a multi-process run (one process a host; CPU collectives through gloo)."""
+    if not 1 <= num_processes <= 65536:
+        raise ValueError(f"--num-processes must be in [1, 65536], got {num_processes}")
+    if not 0 <= process_id < num_processes:
+        raise ValueError(f"--process-id must be in [0, {num_processes - 1}], got {process_id}")
+    jax.config.update("jax_cpu_collectives_implementation", "gloo")
+    jax.distributed.initialize(coordinator_address=coordinator, num_processes=num_processes,
+                               process_id=process_id)
+
+
 def run_trials(
     ctx: trial.TrialContext, scenes: Scene, params: Params, items: Sequence[BatchItem],
     chunk_size: int = 0, progress: Callable[[int], None] | None = None,
 ) -> tuple[trial.TrialResult, trial.ViewLog, BatchTiming]:
-    """Run every item; ``scenes``/``params`` are stacked (leading axis) pytrees."""
+    """Run every item; ``scenes``/``params`` are stacked (leading axis) pytrees.
+
+    Under ``jax.distributed`` each process runs items p, p + P, p + 2P, ... on its
+    local devices and every process gets all results back (in item order).
+    """
+    count, index = jax.process_count(), jax.process_index()
+    if count == 1:
+        return _run_local(ctx, scenes, params, items, chunk_size, progress)
+    from jax.experimental import multihost_utils
+
+    mine = list(items[index::count])
+    per = -(-len(items) // count)
+    mine += [mine[0]] * (per - len(mine))  # equal shapes for the all-gather
+    result, log, timing = _run_local(ctx, scenes, params, mine, chunk_size, progress)
+    gathered = multihost_utils.process_allgather((result, log))  # (P, per, ...)
+    order = [(i % count, i // count) for i in range(len(items))]
+    result, log = jax.tree.map(lambda a: np.stack([np.asarray(a)[p, j] for p, j in order]),
+                               gathered)
+    timing.trials = len(items)
+    return result, log, timing
+
+
+def _run_local(
+    ctx: trial.TrialContext, scenes: Scene, params: Params, items: Sequence[BatchItem],
+    chunk_size: int = 0, progress: Callable[[int], None] | None = None,
+) -> tuple[trial.TrialResult, trial.ViewLog, BatchTiming]:
     devices = jax.local_device_count()
     chunk = chunk_size or default_chunk_size(ctx.static, len(items), devices)
     chunk = int(-(-chunk // devices) * devices)

@@ -82,13 +82,10 @@ def run_study(plan: StudyPlan, out_dir: pathlib.Path, command: str, progress=Non
             name = plan.scenes[item.scene].name
             trial_rows.append(records.trial_row(result, planner, name, item.seed, index=i))
             view_rows += records.view_rows(log, planner, name, item.seed, index=i)
-        if plan.time_stages:
+        if plan.time_stages and jax.process_index() == 0:
             first_scene = jax.tree.map(lambda a: a[0], scenes)
             stage_times[planner] = stage_timing.time_stages(ctx, first_scene, params)
     wall = time.perf_counter() - t_start
-    io.atomic_write_text(out_dir / "trials.csv", records.csv_text(trial_rows,
-                                                                 records.TRIAL_FIELDS))
-    io.atomic_write_text(out_dir / "views.csv", records.csv_text(view_rows, records.VIEW_FIELDS))
     static = config.preset(plan.preset).static
     manifest = io.manifest(
         command, preset=plan.preset, image_size=static.image_size, voxel_size=static.voxel_size,
@@ -98,10 +95,16 @@ def run_study(plan: StudyPlan, out_dir: pathlib.Path, command: str, progress=Non
         batch={p: t for p, t in timings.items()},
         compile_s=sum(t["compile_s"] for t in timings.values()),
         run_s=sum(t["run_s"] for t in timings.values()),
-        wall_s=wall, stage_times=stage_times,
+        wall_s=wall, stage_times=stage_times, processes=jax.process_count(),
         chunking="trials of one planner run in chunks of chunk_size per compiled call; "
-                 "each chunk's batch axis is sharded over all local devices",
+                 "each chunk's batch axis is sharded over all local devices; under "
+                 "jax.distributed process p runs items p, p + P, ...",
     )
+    if jax.process_index() != 0:  # one writer
+        return manifest
+    io.atomic_write_text(out_dir / "trials.csv", records.csv_text(trial_rows,
+                                                                 records.TRIAL_FIELDS))
+    io.atomic_write_text(out_dir / "views.csv", records.csv_text(view_rows, records.VIEW_FIELDS))
     io.write_json(out_dir / "manifest.json", manifest)
     write_report(out_dir, {s.name: s for s in plan.scenes}, plan.figures)
     return manifest
