@@ -7,6 +7,7 @@ and differentiate; host code may call them with numpy arrays too.
 from __future__ import annotations
 
 import jax.numpy as jnp
+import numpy as np
 from jaxtyping import Array, Float
 
 from gsnbv_jax.types import Pose
@@ -69,8 +70,9 @@ def mat_to_quat(m: Float[Array, "3 3"]) -> Float[Array, 4]:
 
 
 # MuJoCo cameras look along their -z with +y up; the CV camera looks along +z with
-# +y down, so R_world_cv = R_world_mj @ diag(1, -1, -1).
-MJ_FROM_CV = jnp.diag(jnp.array([1.0, -1.0, -1.0]))
+# +y down, so R_world_cv = R_world_mj @ diag(1, -1, -1). numpy, so that importing the
+# package starts no JAX backend (jax.distributed.initialize must come first).
+MJ_FROM_CV = np.diag([1.0, -1.0, -1.0]).astype(np.float32)
 
 
 def mujoco_camera_to_pose(position: Float[Array, 3], xmat: Float[Array, "3 3"]) -> Pose:
