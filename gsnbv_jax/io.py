@@ -76,13 +76,19 @@ def write_png(path: pathlib.Path, image: np.ndarray) -> None:
 
 
 def git_commit() -> str:
+    """The checkout's commit (+ "-dirty"), or $GSNBV_GIT_COMMIT where there is no git
+    history (the GPU machine receives a bare copy of the working tree)."""
+    if os.environ.get("GSNBV_GIT_COMMIT"):
+        return os.environ["GSNBV_GIT_COMMIT"]
     try:
         here = pathlib.Path(__file__).resolve().parent
         out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True,
                              text=True, timeout=10)
         dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"],
                                cwd=here, capture_output=True, text=True, timeout=10)
-        commit = out.stdout.strip() or "unknown"
+        commit = out.stdout.strip()
+        if out.returncode != 0 or len(commit) != 40:
+            return "unknown"
         return commit + ("-dirty" if dirty.stdout.strip() else "")
     except (OSError, subprocess.SubprocessError):
         return "unknown"
