@@ -37,7 +37,8 @@ def _check(loaded, static, params, render_fn):
         # in one and what lies behind it in the other: such pixels spend the same
         # 0.1 % budget as label flips.
         both = np.isfinite(depth) & np.isfinite(ref_depth)
-        close = np.where(both, np.abs(np.where(both, depth - ref_depth, 0.0)) <= DEPTH_TOL_M,
+        gap = np.subtract(depth, ref_depth, out=np.zeros(depth.shape), where=both)
+        close = np.where(both, np.abs(gap) <= DEPTH_TOL_M,
                          np.isfinite(depth) == np.isfinite(ref_depth))
         agree = (labels == ref_labels) & close
         assert agree.mean() >= MIN_LABEL_AGREEMENT
