@@ -14,7 +14,6 @@ Group 2 board. Compile time is reported apart; run time is the median of ``--rep
 from __future__ import annotations
 
 import argparse
-import importlib.metadata
 import json
 import os
 import platform
@@ -28,7 +27,7 @@ import mujoco
 import numpy as np
 
 from gsnbv_jax import arm as arm_lib
-from gsnbv_jax import geometry
+from gsnbv_jax import geometry, io
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.types import GEOM_BOX, NO_GEOM, Pose, Scene
 
@@ -124,13 +123,6 @@ def bench(repeats: int, static: StaticConfig) -> dict:
     return rows
 
 
-def _version(pkg):
-    try:
-        return importlib.metadata.version(pkg)
-    except importlib.metadata.PackageNotFoundError:
-        return None
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default="results/foundation-cpu/arm.json")
@@ -148,7 +140,7 @@ def main():
         "platform": device.platform,
         "cpu_count": os.cpu_count(),
         "machine": platform.processor() or platform.machine(),
-        "versions": {p: _version(p) for p in ("jax", "jaxlib", "numpy", "mujoco", "mujoco-mjx")},
+        "versions": io.package_versions(("jax", "jaxlib", "numpy", "mujoco", "mujoco-mjx")),
         "python": platform.python_version(),
         "results": rows,
     }

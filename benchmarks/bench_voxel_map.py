@@ -13,7 +13,6 @@ with a range limit that clears them.
 from __future__ import annotations
 
 import argparse
-import importlib.metadata
 import json
 import os
 import platform
@@ -25,7 +24,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from gsnbv_jax import camera, config, geometry
+from gsnbv_jax import camera, config, geometry, io
 from gsnbv_jax import voxel_map as vm
 from gsnbv_jax.traversal import grid_spec
 
@@ -119,13 +118,6 @@ def bench_profile(name, repeats):
     }
 
 
-def _version(pkg):
-    try:
-        return importlib.metadata.version(pkg)
-    except importlib.metadata.PackageNotFoundError:
-        return None
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default="results/perception-cpu/voxel_map.json")
@@ -141,7 +133,7 @@ def main():
         "platform": device.platform,
         "cpu_count": os.cpu_count(),
         "machine": platform.processor() or platform.machine(),
-        "versions": {p: _version(p) for p in ("jax", "jaxlib", "numpy", "pyoctomap")},
+        "versions": io.package_versions(("jax", "jaxlib", "numpy", "pyoctomap")),
         "python": platform.python_version(),
         "results": rows,
     }

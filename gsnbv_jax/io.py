@@ -94,6 +94,19 @@ def git_commit() -> str:
         return "unknown"
 
 
+def package_versions(names) -> dict[str, str | None]:
+    """Installed versions of the named distributions (None where absent)."""
+    import importlib.metadata
+
+    out: dict[str, str | None] = {}
+    for name in names:
+        try:
+            out[name] = importlib.metadata.version(name)
+        except importlib.metadata.PackageNotFoundError:
+            out[name] = None
+    return out
+
+
 def environment() -> dict[str, Any]:
     """Versions and the device, for manifests and benchmark files."""
     import jax

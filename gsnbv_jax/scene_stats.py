@@ -7,9 +7,7 @@ import dataclasses
 import jax.numpy as jnp
 from jaxtyping import Array, Float, Int
 
-from gsnbv_jax.config import Params, StaticConfig
-from gsnbv_jax.render import render
-from gsnbv_jax.types import AVOCADO, BACKGROUND, NO_GEOM, Pose, Scene
+from gsnbv_jax.types import AVOCADO, BACKGROUND, NO_GEOM, Scene
 
 
 def without_occluders(scene: Scene) -> Scene:
@@ -23,11 +21,3 @@ def visible_fraction(
 ) -> Float[Array, ""]:
     """Visible fruit pixels over the fruit's pixels with every occluder removed."""
     return jnp.sum(labels == AVOCADO) / jnp.maximum(jnp.sum(unoccluded_labels == AVOCADO), 1)
-
-
-def initial_view_fraction(
-    scene: Scene, pose: Pose, static: StaticConfig, params: Params
-) -> Float[Array, ""]:
-    _, labels = render(scene, pose, static, params)
-    _, clear = render(without_occluders(scene), pose, static, params)
-    return visible_fraction(labels, clear)
