@@ -102,6 +102,13 @@ def main() -> None:
     ctx = trial.make_context(static, s)
     grid = ctx.plan.grid
     out: dict = {"preset": "quick" if args.quick else "paper", **io.environment()}
+    path = args.out or pathlib.Path("results") / (
+        f"perf-{'cpu' if jax.default_backend() == 'cpu' else 'gpu'}") / "perf.json"
+    path.parent.mkdir(parents=True, exist_ok=True)
+
+    def save() -> None:
+        # Written after every section, so a run cut off by a time limit keeps what it measured.
+        io.write_json(path, out)
     pose = s.initial_pose
 
     # One view: render + detect + perceive + map update, batch 1.
@@ -123,6 +130,7 @@ def main() -> None:
     out["one_view_1"] = timed(one_view, jax.random.key(0), vmap0, pose, params)
     out["c_multiray_s"] = c_multiray_s(loaded, pose, static, params)
     out["octomap_insert_s"] = octomap_insert_s(depth, pose, static, params, static.voxel_size)
+    save()
 
     # Batched rendering: views per second.
     for b in ([1, 8] if args.quick else [1, 8, 64]):
@@ -130,6 +138,7 @@ def main() -> None:
         out[f"render_batch_{b}"] = timed(
             jax.vmap(lambda p, pa: render.render(s, p, static, pa), in_axes=(0, None)),
             poses, params)
+    save()
 
     # Candidate evaluations per second: G_sem over N candidates on a map after 3 views.
     state = jax.jit(lambda k, sc, pa: trial.reset(k, ctx, sc, pa))(jax.random.key(0), s, params)
@@ -148,6 +157,7 @@ def main() -> None:
         t = timed(gain, poses.position, poses.rotation, params)
         t["evaluations_per_s"] = n / t["run_s"]
         out[f"gain_batch_{n}"] = t
+        save()
 
     # Trials per second (GS-NBV, the paper study's planner) at several batch sizes.
     batches = [int(b) for b in args.trial_batches.split(",") if b] or (
@@ -166,10 +176,7 @@ def main() -> None:
                                     "trials_per_s": b / timing.run_s,
                                     "views_per_s": views / timing.run_s}
         print(f"trials batch {b}: {out[f'trials_batch_{b}']}", flush=True)
-    path = args.out or pathlib.Path("results") / (
-        f"perf-{'cpu' if jax.default_backend() == 'cpu' else 'gpu'}") / "perf.json"
-    path.parent.mkdir(parents=True, exist_ok=True)
-    io.write_json(path, out)
+        save()
     for k, v in out.items():
         if isinstance(v, dict) and "run_s" in v:
             print(f"{k:24s} run {1e3 * v['run_s']:10.3f} ms  compile {v['compile_s']:6.1f} s")
