@@ -1,4 +1,4 @@
-"""The ``gsnbv`` command line: scene, build-scenes (run, bench and sweep follow)."""
+"""The ``gsnbv`` command line: scene, run, bench, report, sweep, family, build-scenes."""
 
 from __future__ import annotations
 
@@ -231,6 +231,60 @@ def family(
     print(f"kept {len(kept)} of {count}; wrote {out_dir}/family.json and {len(kept)} MJCF files")
 
 
+@app.command()
+def sweep(
+    file: Annotated[pathlib.Path, typer.Argument(help="a sweep file (TOML), e.g. sweeps/*.toml")],
+    out: Annotated[pathlib.Path | None, typer.Option(
+        help="output folder (default results/sweeps/<name>[-quick]-<cpu|gpu>)")] = None,
+    quick: Annotated[bool, typer.Option(help="the quick preset, whatever the file says")] = False,
+    force: Annotated[bool, typer.Option(
+        help="discard a different sweep's results in --out")] = False,
+    chunk: Annotated[int, typer.Option(help="trials per compiled call (0 = automatic)")] = 0,
+) -> None:
+    """Run a sweep file: points x scenes x seeds, batched, resumable (run again to continue)."""
+    from gsnbv_jax import sweep_spec
+
+    if chunk < 0:
+        raise UserError(f"--chunk must be >= 0 (0 = automatic), got {chunk}")
+    spec, text = sweep_spec.load(file, "quick" if quick else None)
+    import jax
+
+    from gsnbv_jax import sweep as sweep_mod
+
+    device = "cpu" if jax.default_backend() == "cpu" else "gpu"
+    out_dir = out or pathlib.Path("results") / "sweeps" / (
+        f"{spec.name}{'-quick' if spec.preset == 'quick' else ''}-{device}")
+    from tqdm import tqdm
+
+    bar = tqdm(unit="trial", desc=spec.name, dynamic_ncols=True)
+
+    def progress(n: int, total: int) -> None:
+        if bar.total != total:
+            bar.total = total
+            bar.n = n  # trials already in the folder
+            bar.refresh()
+        else:
+            bar.update(n)
+
+    try:
+        outcome = sweep_mod.run_sweep(spec, text, out_dir, " ".join(["gsnbv", *sys.argv[1:]]),
+                                      force=force, chunk_size=chunk, progress=progress,
+                                      log=bar.write)
+    finally:
+        bar.close()
+    manifest = outcome["manifest"]
+    if outcome["ran"] == 0:
+        print(f"nothing left to do: all {manifest['trials']} trials of {spec.name} are in "
+              f"{out_dir}")
+        return
+    print((out_dir / "summary.md").read_text())
+    print(f"{outcome['ran']} trials run ({manifest['trials']} in all, {manifest['points']} "
+          f"points, {manifest['compiles']} compiles) on {manifest['device_kind']}: compile "
+          f"{manifest['compile_s']:.1f} s, batched run {manifest['run_s']:.1f} s")
+    print(f"wrote {out_dir}/manifest.json, trials.csv, points.csv, summary.md"
+          + "".join(f", {f}" for f in manifest["figures"]))
+
+
 @app.command("build-scenes")
 def build_scenes(
     out: Annotated[pathlib.Path, typer.Option(help="folder for the MJCF files")] = pathlib.Path(
@@ -260,6 +314,6 @@ def main(argv: list[str] | None = None) -> None:
     except typer.Abort:
         print("gsnbv: aborted", file=sys.stderr)
         sys.exit(130)
-    except (UserError, SceneError, OutputError, ValueError) as err:
+    except (UserError, SceneError, OutputError, ValueError) as err:  # SweepFileError too
         print(f"gsnbv: error: {err}", file=sys.stderr)
         sys.exit(2)

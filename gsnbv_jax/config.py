@@ -180,6 +180,9 @@ class Params:
     motion_lambda: jax.Array = dataclasses.field(default_factory=lambda: _f32(-1.0))
     gain_min: jax.Array = dataclasses.field(default_factory=lambda: _f32(0.0))
     dissimilarity_radius: jax.Array = dataclasses.field(default_factory=lambda: _f32(0.1))
+    # n as a traced count under StaticConfig.samples_per_iteration (0 = all of it), so a
+    # sweep over n shares one compile.
+    active_samples: jax.Array = dataclasses.field(default_factory=lambda: _f32(0.0))
     # GNBV (SPEC §6).
     gnbv_learning_rate: jax.Array = dataclasses.field(default_factory=lambda: _f32(0.065))
     gnbv_weight_decay: jax.Array = dataclasses.field(default_factory=lambda: _f32(0.01))
@@ -247,6 +250,7 @@ PARAM_RANGES: dict[str, tuple[float, float]] = {
     "motion_lambda": (-20.0, 20.0),
     "gain_min": (0.0, 1e9),
     "dissimilarity_radius": (0.0, 1.0),
+    "active_samples": (0.0, 1000.0),
     "gnbv_learning_rate": (1e-5, 10.0),
     "gnbv_weight_decay": (0.0, 1.0),
     "gnbv_beta": (1e-3, 1e9),
@@ -277,8 +281,16 @@ PLANNER_PARAM_OVERRIDES: dict[str, dict[str, float]] = {
 }
 
 
-def check_params(params: Params) -> None:
-    """Reject traced values outside their allowed range, naming the field (host side)."""
+def check_params(params: Params, static: StaticConfig | None = None) -> None:
+    """Reject traced values outside their allowed range, naming the field (host side).
+
+    With ``static``, also the rules that tie a traced value to a static capacity.
+    """
+    if static is not None:
+        active = float(params.active_samples)
+        if active != 0 and not 2 <= active <= static.samples_per_iteration:
+            raise ValueError(f"active_samples must be 0 (all) or in [2, samples_per_iteration="
+                             f"{static.samples_per_iteration}], got {active:g}")
     for name, (lo, hi) in PARAM_RANGES.items():
         value = np.asarray(getattr(params, name), dtype=np.float64)
         if not np.all(np.isfinite(value)) or np.any(value < lo) or np.any(value > hi):

@@ -29,6 +29,9 @@ class BatchItem:
     point: int = 0  # index into the stacked params
 
 
+ChunkHook = Callable[[np.ndarray, trial.TrialResult, trial.ViewLog], None]
+
+
 @dataclasses.dataclass
 class BatchTiming:
     compile_s: float = 0.0
@@ -73,10 +76,10 @@ def _mesh() -> Mesh:
 def make_batched(ctx: trial.TrialContext) -> Callable:
     """jit(vmap(run_trial)) for one context; the batch axis is sharded over local devices."""
 
-    def one(key, scene: Scene, params: Params):
+    def batched_trials(key, scene: Scene, params: Params):
         return trial.run_trial(key, ctx, scene, params)
 
-    return jax.jit(jax.vmap(one))
+    return jax.jit(jax.vmap(batched_trials))
 
 
 def init_distributed(coordinator: str, num_processes: int, process_id: int) -> None:
@@ -93,15 +96,22 @@ def init_distributed(coordinator: str, num_processes: int, process_id: int) -> N
 def run_trials(
     ctx: trial.TrialContext, scenes: Scene, params: Params, items: Sequence[BatchItem],
     chunk_size: int = 0, progress: Callable[[int], None] | None = None,
+    on_chunk: ChunkHook | None = None,
 ) -> tuple[trial.TrialResult, trial.ViewLog, BatchTiming]:
     """Run every item; ``scenes``/``params`` are stacked (leading axis) pytrees.
+
+    ``on_chunk(positions, result, log)`` sees each finished chunk (positions into
+    ``items``, numpy arrays), e.g. to write it out before the next one runs; it is
+    called in a single process only.
 
     Under ``jax.distributed`` each process runs items p, p + P, p + 2P, ... on its
     local devices and every process gets all results back (in item order).
     """
     count, index = jax.process_count(), jax.process_index()
     if count == 1:
-        return _run_local(ctx, scenes, params, items, chunk_size, progress)
+        return _run_local(ctx, scenes, params, items, chunk_size, progress, on_chunk)
+    if on_chunk is not None:
+        raise ValueError("on_chunk is for single-process runs (results gather at the end)")
     from jax.experimental import multihost_utils
 
     mine = list(items[index::count])
@@ -119,6 +129,7 @@ def run_trials(
 def _run_local(
     ctx: trial.TrialContext, scenes: Scene, params: Params, items: Sequence[BatchItem],
     chunk_size: int = 0, progress: Callable[[int], None] | None = None,
+    on_chunk: ChunkHook | None = None,
 ) -> tuple[trial.TrialResult, trial.ViewLog, BatchTiming]:
     devices = jax.local_device_count()
     chunk = chunk_size or default_chunk_size(ctx.static, len(items), devices)
@@ -147,6 +158,8 @@ def _run_local(
         timing.chunks += 1
         real = len(idx)
         outputs.append(jax.tree.map(lambda a: np.asarray(a)[:real], out))  # noqa: B023
+        if on_chunk is not None:
+            on_chunk(idx, *outputs[-1])
         if progress is not None:
             progress(len(idx))
     result, log = jax.tree.map(lambda *xs: np.concatenate(xs), *outputs)

@@ -105,12 +105,21 @@ def family_layout(rng: np.random.Generator, cfg: FamilyConfig) -> TreeLayout:
                                boards=boards, padding_geoms=cfg.capacity - used)
 
 
+def family_layouts(seed: int, cfg: FamilyConfig = FamilyConfig()):
+    """An endless stream of (name, layout) from one seed; any prefix is the same family."""
+    rng = np.random.default_rng(seed)
+    i = 0
+    while True:
+        yield f"family{seed}-{i}", family_layout(rng, cfg)
+        i += 1
+
+
 def generate_family(seed: int, count: int, cfg: FamilyConfig = FamilyConfig()):
     """``count`` distinct layouts from one seed: [(name, layout)], names family<seed>-<i>."""
     if count < 1:
         raise ValueError(f"count must be >= 1, got {count}")
-    rng = np.random.default_rng(seed)
-    return [(f"family{seed}-{i}", family_layout(rng, cfg)) for i in range(count)]
+    stream = family_layouts(seed, cfg)
+    return [next(stream) for _ in range(count)]
 
 
 @dataclasses.dataclass(frozen=True)

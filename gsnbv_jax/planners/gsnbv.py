@@ -85,11 +85,23 @@ def ring_samples(ctx: base.PlanContext, obs: base.Observation, params: Params) -
     return RingSamples(points, usable, order, jnp.sum(usable).astype(jnp.int32), ik)
 
 
-def sample_indices(count: Int[Array, ""], n: int, offset: float) -> Int[Array, " n"]:
-    """Arc indices floor((i + offset)(N - 1)/(n - 1)), clipped to the arc (SPEC §5)."""
+def sample_indices(count: Int[Array, ""], n: int, offset: float, active=None) -> Int[Array, " n"]:
+    """Arc indices floor((i + offset)(N - 1)/(n - 1)), clipped to the arc (SPEC §5).
+
+    ``active`` (traced, <= n) spaces the samples as if n were ``active``; slots past it
+    repeat the last index and are masked by the caller.
+    """
+    active = n if active is None else active
     i = jnp.arange(n, dtype=jnp.float32) + offset
-    idx = jnp.floor(i * (count - 1).astype(jnp.float32) / (n - 1)).astype(jnp.int32)
+    spacing = (count - 1).astype(jnp.float32) / (jnp.asarray(active, jnp.float32) - 1)
+    idx = jnp.floor(i * spacing).astype(jnp.int32)
     return jnp.clip(idx, 0, jnp.maximum(count - 1, 0))
+
+
+def active_samples(n: int, params: Params) -> Int[Array, ""]:
+    """n of SPEC §5 as a traced count under the static capacity (0 = the capacity)."""
+    wanted = jnp.round(params.active_samples).astype(jnp.int32)
+    return jnp.where(wanted >= 2, jnp.minimum(wanted, n), n)
 
 
 def _push(queue: Queue, items: Queue) -> Queue:
@@ -135,8 +147,10 @@ def make(ctx: base.PlanContext) -> base.Planner:
         def try_once(carry):
             t, queue, history, history_valid, info = carry
             offset = jnp.asarray(RESAMPLE_OFFSETS)[t]
-            idx = ring.order[sample_indices(ring.count, n, offset)]
-            exists = jnp.broadcast_to(ring.count > 0, (n,))  # clipped indices may repeat
+            n_active = active_samples(n, params)
+            idx = ring.order[sample_indices(ring.count, n, offset, n_active)]
+            # Clipped indices may repeat; slots past the active count are never candidates.
+            exists = (ring.count > 0) & (jnp.arange(n) < n_active)
             positions = ring.ik.pose.position[idx]
             rotations = ring.ik.pose.rotation[idx]
 
