@@ -85,7 +85,7 @@ def octomap_insert_s(depth, pose, static, params, voxel) -> float | None:
     pts = pts[np.isfinite(d)].astype(np.float64)
     tree = pyoctomap.OcTree(voxel)
     t0 = time.perf_counter()
-    tree.insertPointCloud(pts, np.asarray(pose.position, np.float64), maxrange=0.72)
+    tree.insertPointCloud(pts, np.asarray(pose.position, np.float64), max_range=0.72 * 1.3)
     return time.perf_counter() - t0
 
 

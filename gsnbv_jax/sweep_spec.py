@@ -272,9 +272,9 @@ def _draw(axis: Axis, rng: np.random.Generator) -> Any:
     if axis.kind in ("values", "choice"):
         return axis.spec[int(rng.integers(len(axis.spec)))]
     lo, hi = (np.asarray(v, np.float64) for v in axis.spec)
-    if axis.kind == "uniform":
-        return rng.uniform(lo, hi).tolist()
-    return np.exp(rng.uniform(np.log(lo), np.log(hi))).tolist()
+    draw = rng.uniform(lo, hi) if axis.kind == "uniform" else np.exp(
+        rng.uniform(np.log(lo), np.log(hi)))
+    return np.asarray(draw).tolist()
 
 
 def parse(text: str, source: str = "<sweep>", preset_override: str | None = None) -> SweepSpec:

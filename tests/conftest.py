@@ -4,8 +4,15 @@ from __future__ import annotations
 
 import os
 
+import pathlib
+
 os.environ.setdefault("JAX_PLATFORMS", "cpu")
 os.environ.setdefault("MUJOCO_GL", "egl")
+# One persistent XLA cache for the session and the CLI subprocesses it starts: a
+# function compiled by one test (or process) with the same shapes is loaded, not
+# recompiled. Results never depend on it; CI starts it empty.
+os.environ.setdefault("JAX_COMPILATION_CACHE_DIR",
+                      str(pathlib.Path(__file__).resolve().parent.parent / ".pytest_cache" / "xla"))
 
 import jax  # noqa: E402
 import pytest  # noqa: E402

@@ -1,0 +1,206 @@
+"""Sweeps: file checks, expansion, one compile per static group, kill-and-resume."""
+
+from __future__ import annotations
+
+import logging
+import os
+import pathlib
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from gsnbv_jax import records, sweep, sweep_spec
+from gsnbv_jax.sweep_spec import SweepFileError
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+# A sweep small enough for CI: one view and one planning step per trial.
+TINY = """
+name = "tiny"
+planners = ["gsnbv"]
+preset = "paper"
+trials = 2
+[scenes]
+groups = [1]
+[static]
+max_iterations = 1
+[params]
+ring_radius = { range = { start = 0.14, stop = 0.28, num = 8 } }
+"""
+
+
+def _parse(text: str) -> sweep_spec.SweepSpec:
+    return sweep_spec.parse(text, "test.toml", preset_override="quick")
+
+
+@pytest.mark.parametrize("text, key", [
+    ("planners = ['gsnbv']\n[params]\nring_radius = { values = [0.2] }\nbogus = 1\n",
+     "params.bogus: unknown parameter"),
+    ("[params]\nring_radius = { values = [0.2, 9.0] }\n", "params.ring_radius.values[1]: must be"
+     " in [0.05, 0.6]"),
+    ("[params]\nimage_size = { values = [320] }\n", "params.image_size: is a static"),
+    ("[static]\nring_radius = { values = [0.2] }\n", "static.ring_radius: is a traced"),
+    ("[params]\nring_radius = { values = [] }\n", "params.ring_radius.values: must be a "
+     "non-empty list"),
+    ("[params]\nring_radius = { values = [0.2\n", "not valid TOML"),
+    ("[params]\n", "params: no parameter to vary"),
+    ("planners = ['nbv']\n[params]\nring_radius = { values = [0.2] }\n", "planners: must be"),
+    ("[params]\nring_radius = { uniform = [0.1, 0.2] }\n", "is for random search"),
+    ("[search]\nkind = 'random'\n[params]\nring_radius = { uniform = [0.1, 0.2] }\n",
+     "search.count: must be an integer"),
+    ("[static]\nimage_size = { values = [100] }\n[params]\nring_radius = 0.2\n",
+     "static.image_size.values[0]: image_size must be an integer >= 320"),
+    ("[static]\nsamples_per_iteration = 4\n[params]\nactive_samples = { values = [3, 6] }\n",
+     "active_samples must be 0 (all) or in [2, samples_per_iteration=4]"),
+    ("[params]\nroi_size = { values = [0.2] }\n", "params.roi_size.values[0]: must be a list of 3"),
+    ("trials = 0\n[params]\nring_radius = { values = [0.2] }\n", "trials: must be an integer"),
+    ("[scenes]\ngroups = [3]\n[params]\nring_radius = { values = [0.2] }\n", "scenes.groups"),
+])
+def test_bad_sweep_files_name_the_key(text, key):
+    with pytest.raises(SweepFileError) as err:
+        _parse(text)
+    assert key in str(err.value)
+
+
+def test_grid_random_and_static_grouping():
+    spec = _parse("planners = ['gsnbv', 'gnbv']\n[static]\nmax_iterations = { values = [1, 2] }\n"
+                  "[params]\nring_radius = { range = { start = 0.1, stop = 0.3, num = 3 } }\n")
+    assert len(spec.points) == 2 * 3 * 2  # static x traced x planners
+    # Axes in file order ([params] then [static]), the last varying fastest, then planners.
+    assert [p.traced_values["ring_radius"] for p in spec.points[:5]] == pytest.approx(
+        [0.1, 0.1, 0.1, 0.1, 0.2])
+    assert [p.static_values["max_iterations"] for p in spec.points[:4]] == [1, 1, 2, 2]
+    groups = {spec.group_key(p) for p in spec.points}
+    assert len(groups) == 4  # planner x max_iterations
+    assert spec.static_for(spec.points[0]).image_size == 320  # --quick overrode the preset
+    assert float(spec.params_for(spec.points[1]).semantic_kappa) == 1.0  # GNBV's own default
+
+    text = ("[search]\nkind = 'random'\ncount = 50\nseed = 3\n[params]\n"
+            "gnbv_learning_rate = { log_uniform = [0.001, 0.1] }\n"
+            "occlusion_offset = { uniform = [0.02, 0.1] }\n"
+            "pick_threshold = { choice = [0.85, 0.9] }\n")
+    a, b = _parse(text), _parse(text)
+    assert a.points == b.points  # seeded
+    lr = np.array([p.traced_values["gnbv_learning_rate"] for p in a.points])
+    assert lr.min() >= 0.001 and lr.max() <= 0.1 and np.median(lr) < 0.03  # log-spaced
+    assert {p.traced_values["pick_threshold"] for p in a.points} == {0.85, 0.9}
+
+
+class _CompileLog(logging.Handler):
+    """Counts compilations of the batched trial function (jax.log_compiles)."""
+
+    def __init__(self):
+        super().__init__()
+        self.count = 0
+
+    def emit(self, record):
+        if record.getMessage().startswith("Compiling jit(batched_trials)"):
+            self.count += 1
+
+
+def _run(spec, text, out, **kw):
+    import jax
+
+    handler = _CompileLog()
+    logger = logging.getLogger("jax")
+    logger.addHandler(handler)
+    try:
+        with jax.log_compiles():
+            outcome = sweep.run_sweep(spec, text, out, "test", log=lambda s: None, **kw)
+    finally:
+        logger.removeHandler(handler)
+    return outcome, handler.count
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    """The tiny sweep run uninterrupted, in process."""
+    out = tmp_path_factory.mktemp("sweep") / "ref"
+    spec = _parse(TINY)
+    outcome, compiles = _run(spec, TINY, out)
+    return out, outcome, compiles
+
+
+def test_eight_traced_values_compile_once(reference):
+    out, outcome, compiles = reference
+    assert compiles == 1
+    assert outcome["manifest"]["compiles"] == 1 and outcome["ran"] == 16
+    rows = records.read_csv(out / "trials.csv")
+    assert [int(r["item"]) for r in rows] == list(range(16))
+    assert len({r["ring_radius"] for r in rows}) == 8
+    points = records.read_csv(out / "points.csv")
+    assert len(points) == 8 * 2  # each point over "all" and its one scene
+    for name in ("manifest.json", "summary.md", "fig_ring_radius.png", "sweep.toml"):
+        assert (out / name).is_file(), name
+    again, compiles = _run(_parse(TINY), TINY, out)
+    assert again["ran"] == 0 and compiles == 0  # nothing left to do
+
+
+def test_static_values_compile_once_each(reference, tmp_path):
+    # Two values of a static field: two groups, one compile each. (On the CPU both
+    # values mean 32-row render chunks, so the second is a persistent-cache hit.)
+    text = TINY.replace("[params]", "render_rows_per_chunk = { values = [0, 32] }\n[params]"
+                        ).replace("num = 8", "num = 2").replace("trials = 2", "trials = 1")
+    outcome, compiles = _run(_parse(text), text, tmp_path / "static")
+    assert compiles == 2 and outcome["manifest"]["static_groups"] == 2
+    assert outcome["manifest"]["trials"] == 2 * 2
+
+
+def test_changed_file_is_refused_unless_forced(reference, tmp_path):
+    out, _, _ = reference
+    changed = TINY.replace("trials = 2", "trials = 3")
+    with pytest.raises(sweep.SweepStateError, match="different sweep file"):
+        sweep.prepare_folder(_parse(changed), changed, out, force=False)
+    with pytest.raises(sweep.SweepStateError, match="different preset"):
+        sweep.prepare_folder(sweep_spec.parse(TINY, "t"), TINY, out, force=False)
+    copy = tmp_path / "copy"
+    copy.mkdir()
+    (copy / "notes.txt").write_text("mine")
+    with pytest.raises(sweep.SweepStateError, match="not empty"):
+        sweep.prepare_folder(_parse(TINY), TINY, copy, force=False)
+    assert (copy / "notes.txt").read_text() == "mine"  # nothing already written is lost
+
+
+def test_killed_sweep_resumes_row_for_row(reference, tmp_path):
+    ref_out, _, _ = reference
+    sweep_file = tmp_path / "tiny.toml"
+    sweep_file.write_text(TINY)
+    out = tmp_path / "killed"
+    cmd = [sys.executable, "-m", "gsnbv_jax", "sweep", str(sweep_file), "--quick", "--out",
+           str(out)]
+    env = {**os.environ, "JAX_PLATFORMS": "cpu"}
+    proc = subprocess.Popen(cmd, cwd=ROOT, env=env, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL, start_new_session=True)
+    parts = out / sweep.PARTS
+    deadline = time.monotonic() + 300
+    while time.monotonic() < deadline and proc.poll() is None:
+        if parts.is_dir() and len(list(parts.glob("*.csv"))) >= 2:
+            break
+        time.sleep(0.02)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    written = len(list(parts.glob("*.csv")))
+    assert 2 <= written < 16 and not (out / "trials.csv").exists(), "not killed mid-way"
+    done = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr[-2000:]
+    resumed = records.read_csv(out / "trials.csv")
+    expected = records.read_csv(ref_out / "trials.csv")
+    assert resumed == expected
+    sessions = (out / sweep.SESSIONS_FILE).read_text()
+    assert f'"trials": {16 - written}' in sessions  # the second run ran only what was left
+
+
+def test_bad_file_on_the_command_line_is_one_line_before_any_write(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[params]\nring_radius = { values = [0.2, 9.0] }\n")
+    out = tmp_path / "never"
+    proc = subprocess.run([sys.executable, "-m", "gsnbv_jax", "sweep", str(bad), "--out",
+                           str(out)], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "params.ring_radius.values[1]: must be in [0.05, 0.6]" in lines[0]
+    assert not out.exists()
