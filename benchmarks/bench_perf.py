@@ -11,6 +11,7 @@ thread) for rendering and OctoMap's ``insertPointCloud`` for the map update.
 from __future__ import annotations
 
 import argparse
+import functools
 import pathlib
 import sys
 import time
@@ -89,34 +90,12 @@ def octomap_insert_s(depth, pose, static, params, voxel) -> float | None:
     return time.perf_counter() - t0
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--quick", action="store_true", help="quick preset and small batches")
-    ap.add_argument("--out", type=pathlib.Path, default=None)
-    ap.add_argument("--trial-batches", default="", help="comma list; default by preset")
-    args = ap.parse_args()
-    cfg = config.preset("quick" if args.quick else "paper")
-    static, params = cfg.static, cfg.params
-    loaded = scene.load_paper_scene(1)
-    s = loaded.scene
-    ctx = trial.make_context(static, s)
-    grid = ctx.plan.grid
-    out: dict = {"preset": "quick" if args.quick else "paper", **io.environment()}
-    path = args.out or pathlib.Path("results") / (
-        f"perf-{'cpu' if jax.default_backend() == 'cpu' else 'gpu'}") / "perf.json"
-    path.parent.mkdir(parents=True, exist_ok=True)
+SECTIONS = ("kernels", "render", "gain", "trials")
 
-    def save() -> None:
-        # Written after every section, so a run cut off by a time limit keeps what it measured.
-        io.write_json(path, out)
-    pose = s.initial_pose
 
-    # One view: render + detect + perceive + map update, batch 1.
-    def one_view(key, vmap_, pose, params):
-        depth, dets, seen = trial.sense(key, ctx, s, pose, params)
-        cls, conf = detector.pixel_semantics(dets, params)
-        return voxel_map.update_map(vmap_, depth, cls, conf, pose, static, params, grid), seen
-
+def kernels(out, ctx, loaded, static, params) -> None:
+    """One view at batch 1 (render + detect + perceive + map update) and the C peers."""
+    s, grid, pose = loaded.scene, ctx.plan.grid, loaded.scene.initial_pose
     vmap0 = voxel_map.init_map(grid, s.fruit_position, params)
     out["render_1"] = timed(lambda p, pa: render.render(s, p, static, pa), pose, params)
     depth, labels = jax.jit(lambda p, pa: render.render(s, p, static, pa))(pose, params)
@@ -127,29 +106,41 @@ def main() -> None:
     out["map_update_1"] = timed(
         lambda m, d, pa: voxel_map.update_map(m, d, cls, conf, pose, static, pa, grid),
         vmap0, depth, params)
-    out["one_view_1"] = timed(one_view, jax.random.key(0), vmap0, pose, params)
+    out["one_view_1"] = timed(functools.partial(one_view, ctx, s), jax.random.key(0), vmap0,
+                              pose, params)
     out["c_multiray_s"] = c_multiray_s(loaded, pose, static, params)
     out["octomap_insert_s"] = octomap_insert_s(depth, pose, static, params, static.voxel_size)
-    save()
 
-    # Batched rendering: views per second.
-    for b in ([1, 8] if args.quick else [1, 8, 64]):
+
+def one_view(ctx, s, key, vmap_, pose, params):
+    depth, dets, seen = trial.sense(key, ctx, s, pose, params)
+    cls, conf = detector.pixel_semantics(dets, params)
+    return voxel_map.update_map(vmap_, depth, cls, conf, pose, ctx.static, params,
+                                ctx.plan.grid), seen
+
+
+def render_batches(out, s, static, params, sizes) -> None:
+    """Views per second, batched over ring poses."""
+    for b in sizes:
         poses = ring_poses(s, b)
-        out[f"render_batch_{b}"] = timed(
-            jax.vmap(lambda p, pa: render.render(s, p, static, pa), in_axes=(0, None)),
-            poses, params)
-    save()
+        t = timed(jax.vmap(lambda p, pa: render.render(s, p, static, pa), in_axes=(0, None)),
+                  poses, params)
+        t["views_per_s"] = b / t["run_s"]
+        out[f"render_batch_{b}"] = t
 
-    # Candidate evaluations per second: G_sem over N candidates on a map after 3 views.
+
+def gain_batches(out, ctx, s, static, params, sizes, save) -> None:
+    """Candidate evaluations per second: G_sem over N candidates on a map after 3 views."""
+    grid = ctx.plan.grid
     state = jax.jit(lambda k, sc, pa: trial.reset(k, ctx, sc, pa))(jax.random.key(0), s, params)
     vmap_ = state.vmap
+    view = jax.jit(functools.partial(one_view, ctx, s))
     for p in ring_poses(s, 3).position:
-        pp = geometry.look_at(p, s.fruit_position)
-        vmap_, _ = jax.jit(one_view)(jax.random.key(1), vmap_, pp, params)
+        vmap_, _ = view(jax.random.key(1), vmap_, geometry.look_at(p, s.fruit_position), params)
     targets = jax.jit(lambda m: visibility.semantic_targets(m, grid, static))(vmap_)
     occ = voxel_map.occupied(vmap_)
     out["semantic_targets"] = int(targets.count)
-    for n in ([1, 4, 64, 1024] if args.quick else [1, 4, 64, 1024, 16384]):
+    for n in sizes:
         poses = ring_poses(s, n)
         gain = jax.vmap(lambda p, r, pa: visibility.semantic_gain(targets, occ, grid, Pose(p, r),
                                                                   static, pa),
@@ -159,28 +150,78 @@ def main() -> None:
         out[f"gain_batch_{n}"] = t
         save()
 
-    # Trials per second (GS-NBV, the paper study's planner) at several batch sizes.
-    batches = [int(b) for b in args.trial_batches.split(",") if b] or (
-        [1, 4] if args.quick else [1, 64, 256, 1024])
+
+def trial_batches(out, ctx, s, params, sizes, save) -> None:
+    """GS-NBV trials, views and candidate evaluations per second, one chunk per batch."""
+    from gsnbv_jax.planners import base
+
     scenes = runner.stack([s])
-    for b in batches:
+    for b in sizes:
         items = [runner.BatchItem(seed=i, scene=0) for i in range(b)]
         try:
             _, log, timing = runner.run_trials(ctx, scenes, runner.stack([params]), items,
                                                chunk_size=b)
         except Exception as err:  # noqa: BLE001 - out of device memory is a result too
-            out[f"trials_batch_{b}"] = {"error": f"{type(err).__name__}: {str(err)[:200]}"}
+            out[f"trials_batch_{b}"] = {"error": f"{type(err).__name__}: {str(err)[:300]}"}
+            save()
             continue
         views = int(np.asarray(log.taken).sum())
-        out[f"trials_batch_{b}"] = {"compile_s": timing.compile_s, "run_s": timing.run_s,
-                                    "trials_per_s": b / timing.run_s,
-                                    "views_per_s": views / timing.run_s}
+        evals = int((np.asarray(log.candidates.status) != base.CAND_EMPTY).sum())
+        out[f"trials_batch_{b}"] = {
+            "compile_s": timing.compile_s, "run_s": timing.run_s, "trials": b, "views": views,
+            "candidate_evaluations": evals, "trials_per_s": b / timing.run_s,
+            "views_per_s": views / timing.run_s, "evaluations_per_s": evals / timing.run_s}
         print(f"trials batch {b}: {out[f'trials_batch_{b}']}", flush=True)
         save()
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--quick", action="store_true", help="quick preset and small batches")
+    ap.add_argument("--out", type=pathlib.Path, default=None)
+    ap.add_argument("--sections", default=",".join(SECTIONS),
+                    help=f"comma list of {', '.join(SECTIONS)}")
+    ap.add_argument("--trial-batches", default="",
+                    help="comma list; 'max' = the runner's memory-bound chunk; default by preset")
+    args = ap.parse_args()
+    sections = [x for x in args.sections.split(",") if x]
+    for name in sections:
+        if name not in SECTIONS:
+            ap.error(f"--sections: {name!r} is not one of {', '.join(SECTIONS)}")
+    cfg = config.preset("quick" if args.quick else "paper")
+    static, params = cfg.static, cfg.params
+    loaded = scene.load_paper_scene(1)
+    s = loaded.scene
+    ctx = trial.make_context(static, s)
+    out: dict = {"preset": "quick" if args.quick else "paper", "sections": sections,
+                 **io.environment()}
+    path = args.out or pathlib.Path("results") / (
+        f"perf-{'cpu' if jax.default_backend() == 'cpu' else 'gpu'}") / "perf.json"
+    path.parent.mkdir(parents=True, exist_ok=True)
+
+    def save() -> None:
+        # Written after every section, so a run cut off by a time limit keeps what it measured.
+        io.write_json(path, out)
+
+    if "kernels" in sections:
+        kernels(out, ctx, loaded, static, params)
+        save()
+    if "render" in sections:
+        render_batches(out, s, static, params, [1, 8] if args.quick else [1, 8, 64])
+        save()
+    if "gain" in sections:
+        gain_batches(out, ctx, s, static, params,
+                     [1, 4, 64, 1024] if args.quick else [1, 4, 64, 1024, 4096], save)
+    if "trials" in sections:
+        spec = args.trial_batches or ("1,4" if args.quick else "1,64,256,max")
+        sizes = [runner.default_chunk_size(static, 10**6, jax.local_device_count())
+                 if b == "max" else int(b) for b in spec.split(",") if b]
+        trial_batches(out, ctx, s, params, sizes, save)
     for k, v in out.items():
         if isinstance(v, dict) and "run_s" in v:
             print(f"{k:24s} run {1e3 * v['run_s']:10.3f} ms  compile {v['compile_s']:6.1f} s")
-    print(f"c_multiray {out['c_multiray_s']:.4f} s, octomap {out['octomap_insert_s']} s")
+    if "kernels" in sections:
+        print(f"c_multiray {out['c_multiray_s']:.4f} s, octomap {out['octomap_insert_s']} s")
     print(f"wrote {path}")
 
 

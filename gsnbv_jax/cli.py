@@ -178,9 +178,11 @@ def bench(
 
 @app.command()
 def report(
-    folder: Annotated[pathlib.Path, typer.Argument(help="a study folder written by gsnbv bench")],
+    folder: Annotated[pathlib.Path, typer.Argument(
+        help="a folder written by gsnbv bench or gsnbv sweep")],
 ) -> None:
-    """Re-make a study folder's tables and figures from its files (e.g. after a GPU run)."""
+    """Re-make a study or sweep folder's tables and figures from its files (e.g. after a
+    GPU run)."""
     import json
 
     from gsnbv_jax import scene as scene_mod
@@ -188,7 +190,14 @@ def report(
 
     manifest_path = folder / "manifest.json"
     if not manifest_path.is_file():
-        raise UserError(f"{folder}: no manifest.json (not a study folder)")
+        raise UserError(f"{folder}: no manifest.json (not a study or sweep folder)")
+    from gsnbv_jax import sweep as sweep_mod
+
+    if (folder / sweep_mod.STATE_FILE).is_file():
+        manifest = sweep_mod.report(folder)
+        print(f"wrote {folder}/points.csv, summary.md"
+              + "".join(f", {f}" for f in manifest["figures"]))
+        return
     names = json.loads(manifest_path.read_text()).get("scenes", [])
     scenes = {}
     for name in names:

@@ -8,6 +8,7 @@ oracle view has the highest s_pick.
 
 from __future__ import annotations
 
+import functools
 from typing import NamedTuple
 
 import jax
@@ -19,7 +20,11 @@ from gsnbv_jax import detector, geometry, perception, render
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.types import Pose, Scene
 
-ORACLE_BATCH = 8  # views rendered per compiled call: bounds memory at 640 px on a laptop
+
+def oracle_batch() -> int:
+    """Views rendered per compiled call: 8 bounds memory at 640 px on a laptop; a GPU
+    takes the whole reachable arc in a few calls."""
+    return 8 if jax.default_backend() == "cpu" else 64
 
 
 class OracleResult(NamedTuple):
@@ -46,31 +51,43 @@ def _view_score(scene: Scene, pose: Pose, static: StaticConfig, params: Params):
     return seen.s_pick, seen.unoccluded, seen.pickable
 
 
+# Module-level jits with the scene as an argument: a family of one geom capacity
+# compiles once, not once per tree.
+_solve_ik = jax.jit(arm_mod.solve_ik, static_argnums=4)
+_solve_ik_batch = jax.jit(arm_mod.solve_ik_batch, static_argnums=4)
+
+
+@functools.partial(jax.jit, static_argnums=3)
+def _scores(scene: Scene, positions, rotations, static: StaticConfig, params: Params):
+    return jax.vmap(lambda p, r: _view_score(scene, Pose(p, r), static, params))(positions,
+                                                                                 rotations)
+
+
 def ring_oracle(
     scene: Scene, arm: arm_mod.Arm, static: StaticConfig, params: Params, progress=None
 ) -> OracleResult:
-    """Evaluate every true-ring point (host loop over batches of ``ORACLE_BATCH`` views)."""
+    """Evaluate every true-ring point (host loop over batches of ``oracle_batch()`` views)."""
     params = params.replace(noise_on=0.0)
     n = static.ring_points
     theta = jnp.arange(n, dtype=jnp.float32) * (2 * jnp.pi / n)
     points = geometry.ring_points(scene.fruit_position, scene.fruit_axis, params.ring_radius,
                                   theta)
     axes = geometry.normalize(scene.fruit_position - points)
-    start = arm_mod.solve_ik(arm, scene.initial_pose.position, scene.initial_pose.rotation[:, 2],
-                             arm.home, static, params).q
+    start = _solve_ik(arm, scene.initial_pose.position, scene.initial_pose.rotation[:, 2],
+                      arm.home, static, params).q
     dist = jnp.linalg.norm(points - params.shoulder, axis=1)
     shell = (dist >= params.reach_min) & (dist <= params.reach_max)
-    ik = jax.jit(arm_mod.solve_ik_batch, static_argnums=4)(arm, points, axes, start, static,
-                                                          params, scene)
+    ik = _solve_ik_batch(arm, points, axes, start, static, params, scene)
     reachable = np.asarray(shell & ik.reachable)
     position, rotation = np.asarray(ik.pose.position), np.asarray(ik.pose.rotation)
     s_pick, unoccluded, pickable = np.zeros(n), np.zeros(n), np.zeros(n, bool)
-    score = jax.jit(jax.vmap(lambda p, r: _view_score(scene, Pose(p, r), static, params)))
     todo = np.flatnonzero(reachable)
-    for lo in range(0, len(todo), ORACLE_BATCH):
-        idx = todo[lo:lo + ORACLE_BATCH]
-        pad = np.concatenate([idx, np.full(ORACLE_BATCH - len(idx), idx[0])])
-        sp, un, pk = (np.asarray(a)[: len(idx)] for a in score(position[pad], rotation[pad]))
+    batch = oracle_batch()
+    for lo in range(0, len(todo), batch):
+        idx = todo[lo:lo + batch]
+        pad = np.concatenate([idx, np.full(batch - len(idx), idx[0])])
+        scores = _scores(scene, position[pad], rotation[pad], static, params)
+        sp, un, pk = (np.asarray(a)[: len(idx)] for a in scores)
         s_pick[idx], unoccluded[idx], pickable[idx] = sp, un, pk
         if progress is not None:
             progress(len(idx))

@@ -133,8 +133,10 @@ class FamilyScene:
     best_quat: list[float] | None
 
 
-def keep_solvable(layouts, static, params, progress=None) -> list[FamilyScene]:
-    """Run the oracle on each layout; keep those with an oracle view, with their best view."""
+def keep_solvable(layouts, static, params, progress=None, want: int | None = None
+                  ) -> list[FamilyScene]:
+    """Run the oracle on each layout (any iterable); keep those with an oracle view, with
+    their best view; stop once ``want`` are kept."""
     from gsnbv_jax import arm as arm_mod
     from gsnbv_jax import geometry, oracle, scene
     from gsnbv_jax.scene_builder import layout_to_mjcf
@@ -154,4 +156,6 @@ def keep_solvable(layouts, static, params, progress=None) -> list[FamilyScene]:
         kept.append(FamilyScene(name, xml, int(result.pickable.sum()),
                                 float(result.theta_deg[best]), float(result.s_pick[best]),
                                 result.position[best].tolist(), quat))
+        if want is not None and len(kept) >= want:
+            break
     return kept

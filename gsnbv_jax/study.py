@@ -42,13 +42,18 @@ def check_plan(plan: StudyPlan) -> None:
         raise ValueError(f"--chunk must be >= 0 (0 = automatic), got {plan.chunk_size}")
     if not plan.scenes:
         raise ValueError("--groups: give at least one scene")
-    first = plan.scenes[0].scene
-    for loaded in plan.scenes[1:]:
+    check_same_frame(plan.scenes)
+
+
+def check_same_frame(scenes: tuple[LoadedScene, ...]) -> None:
+    """Scenes of one batch share the map box and the arm base (one grid, one arm)."""
+    first = scenes[0].scene
+    for loaded in scenes[1:]:
         for field in ("map_min", "map_max", "arm_base"):
             if not np.allclose(np.asarray(getattr(first, field)),
                                np.asarray(getattr(loaded.scene, field))):
                 raise ValueError(f"scene {loaded.name}: its {field} differs from "
-                                 f"{plan.scenes[0].name}'s; scenes of one batch share it")
+                                 f"{scenes[0].name}'s; scenes of one batch share it")
 
 
 def stacked_scenes(scenes: tuple[LoadedScene, ...]):

@@ -10,6 +10,7 @@ and ``manifest.json`` are made from the files and ``parts/`` is folded away.
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import json
 import pathlib
 import shutil
@@ -130,18 +131,20 @@ def write_family(seed: int, count: int, preset: str, folder: pathlib.Path,
 
     cfg = config.preset(preset)
     folder = io.prepare_out_dir(folder)
-    kept, generated = [], 0
-    layouts = scene_family.family_layouts(seed)
-    while len(kept) < count:
-        if generated >= 4 * count + 10:
-            raise RuntimeError(f"family seed {seed}: only {len(kept)} of {generated} generated "
-                               "trees have an oracle view")
-        batch = [next(layouts)]
+    generated = 0
+
+    def progress(name: str, views: int) -> None:
+        nonlocal generated
         generated += 1
-        new = scene_family.keep_solvable(batch, cfg.static, cfg.params)
-        kept += new
-        log(f"family tree {generated}: {batch[0][0]} "
-            f"{'kept' if new else 'dropped (no oracle view)'} ({len(kept)}/{count})")
+        log(f"family tree {generated}: {name} "
+            f"{f'kept ({views} oracle views)' if views else 'dropped (no oracle view)'}")
+
+    limit = 4 * count + 10  # a family this unsolvable is a generator problem, not bad luck
+    layouts = itertools.islice(scene_family.family_layouts(seed), limit)
+    kept = scene_family.keep_solvable(layouts, cfg.static, cfg.params, progress, want=count)
+    if len(kept) < count:
+        raise RuntimeError(f"family seed {seed}: only {len(kept)} of {generated} generated "
+                           "trees have an oracle view")
     for item in kept:
         io.atomic_write_text(folder / f"{item.name}.xml", item.xml)
     meta = {"seed": seed, "generated": generated, "kept": len(kept), "preset": preset,
@@ -189,10 +192,11 @@ def run_sweep(
     log: Callable[[str], None] = print,
 ) -> dict:
     """Run what is left of the sweep in ``out_dir``; returns {"ran": n, "manifest": ...}."""
-    from gsnbv_jax.study import stacked_scenes
+    from gsnbv_jax.study import check_same_frame, stacked_scenes
 
     prepare_folder(spec, text, out_dir, force)
     scenes = load_scenes(spec, out_dir, log)
+    check_same_frame(tuple(s.loaded for s in scenes))
     items = items_of(spec, len(scenes))
     done = read_parts(out_dir)
     todo = [it for it in items if it.id not in done]
@@ -319,15 +323,40 @@ def _fmt(x: float, digits: int) -> str:
     return "—" if x != x else f"{x:.{digits}f}"
 
 
+def draw_figures(spec: SweepSpec, out_dir: pathlib.Path) -> list[str]:
+    """The sweep's figures, or none where matplotlib is missing (a bare GPU machine):
+    `gsnbv report DIR` draws them later from the same files."""
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError:
+        return []
+    from gsnbv_jax import sweep_plots
+
+    return sweep_plots.write_sweep_figures(spec, out_dir)
+
+
+def report(out_dir: pathlib.Path) -> dict:
+    """Re-make points.csv, summary.md and the figures of a finished sweep folder."""
+    text = (out_dir / "sweep.toml").read_text()
+    state = json.loads((out_dir / STATE_FILE).read_text())
+    spec = sweep_spec.parse(text, str(out_dir / "sweep.toml"), state["preset"])
+    trial_rows = records.read_csv(out_dir / "trials.csv")
+    points = point_rows(spec, trial_rows)
+    io.atomic_write_text(out_dir / "points.csv", records.csv_text(points, point_fields(spec)))
+    io.atomic_write_text(out_dir / "summary.md", summary_markdown(spec, points))
+    manifest = json.loads((out_dir / "manifest.json").read_text())
+    manifest["figures"] = draw_figures(spec, out_dir)
+    io.write_json(out_dir / "manifest.json", manifest)
+    return manifest
+
+
 def write_outputs(spec: SweepSpec, out_dir: pathlib.Path, command: str) -> dict:
     """points.csv, summary.md, plots and the manifest, from trials.csv and sessions.json."""
     trial_rows = records.read_csv(out_dir / "trials.csv")
     points = point_rows(spec, trial_rows)
     io.atomic_write_text(out_dir / "points.csv", records.csv_text(points, point_fields(spec)))
     io.atomic_write_text(out_dir / "summary.md", summary_markdown(spec, points))
-    from gsnbv_jax import sweep_plots
-
-    figures = sweep_plots.write_sweep_figures(spec, out_dir)
+    figures = draw_figures(spec, out_dir)
     sessions = _read_sessions(out_dir)
     groups = {(g["planner"], json.dumps(g["static"], sort_keys=True))
               for s in sessions for g in s["groups"]}
