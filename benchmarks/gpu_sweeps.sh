@@ -23,14 +23,16 @@ sweep() {  # name, timeout (s), extra flags
 quick=(); [ "$family_preset" = quick ] && quick=(--quick)
 # Timeouts keep the whole run inside one 10-minute device call; a sweep cut off
 # resumes where it stopped when run again on the same folder.
-sweep ring_radius 90
-sweep families 220 "${quick[@]}"
-sweep motion_lambda 40
-sweep occlusion_offset 40
-sweep samples_per_iteration 80
-echo "== perf trials ($(date +%T))" >> "$log"
-timeout 70 python benchmarks/bench_perf.py --sections trials --trial-batches 1,64,max \
-  --out "$out/perf_trials.json" 2>&1 | grep -v 'slow_operation\|onstant.fold\|bug\|^ *%\|^$' \
-  | tail -8 >> "$log"
+sweep ring_radius 70
+sweep motion_lambda 35
+sweep occlusion_offset 35
+sweep samples_per_iteration 70
+sweep families 240 "${quick[@]}"
+if [ "${PERF_TRIALS:-1}" = 1 ]; then
+  echo "== perf trials ($(date +%T))" >> "$log"
+  timeout 70 python benchmarks/bench_perf.py --sections trials --trial-batches 1,64,max \
+    --out "$out/perf_trials.json" 2>&1 | grep -v 'slow_operation\|onstant.fold\|bug\|^ *%\|^$' \
+    | tail -8 >> "$log"
+fi
 echo "== done ($(date +%T))" >> "$log"
 tar czf "$out/sweeps.tgz" sw

@@ -61,9 +61,12 @@ def default_chunk_size(static, n_items: int, n_devices: int) -> int:
     if jax.default_backend() == "cpu":
         return n_devices
     stats = jax.local_devices()[0].memory_stats() or {}
-    budget = 0.4 * stats.get("bytes_limit", 16e9) * n_devices
+    budget = 0.5 * stats.get("bytes_limit", 16e9) * n_devices
     voxels = (0.42 * 0.45 * 0.84) / static.voxel_size**3
-    per_trial = voxels * 9 * 3 + static.image_size**2 * 64  # map + loop copies + images
+    # Measured on an H100 (XLA's allocation at out-of-memory): ~200 MB a trial at
+    # 320 px / 6 mm and ~525 MB at 640 px / 3 mm, mostly per-pixel temporaries of the
+    # render and map walk. This bound is above both by 1.3-2.5x.
+    per_trial = voxels * 80 + static.image_size**2 * 2000
     cap = max(1, int(budget // per_trial))
     size = min(cap, n_items)
     return int(-(-size // n_devices) * n_devices)  # a multiple of the device count
