@@ -155,6 +155,37 @@ def test_sample_indices_are_equidistant_and_clipped():
                                   [16, 50, 83, 100])
 
 
+def test_active_samples_space_like_a_smaller_capacity():
+    # n as a traced count under a larger static capacity: its active slots are exactly
+    # the smaller capacity's samples (the same floor((i + offset)(N - 1)/(n - 1))).
+    for count in (2, 7, 101, 229):
+        for offset in (0.0, 0.5, 0.25, 0.75, 0.125):
+            for n in (2, 3, 4, 7):
+                small = np.asarray(gsnbv.sample_indices(jnp.asarray(count), n, offset))
+                big = np.asarray(gsnbv.sample_indices(jnp.asarray(count), 9, offset,
+                                                      jnp.asarray(n)))
+                np.testing.assert_array_equal(big[:n], small)
+    n_of = lambda v: int(gsnbv.active_samples(9, config.Params().replace(active_samples=v)))  # noqa: E731
+    assert [n_of(v) for v in (0.0, 2.0, 4.4, 9.0, 12.0)] == [9, 2, 4, 9, 9]
+
+
+def test_inactive_sample_slots_never_become_candidates(gsnbv_setup):
+    cfg, ctx, state, obs = gsnbv_setup  # capacity n = 4
+    plan = jax.jit(ctx.planner.plan)
+    full, _ = plan(jax.random.key(0), state.planner_state, obs, state.vmap, cfg.params)
+    two, _ = plan(jax.random.key(0), state.planner_state, obs, state.vmap,
+                  cfg.params.replace(active_samples=2.0))
+    status = np.asarray(two.info.status).reshape(-1, 4)  # (tries, n)
+    ran = np.any(status != base.CAND_EMPTY, axis=1)
+    assert ran[0]
+    # Slots 2 and 3 of every sampling that ran are dropped as never sampled.
+    assert np.all(status[ran][:, 2:] == base.CAND_UNREACHABLE)
+    # The two active samples sit at the arc's two ends, as n = 2 puts them; n = 4's
+    # first and last samples are the same two ring points.
+    first = np.asarray(two.info.positions)[:2]
+    np.testing.assert_allclose(first, np.asarray(full.info.positions)[[0, 3]], atol=1e-6)
+
+
 # ----------------------------------------------------------------------------- baselines
 
 
