@@ -1,0 +1,101 @@
+"""DESIGN.md's GPU targets beside the paper and our measurements, from results files only.
+
+    python benchmarks/targets.py   # reads results/perf-gpu/*.json, results/paper-gpu/manifest.json
+                                   # writes results/perf-gpu/targets.md
+"""
+
+from __future__ import annotations
+
+import json
+import pathlib
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+
+def _load(path: pathlib.Path) -> dict:
+    return json.loads(path.read_text()) if path.is_file() else {}
+
+
+def _ms(seconds: float) -> str:
+    return f"{1e3 * seconds:.2f} ms"
+
+
+def rows(perf: dict, trials: dict, study: dict) -> list[tuple[str, str, str, str, str, str]]:
+    """(what, paper, target, measured, measured / target, where the time goes)."""
+    out = []
+    stages = study.get("stage_times", {}).get("gsnbv", {})
+    gain1 = perf.get("gain_batch_1", {}).get("run_s")
+    if gain1:
+        out.append(("one candidate evaluation (G_sem, batch 1)", "199 ms", "≤ 0.2 ms", _ms(gain1),
+                    f"{gain1 / 0.2e-3:.1f}×",
+                    f"not profiled: {perf.get('semantic_targets')} line-of-sight walks of "
+                    "≤ ~150 voxels are ~0.2 M voxel reads, microseconds of work; the walk's "
+                    "while_loop of 32-step blocks (sequential launches) is the likely cost"))
+    step = stages.get("planning_step", {}).get("run_s")
+    if step:
+        samp = stages["sampling"]["run_s"]
+        evals = stages["all_evaluations"]["run_s"]
+        out.append(("one GS-NBV planning step", "1,576 ms", "≤ 2 ms", _ms(step),
+                    f"{step / 2e-3:.1f}×",
+                    f"sampling (ring IK, 30 DLS steps × 8 restarts) {_ms(samp)}, "
+                    f"4 evaluations {_ms(evals)}"))
+    view = perf.get("one_view_1", {}).get("run_s")
+    if view:
+        out.append(("one view (render 640² + perception + map update)", "—", "≤ 2 ms", _ms(view),
+                    f"{view / 2e-3:.1f}×",
+                    f"render {_ms(perf['render_1']['run_s'])}, perception "
+                    f"{_ms(perf['perception_1']['run_s'])}, map update "
+                    f"{_ms(perf['map_update_1']['run_s'])}"))
+    octo, mapped = perf.get("octomap_insert_s"), perf.get("map_update_1", {}).get("run_s")
+    if octo and mapped:
+        out.append(("map update vs OctoMap insertPointCloud (same cloud)", "—", "≥ 100×",
+                    f"{octo / mapped:.1f}× ({_ms(mapped)} vs {_ms(octo)})",
+                    f"{100 / (octo / mapped):.1f}× short",
+                    "not profiled: 409,600 rays walked in 32-voxel blocks until the last ray "
+                    "ends (tens of millions of voxel visits, each an int32 scatter); OctoMap "
+                    "on one core of the same machine"))
+    if study:
+        run, comp = study["run_s"], study["compile_s"]
+        out.append(("60-trial study after compile", "—", "≤ 5 s", f"{run:.1f} s",
+                    f"{run / 5:.1f}×", ", ".join(
+                        f"{p} {t['run_s']:.1f} s" for p, t in study["batch"].items())))
+        out.append(("60-trial study with compile", "—", "≤ 60 s", f"{run + comp:.1f} s",
+                    f"{(run + comp) / 60:.1f}×",
+                    f"compile {comp:.1f} s (3 planners, one compile each)"))
+    best = max((v for k, v in perf.items() if k.startswith("gain_batch_")),
+               key=lambda v: v.get("evaluations_per_s", 0), default=None)
+    if best:
+        eps = best["evaluations_per_s"]
+        out.append(("candidate evaluations per second, batched", "5 /s", "≥ 100,000 /s",
+                    f"{eps:,.0f} /s", f"{100_000 / eps:.1f}× short",
+                    "G_sem over a batch of ring poses on a map after 3 views"))
+    for key in sorted(trials, key=lambda k: int(k.rsplit("_", 1)[-1]) if k[-1].isdigit() else 0):
+        if key.startswith("trials_batch_") and "trials_per_s" in trials[key]:
+            t = trials[key]
+            out.append((f"GS-NBV trials, batch {t['trials']}", "—", "—",
+                        f"{t['trials_per_s']:.1f} trials/s, {t['views_per_s']:.0f} views/s",
+                        "—", f"compile {t['compile_s']:.1f} s"))
+    return out
+
+
+def main() -> None:
+    perf = _load(ROOT / "results/perf-gpu/perf.json")
+    trials = _load(ROOT / "results/perf-gpu/perf_trials.json")
+    study = _load(ROOT / "results/paper-gpu/manifest.json")
+    device = perf.get("device_kind") or study.get("device_kind", "?")
+    lines = [f"# GPU targets (DESIGN.md) on {device}, paper fidelity (640², 3 mm)", "",
+             "| what | paper | target | measured | measured / target | where the time goes |",
+             "|---|---|---|---|---|---|"]
+    lines += ["| " + " | ".join(r) + " |" for r in rows(perf, trials, study)]
+    lines += ["", "Made by `python benchmarks/targets.py` from `results/perf-gpu/perf.json`, "
+              "`perf_trials.json` and `results/paper-gpu/manifest.json`. Peers (C "
+              f"`mj_multiRay`: {perf.get('c_multiray_s', float('nan')) * 1e3:.0f} ms a view; "
+              f"OctoMap: {perf.get('octomap_insert_s', float('nan')) * 1e3:.0f} ms) ran in the "
+              "same process on that machine's CPU, one thread.", ""]
+    path = ROOT / "results/perf-gpu/targets.md"
+    path.write_text("\n".join(lines))
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
