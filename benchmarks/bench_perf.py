@@ -183,17 +183,20 @@ def main() -> None:
                     help=f"comma list of {', '.join(SECTIONS)}")
     ap.add_argument("--trial-batches", default="",
                     help="comma list; 'max' = the runner's memory-bound chunk; default by preset")
+    ap.add_argument("--loop-unroll", type=int, default=1,
+                    help="StaticConfig.loop_unroll: walk/IK steps fused per launch")
     args = ap.parse_args()
     sections = [x for x in args.sections.split(",") if x]
     for name in sections:
         if name not in SECTIONS:
             ap.error(f"--sections: {name!r} is not one of {', '.join(SECTIONS)}")
-    cfg = config.preset("quick" if args.quick else "paper")
+    cfg = config.preset("quick" if args.quick else "paper", loop_unroll=args.loop_unroll)
     static, params = cfg.static, cfg.params
     loaded = scene.load_paper_scene(1)
     s = loaded.scene
     ctx = trial.make_context(static, s)
     out: dict = {"preset": "quick" if args.quick else "paper", "sections": sections,
+                 "loop_unroll": args.loop_unroll,
                  **io.environment()}
     path = args.out or pathlib.Path("results") / (
         f"perf-{'cpu' if jax.default_backend() == 'cpu' else 'gpu'}") / "perf.json"

@@ -365,7 +365,8 @@ def solve_ik(
         def step(_, q):
             return _dls_step(arm, q, target_position, target_axis, params.ik_damping)
 
-        return _wrap_continuous(arm, jax.lax.fori_loop(0, static.ik_iterations, step, q0))
+        return _wrap_continuous(arm, jax.lax.fori_loop(0, static.ik_iterations, step, q0,
+                                                       unroll=static.unroll(static.ik_iterations)))
 
     qs = jax.vmap(descend)(jnp.concatenate([q_seed[None], arm.seeds[:n_seeds]]))
     positions, rotations = jax.vmap(chain_frames, in_axes=(None, 0))(arm, qs)

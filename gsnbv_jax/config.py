@@ -58,6 +58,12 @@ class StaticConfig:
     # CPU's caches warm; a GPU wants every ray at once (each chunk is a kernel launch).
     map_rays_per_chunk: int = 0
     render_rows_per_chunk: int = 0
+    # Loop steps fused per kernel launch in the voxel walks and the IK descent (speed
+    # only; results are the same). 1 = no unrolling. On a GPU each un-fused step of a
+    # while_loop body is a launch of a few microseconds; unrolling trades compile time
+    # for fewer launches. Not yet measured on a GPU: benchmarks/bench_perf.py
+    # --loop-unroll compares values.
+    loop_unroll: int = 1
     gnbv_samples_per_ray: int = 128
     gnbv_ray_stride: int = 1  # use every k-th pixel row/col for the GNBV gain
     scnbvp_pool: int = 64  # candidates drawn per sphere before filtering
@@ -89,6 +95,10 @@ class StaticConfig:
         if self.map_rays_per_chunk:
             return min(self.map_rays_per_chunk, n_rays)
         return min(1024, n_rays) if jax.default_backend() == "cpu" else n_rays
+
+    def unroll(self, length: int) -> int:
+        """The ``unroll`` of a ``scan``/``fori_loop`` of ``length`` steps."""
+        return max(1, min(self.loop_unroll, length))
 
     def render_chunk(self) -> int:
         """Image rows ray-cast per step; always a divisor of image_size."""
@@ -127,7 +137,8 @@ def check_static(cfg: StaticConfig) -> None:
         raise ValueError(f"max_iterations must be in [0, 100], got {cfg.max_iterations}")
     if cfg.planner not in PLANNERS:
         raise ValueError(f"planner must be one of {PLANNERS}, got {cfg.planner!r}")
-    for name in ("ring_points", "samples_per_iteration", "queue_capacity", "scnbvp_pool"):
+    for name in ("ring_points", "samples_per_iteration", "queue_capacity", "scnbvp_pool",
+                 "loop_unroll"):
         if getattr(cfg, name) < 1:
             raise ValueError(f"{name} must be >= 1, got {getattr(cfg, name)}")
     if cfg.samples_per_iteration < 2:

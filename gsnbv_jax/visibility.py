@@ -121,6 +121,7 @@ def segment_clear(
     end: Float[Array, " 3"],
     max_steps: int,
     steps_per_chunk: int = LOS_STEPS_PER_CHUNK,
+    unroll: int = 1,
 ) -> Bool[Array, ""]:
     """True iff no occupied voxel lies on start -> end, the end point's voxel excluded.
 
@@ -142,7 +143,7 @@ def segment_clear(
         return (walk, blocked, i + 1), None
 
     def chunk(carry):
-        carry, _ = jax.lax.scan(step, carry[:3], None, length=steps_per_chunk)
+        carry, _ = jax.lax.scan(step, carry[:3], None, length=steps_per_chunk, unroll=unroll)
         return (*carry, carry[2] < max_steps)
 
     def running(carry):
@@ -186,7 +187,8 @@ def semantic_gain_info(
         # Out-of-view targets start with an empty segment, so they never hold the
         # while_loop open.
         end = jnp.where(look, center, pose.position)
-        return segment_clear(occupied_flat, grid, pose.position, end, max_steps)
+        return segment_clear(occupied_flat, grid, pose.position, end, max_steps,
+                             unroll=static.unroll(LOS_STEPS_PER_CHUNK))
 
     visible = in_view & jax.vmap(clear)(targets.centers, in_view)
     gain = jnp.sum(jnp.where(visible, targets.entropy, 0.0))

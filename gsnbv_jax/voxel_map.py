@@ -177,7 +177,8 @@ def frame_observations(
                 index = sum(k * st for k, st in zip(w.key, strides, strict=True))
                 return (advance(w), i + 1), jnp.where(live, index, n)
 
-            (walks, done), index = jax.lax.scan(body, (walks, done), None, length=STEP_BLOCK)
+            (walks, done), index = jax.lax.scan(body, (walks, done), None, length=STEP_BLOCK,
+                                                unroll=static.unroll(STEP_BLOCK))
             return missed.at[index.reshape(-1)].set(True, mode="drop"), walks, done
 
         def more(carry):

@@ -253,6 +253,9 @@ def test_segment_walk_equals_the_traversal():
     got = walk(starts, ends)
     assert 0 < int(got.sum()) < len(got)
     np.testing.assert_array_equal(np.asarray(got), np.asarray(expected))
+    unrolled = jax.jit(jax.vmap(lambda s, e: vis.segment_clear(flat, GRID, s, e, steps, 8,
+                                                               unroll=8)))
+    np.testing.assert_array_equal(np.asarray(unrolled(starts, ends)), np.asarray(expected))
 
 
 def test_vmap_over_candidates_equals_one_by_one():

@@ -388,7 +388,8 @@ def test_bit_identical_and_chunking_independent():
     vmap0 = vm.init_map(grid, jnp.asarray(BOX_CENTER), params)
     first = _update_fn(static, grid)(vmap0, depth, label, conf, pose, params)
     second = _update_fn(static, grid)(vmap0, depth, label, conf, pose, params)
-    ragged = dataclasses.replace(static, map_rays_per_chunk=3000)  # a ragged last chunk too
+    # A ragged last chunk, and the walk's steps unrolled (fused launches on a GPU).
+    ragged = dataclasses.replace(static, map_rays_per_chunk=3000, loop_unroll=8)
     third = _update_fn(ragged, grid)(vmap0, depth, label, conf, pose, params)
     for a, b, c in zip(jax.tree.leaves(first), jax.tree.leaves(second), jax.tree.leaves(third),
                        strict=True):
