@@ -78,6 +78,31 @@ def rows(perf: dict, trials: dict, study: dict) -> list[tuple[str, str, str, str
     return out
 
 
+def work_lines(work: dict, perf: dict) -> list[str]:
+    """The work behind three targets (results/perf-gpu/work.json) and the rate achieved."""
+    r, m, g = work["render"], work["map_update"], work["semantic_gain"]
+    t_r, t_m = perf["render_1"]["run_s"], perf["map_update_1"]["run_s"]
+    t_g = perf["gain_batch_1"]["run_s"]
+    return [
+        "## The work behind them (counted by `python benchmarks/work_counts.py`)", "",
+        "| kernel | work | measured | rate | overhead in the work itself |",
+        "|---|---|---|---|---|",
+        f"| render 640² | {r['rays']:,} rays × {r['geoms']} geoms = {r['ray_geom_tests']:,} "
+        f"tests | {_ms(t_r)} | {r['ray_geom_tests'] / t_r / 1e9:.1f} G tests/s | every ray "
+        "tests every geom (no culling) |",
+        f"| map update | {m['voxel_visits']:,} voxel visits ({m['rays']:,} rays, longest "
+        f"{m['longest_ray']}) | {_ms(t_m)} | {m['voxel_visits'] / t_m / 1e9:.1f} G visits/s | "
+        f"the block walk executes {m['block_walk_steps']:,} steps "
+        f"({m['block_walk_steps'] / m['voxel_visits']:.2f}× the visits) |",
+        f"| G_sem, one candidate | {g['voxel_reads']:,} voxel reads ({g['in_view']} targets in "
+        f"view, longest {g['longest_segment']}) | {_ms(t_g)} | "
+        f"{g['voxel_reads'] / t_g / 1e6:.0f} M reads/s | "
+        f"{-(-g['longest_segment'] // 32)} sequential 32-step blocks: latency, not work |",
+        "", "Counts are for Group 1's initial view (noise off) and a ring candidate after "
+        "three views; the GPU times are perf.json's (noise on, so its target count differs "
+        f"slightly: {perf.get('semantic_targets')}).", ""]
+
+
 def main() -> None:
     perf = _load(ROOT / "results/perf-gpu/perf.json")
     trials = _load(ROOT / "results/perf-gpu/perf_trials.json")
@@ -92,6 +117,9 @@ def main() -> None:
               f"`mj_multiRay`: {perf.get('c_multiray_s', float('nan')) * 1e3:.0f} ms a view; "
               f"OctoMap: {perf.get('octomap_insert_s', float('nan')) * 1e3:.0f} ms) ran in the "
               "same process on that machine's CPU, one thread.", ""]
+    work = _load(ROOT / "results/perf-gpu/work.json")
+    if work and perf:
+        lines += work_lines(work, perf)
     path = ROOT / "results/perf-gpu/targets.md"
     path.write_text("\n".join(lines))
     print("\n".join(lines))

@@ -1,0 +1,97 @@
+"""The work each GPU target does, counted (device-independent), for the floors in targets.md.
+
+    python benchmarks/work_counts.py   # paper fidelity; writes results/perf-gpu/work.json
+
+* render: rays x geoms, the ray-geom tests of one 640² view;
+* map update: voxel visits of the initial view's rays (the useful walk), and the
+  steps the block walk executes (every ray of a chunk walks until the longest has
+  ended, in blocks of ``voxel_map.STEP_BLOCK``);
+* G_sem: line-of-sight voxel reads of one candidate (the map after 3 views, as
+  bench_perf's gain section), useful and as the block walk executes them.
+"""
+
+from __future__ import annotations
+
+import pathlib
+import sys
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
+
+from bench_perf import one_view, ring_poses  # noqa: E402
+
+from gsnbv_jax import camera, config, geometry, io, render, scene, trial  # noqa: E402
+from gsnbv_jax import visibility as vis  # noqa: E402
+from gsnbv_jax import voxel_map as vm  # noqa: E402
+from gsnbv_jax.traversal import ray_voxels  # noqa: E402
+
+
+def _lengths(grid, starts, ends, max_steps: int) -> np.ndarray:
+    """Voxels each segment visits (chunks of rays, so memory stays small)."""
+    count = jax.jit(jax.vmap(lambda s, e: jnp.sum(ray_voxels(grid, s, e, max_steps)[1])))
+    out = [np.asarray(count(starts[i:i + 4096], ends[i:i + 4096]))
+           for i in range(0, len(starts), 4096)]
+    return np.concatenate(out)
+
+
+def _block_steps(lengths: np.ndarray, block: int) -> int:
+    """Steps a block walk over one batch executes: all rays until the longest ends."""
+    longest = int(lengths.max()) if len(lengths) else 0
+    return len(lengths) * block * -(-longest // block)
+
+
+def main() -> None:
+    cfg = config.preset("paper")
+    static, params = cfg.static, cfg.params.replace(noise_on=0.0)
+    loaded = scene.load_paper_scene(1)
+    s = loaded.scene
+    ctx = trial.make_context(static, s)
+    grid = ctx.plan.grid
+    pose = s.initial_pose
+    out: dict = {"preset": "paper", "computed_on": io.environment()["device_kind"]}
+
+    rays_n = static.image_size**2
+    geoms = int(loaded.model.ngeom)
+    out["render"] = {"rays": rays_n, "geoms": geoms, "ray_geom_tests": rays_n * geoms}
+
+    depth, _ = jax.jit(lambda p, pa: render.render(s, p, static, pa))(pose, params)
+    rays = camera.pixel_rays_world(pose, static, params).reshape(-1, 3)
+    d = depth.reshape(-1)
+    valid = (d >= params.near) & (d <= params.far)
+    walked = valid | (d > params.far)
+    t_end = jnp.where(valid, d, params.far)
+    starts = pose.position + rays * params.near
+    ends = jnp.where(walked[:, None], pose.position + rays * t_end[:, None], starts)
+    lengths = _lengths(grid, np.asarray(starts), np.asarray(ends), static.derived_dda_steps())
+    out["map_update"] = {
+        "rays": rays_n, "voxel_visits": int(lengths.sum()), "longest_ray": int(lengths.max()),
+        "block_walk_steps": _block_steps(lengths, vm.STEP_BLOCK),
+        "grid_voxels": int(grid.num_voxels)}
+
+    state = jax.jit(lambda k, sc, pa: trial.reset(k, ctx, sc, pa))(jax.random.key(0), s, params)
+    vmap_ = state.vmap
+    view = jax.jit(lambda k, m, p, pa: one_view(ctx, s, k, m, p, pa))
+    for p in ring_poses(s, 3).position:
+        vmap_, _ = view(jax.random.key(1), vmap_, geometry.look_at(p, s.fruit_position), params)
+    targets = jax.jit(lambda m: vis.semantic_targets(m, grid, static))(vmap_)
+    candidate = ring_poses(s, 4)
+    cand = jax.tree.map(lambda a: a[1], candidate)
+    in_view = np.asarray(targets.valid & vis.in_frustum(cand, targets.centers, static, params))
+    centers = np.asarray(targets.centers)[in_view]
+    seg = _lengths(grid, np.repeat(np.asarray(cand.position)[None], len(centers), 0), centers,
+                   vis.los_max_steps(grid))
+    out["semantic_gain"] = {
+        "targets": int(targets.count), "in_view": int(in_view.sum()),
+        "voxel_reads": int(seg.sum()), "longest_segment": int(seg.max()) if len(seg) else 0,
+        "block_walk_steps": _block_steps(seg, vis.LOS_STEPS_PER_CHUNK)}
+    path = pathlib.Path(__file__).resolve().parent.parent / "results/perf-gpu/work.json"
+    io.write_json(path, out)
+    print(out)
+
+
+if __name__ == "__main__":
+    main()
