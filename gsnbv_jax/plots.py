@@ -11,9 +11,14 @@ from gsnbv_jax import metrics, records
 
 
 def _pyplot():
+    import sys
+
     import matplotlib
 
-    matplotlib.use("Agg")
+    if "matplotlib.pyplot" not in sys.modules:
+        # Files only, no display; a session that already chose a backend (a notebook's
+        # inline one) keeps it.
+        matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     return plt

@@ -7,7 +7,7 @@ import pathlib
 import numpy as np
 import pytest
 
-from gsnbv_jax import scene, scene_family
+from gsnbv_jax import config, scene, scene_family
 from gsnbv_jax.scene_builder import layout_to_mjcf
 
 MINIMAL = (pathlib.Path(__file__).resolve().parent.parent / "scenes" / "example_minimal.xml")
@@ -123,3 +123,22 @@ def test_paper_oracle_meets_spec(paper_scenes, preset):
     board_arc = (views[1] >= 128.0) & (views[1] <= 185.0)
     assert board_arc.any()  # the board takes a solution away
     assert not ((views[2] >= 128.0) & (views[2] <= 185.0)).any()
+
+
+def test_rgb_of_a_padded_family_scene_shows_the_tree():
+    # Spare geoms parked far away stretch MuJoCo's extent (and with it the near
+    # plane); the RGB figure must still draw the fruit where our renderer sees it.
+    import jax
+
+    from gsnbv_jax import render, rgb, scene_builder, scene_family
+
+    name, layout = scene_family.generate_family(0, 1)[0]
+    loaded = scene.load_scene_xml(scene_builder.layout_to_mjcf(layout, name=name), name)
+    static, params = config.StaticConfig(image_size=320, voxel_size=0.006), config.Params()
+    pose = loaded.scene.initial_pose
+    _, labels = jax.jit(render.render, static_argnums=2)(loaded.scene, pose, static, params)
+    focal = float(params.focal_640) * static.focal_scale
+    image = rgb.render_rgb(loaded.model, np.asarray(pose.position), np.asarray(pose.rotation),
+                           static.image_size, focal)
+    fruit = image[np.asarray(labels) == 1].astype(float).mean(axis=0)
+    assert fruit[1] > 50 and fruit[1] > fruit[0] > fruit[2]  # the avocado's green, lit
