@@ -179,11 +179,21 @@ def _rows_of_chunk(spec, items, scenes, result, log) -> list[dict]:
         row["final_s_pick"] = float(np.asarray(log.s_pick)[j, last[j]])
         if sc.oracle_s_pick is not None:
             row["oracle_s_pick"] = sc.oracle_s_pick
-            row["regret_s_pick"] = sc.oracle_s_pick - row["final_s_pick"]
-            # The oracle needs one move; a failed trial used every iteration.
-            row["extra_iterations"] = row["iterations"] - 1
-        rows.append(row)
+        rows.append(derive(row))
     return rows
+
+
+def derive(row: dict) -> dict:
+    """The columns computed from the measured ones (regret against the oracle view).
+
+    The oracle needs one move, none where the first view was already pickable
+    (iterations 0); a failed trial used every iteration.
+    """
+    if row.get("oracle_s_pick") in (None, ""):
+        return {**row, "regret_s_pick": "", "extra_iterations": ""}
+    iterations = int(row["iterations"])
+    return {**row, "regret_s_pick": float(row["oracle_s_pick"]) - float(row["final_s_pick"]),
+            "extra_iterations": max(iterations - 1, 0)}
 
 
 def run_sweep(
@@ -273,9 +283,9 @@ def point_rows(spec: SweepSpec, trial_rows: list[dict]) -> list[dict]:
         point = spec.points[int(summary["point"])]
         members = [r for r in trial_rows if int(r["point"]) == point.index
                    and summary["scene"] in ("all", r["scene"])]
-        regrets = [float(r["regret_s_pick"]) for r in members if r.get("regret_s_pick")]
+        regrets = [float(r["regret_s_pick"]) for r in members if _present(r, "regret_s_pick")]
         extra = [float(r["extra_iterations"]) for r in members
-                 if r.get("extra_iterations") and metrics._truthy(r["success"])]
+                 if _present(r, "extra_iterations") and metrics._truthy(r["success"])]
         out.append({
             "point": point.index, "planner": point.planner, "scene": summary["scene"],
             **{k: sweep_spec.value_label(v) for k, v in point.values},
@@ -287,6 +297,10 @@ def point_rows(spec: SweepSpec, trial_rows: list[dict]) -> list[dict]:
         })
     out.sort(key=lambda r: (r["point"], r["scene"] != "all", r["scene"]))
     return out
+
+
+def _present(row: dict, field: str) -> bool:
+    return row.get(field) not in (None, "")
 
 
 def point_fields(spec: SweepSpec) -> tuple[str, ...]:
@@ -336,11 +350,14 @@ def draw_figures(spec: SweepSpec, out_dir: pathlib.Path) -> list[str]:
 
 
 def report(out_dir: pathlib.Path) -> dict:
-    """Re-make points.csv, summary.md and the figures of a finished sweep folder."""
+    """Re-make the derived columns of trials.csv, points.csv, summary.md and the figures
+    of a finished sweep folder."""
     text = (out_dir / "sweep.toml").read_text()
     state = json.loads((out_dir / STATE_FILE).read_text())
     spec = sweep_spec.parse(text, str(out_dir / "sweep.toml"), state["preset"])
-    trial_rows = records.read_csv(out_dir / "trials.csv")
+    trial_rows = [derive(r) for r in records.read_csv(out_dir / "trials.csv")]
+    io.atomic_write_text(out_dir / "trials.csv", records.csv_text(trial_rows,
+                                                                 trial_fields(spec)))
     points = point_rows(spec, trial_rows)
     io.atomic_write_text(out_dir / "points.csv", records.csv_text(points, point_fields(spec)))
     io.atomic_write_text(out_dir / "summary.md", summary_markdown(spec, points))

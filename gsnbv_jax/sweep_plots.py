@@ -105,7 +105,7 @@ def scenes_figure(spec: SweepSpec, trial_rows: list[dict], path: pathlib.Path) -
         per[(row["planner"], row["scene"])].append(row)
     if len({scene for _, scene in per}) < 5:
         return False
-    has_regret = any(row.get("regret_s_pick") for row in trial_rows)
+    has_regret = any(row.get("regret_s_pick") not in (None, "") for row in trial_rows)
     plt = _pyplot()
     fig, axes = plt.subplots(1, 2 if has_regret else 1, figsize=(11 if has_regret else 5.5, 4),
                              squeeze=False)
@@ -116,7 +116,8 @@ def scenes_figure(spec: SweepSpec, trial_rows: list[dict], path: pathlib.Path) -
                 continue
             occ.append(1 - float(np.mean([float(r["initial_unoccluded"]) for r in rows])))
             rate.append(np.mean([metrics._truthy(r["success"]) for r in rows]))
-            vals = [float(r["regret_s_pick"]) for r in rows if r.get("regret_s_pick")]
+            vals = [float(r["regret_s_pick"]) for r in rows if r.get("regret_s_pick") not in
+                    (None, "")]
             regret.append(np.mean(vals) if vals else np.nan)
         label = metrics.PLANNER_TITLES.get(planner, planner)
         colour = COLOURS.get(planner)

@@ -204,3 +204,12 @@ def test_bad_file_on_the_command_line_is_one_line_before_any_write(tmp_path):
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and "params.ring_radius.values[1]: must be in [0.05, 0.6]" in lines[0]
     assert not out.exists()
+
+
+def test_regret_against_the_oracle_view():
+    row = {"iterations": "3", "final_s_pick": "0.8", "oracle_s_pick": "0.95", "success": "true"}
+    got = sweep.derive(row)
+    assert got["regret_s_pick"] == pytest.approx(0.15) and got["extra_iterations"] == 2
+    # Pickable at the first view: no move was needed, so none is extra.
+    assert sweep.derive({**row, "iterations": "0"})["extra_iterations"] == 0
+    assert sweep.derive({**row, "oracle_s_pick": ""})["regret_s_pick"] == ""
