@@ -310,7 +310,8 @@ def point_fields(spec: SweepSpec) -> tuple[str, ...]:
 
 
 def summary_markdown(spec: SweepSpec, points: list[dict], top: int = 10) -> str:
-    """The best points over all scenes, per planner (ties: fewer iterations first)."""
+    """The best points over all scenes, per planner (ties: fewer iterations first); a knob
+    another planner owns shows as ·."""
     axes = [a.name for a in spec.axes]
     lines = [f"# Sweep {spec.name}: best points ({spec.preset} preset, {spec.trials} trials per "
              "point and scene)", "",
@@ -322,11 +323,21 @@ def summary_markdown(spec: SweepSpec, points: list[dict], top: int = 10) -> str:
         for p in mine[:top]:
             lines.append(
                 f"| {metrics.PLANNER_TITLES.get(planner, planner)} | {p['point']} | "
-                + " | ".join(str(p[a]) for a in axes)
+                + " | ".join(str(p[a]) if uses(planner, a) else "·" for a in axes)
                 + f" | {100 * p['success_rate']:.0f} % ({100 * p['success_lo']:.0f}–"
                   f"{100 * p['success_hi']:.0f}) | {_fmt(p['iterations'], 2)} | "
                   f"{_fmt(p['regret_s_pick'], 3)} |")
     return "\n".join(lines) + "\n"
+
+
+# Parameters only one baseline reads (by name); every other parameter may matter to all.
+OWN_PREFIXES = {"gnbv": ("gnbv_",), "scnbvp": ("scnbvp_", "rrt_")}
+
+
+def uses(planner: str, name: str) -> bool:
+    """False for a knob that belongs to another planner (shown as · in summaries)."""
+    return not any(name.startswith(prefix) for other, prefixes in OWN_PREFIXES.items()
+                   if other != planner for prefix in prefixes)
 
 
 def _nan_last(x: float) -> float:

@@ -48,7 +48,11 @@ def axis_figure(spec: SweepSpec, trial_rows: list[dict], axis: str, path: pathli
     plt = _pyplot()
     fig, ax = plt.subplots(figsize=(5.5, 4))
     drawn = False
+    from gsnbv_jax.sweep import uses
+
     for planner in spec.planners:
+        if not uses(planner, axis):
+            continue
         xs, rate, lo, hi = _pooled(trial_rows, axis, planner)
         if len(xs) < 2:
             continue

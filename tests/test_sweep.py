@@ -213,3 +213,9 @@ def test_regret_against_the_oracle_view():
     # Pickable at the first view: no move was needed, so none is extra.
     assert sweep.derive({**row, "iterations": "0"})["extra_iterations"] == 0
     assert sweep.derive({**row, "oracle_s_pick": ""})["regret_s_pick"] == ""
+
+
+def test_summary_hides_the_other_planners_knobs():
+    assert sweep.uses("gnbv", "gnbv_beta") and not sweep.uses("scnbvp", "gnbv_beta")
+    assert not sweep.uses("gnbv", "rrt_step") and sweep.uses("gsnbv", "ring_radius")
+    assert not sweep.uses("gsnbv", "scnbvp_sphere_radius") and sweep.uses("gnbv", "noise_on")
