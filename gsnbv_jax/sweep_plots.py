@@ -45,11 +45,13 @@ def _pooled(trial_rows: list[dict], axis: str, planner: str):
 
 
 def axis_figure(spec: SweepSpec, trial_rows: list[dict], axis: str, path: pathlib.Path) -> bool:
+    """A grid axis as a line with its interval as a band; random draws as points with
+    their interval as error bars (neighbouring draws differ in the other knobs too)."""
+    from gsnbv_jax.sweep import uses
+
     plt = _pyplot()
     fig, ax = plt.subplots(figsize=(5.5, 4))
     drawn = False
-    from gsnbv_jax.sweep import uses
-
     for planner in spec.planners:
         if not uses(planner, axis):
             continue
@@ -57,14 +59,21 @@ def axis_figure(spec: SweepSpec, trial_rows: list[dict], axis: str, path: pathli
         if len(xs) < 2:
             continue
         colour = COLOURS.get(planner)
-        ax.plot(xs, rate, "o-", color=colour, label=metrics.PLANNER_TITLES.get(planner, planner))
-        ax.fill_between(xs, lo, hi, color=colour, alpha=0.2)
+        label = metrics.PLANNER_TITLES.get(planner, planner)
+        if spec.search == "grid":
+            ax.plot(xs, rate, "o-", color=colour, label=label)
+            ax.fill_between(xs, lo, hi, color=colour, alpha=0.2)
+        else:
+            ax.errorbar(xs, rate, yerr=[rate - lo, hi - rate], fmt="o", color=colour,
+                        capsize=3, label=label)
         drawn = True
     if not drawn:
         plt.close(fig)
         return False
+    if any(a.name == axis and a.kind == "log_uniform" for a in spec.axes):
+        ax.set_xscale("log")
     ax.set_xlabel(axis)
-    ax.set_ylabel("success rate (95 % Wilson band)")
+    ax.set_ylabel("success rate (95 % Wilson interval)")
     ax.set_ylim(-0.02, 1.02)
     ax.set_title(f"{spec.name}: success vs {axis} ({spec.preset})")
     ax.legend()
