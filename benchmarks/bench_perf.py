@@ -129,15 +129,21 @@ def render_batches(out, s, static, params, sizes) -> None:
         out[f"render_batch_{b}"] = t
 
 
-def gain_batches(out, ctx, s, static, params, sizes, save) -> None:
-    """Candidate evaluations per second: G_sem over N candidates on a map after 3 views."""
-    grid = ctx.plan.grid
+def map_after_views(ctx, s, params):
+    """The map after the initial view and 3 ring views, and its semantic targets."""
     state = jax.jit(lambda k, sc, pa: trial.reset(k, ctx, sc, pa))(jax.random.key(0), s, params)
     vmap_ = state.vmap
     view = jax.jit(functools.partial(one_view, ctx, s))
     for p in ring_poses(s, 3).position:
         vmap_, _ = view(jax.random.key(1), vmap_, geometry.look_at(p, s.fruit_position), params)
-    targets = jax.jit(lambda m: visibility.semantic_targets(m, grid, static))(vmap_)
+    targets = jax.jit(lambda m: visibility.semantic_targets(m, ctx.plan.grid, ctx.static))(vmap_)
+    return vmap_, targets
+
+
+def gain_batches(out, ctx, s, static, params, sizes, save) -> None:
+    """Candidate evaluations per second: G_sem over N candidates on a map after 3 views."""
+    grid = ctx.plan.grid
+    vmap_, targets = map_after_views(ctx, s, params)
     occ = voxel_map.occupied(vmap_)
     out["semantic_targets"] = int(targets.count)
     for n in sizes:

@@ -22,9 +22,9 @@ import numpy as np
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent))
 
-from bench_perf import one_view, ring_poses  # noqa: E402
+from bench_perf import map_after_views, ring_poses  # noqa: E402
 
-from gsnbv_jax import camera, config, geometry, io, render, scene, trial  # noqa: E402
+from gsnbv_jax import config, io, render, scene, trial  # noqa: E402
 from gsnbv_jax import visibility as vis  # noqa: E402
 from gsnbv_jax import voxel_map as vm  # noqa: E402
 from gsnbv_jax.traversal import ray_voxels  # noqa: E402
@@ -59,25 +59,14 @@ def main() -> None:
     out["render"] = {"rays": rays_n, "geoms": geoms, "ray_geom_tests": rays_n * geoms}
 
     depth, _ = jax.jit(lambda p, pa: render.render(s, p, static, pa))(pose, params)
-    rays = camera.pixel_rays_world(pose, static, params).reshape(-1, 3)
-    d = depth.reshape(-1)
-    valid = (d >= params.near) & (d <= params.far)
-    walked = valid | (d > params.far)
-    t_end = jnp.where(valid, d, params.far)
-    starts = pose.position + rays * params.near
-    ends = jnp.where(walked[:, None], pose.position + rays * t_end[:, None], starts)
+    starts, ends, _ = vm.ray_segments(depth, pose, static, params)
     lengths = _lengths(grid, np.asarray(starts), np.asarray(ends), static.derived_dda_steps())
     out["map_update"] = {
         "rays": rays_n, "voxel_visits": int(lengths.sum()), "longest_ray": int(lengths.max()),
         "block_walk_steps": _block_steps(lengths, vm.STEP_BLOCK),
         "grid_voxels": int(grid.num_voxels)}
 
-    state = jax.jit(lambda k, sc, pa: trial.reset(k, ctx, sc, pa))(jax.random.key(0), s, params)
-    vmap_ = state.vmap
-    view = jax.jit(lambda k, m, p, pa: one_view(ctx, s, k, m, p, pa))
-    for p in ring_poses(s, 3).position:
-        vmap_, _ = view(jax.random.key(1), vmap_, geometry.look_at(p, s.fruit_position), params)
-    targets = jax.jit(lambda m: vis.semantic_targets(m, grid, static))(vmap_)
+    vmap_, targets = map_after_views(ctx, s, params)
     candidate = ring_poses(s, 4)
     cand = jax.tree.map(lambda a: a[1], candidate)
     in_view = np.asarray(targets.valid & vis.in_frustum(cand, targets.centers, static, params))

@@ -223,7 +223,8 @@ def run_sweep(
         for point in spec.points:
             groups.setdefault(spec.group_key(point), []).append(point.index)
         for gi, (key, point_ids) in enumerate(groups.items()):
-            mine = [it for it in todo if it.point in set(point_ids)]
+            in_group = set(point_ids)
+            mine = [it for it in todo if it.point in in_group]
             if not mine:
                 continue
             local = {p: k for k, p in enumerate(point_ids)}
@@ -278,11 +279,14 @@ def point_rows(spec: SweepSpec, trial_rows: list[dict]) -> list[dict]:
     by_scene = metrics.summarise(trial_rows, keys=("point", "scene"))
     overall = metrics.summarise([{**r, "scene": "all"} for r in trial_rows],
                                 keys=("point", "scene"))
+    groups: dict[tuple[int, str], list[dict]] = {}
+    for r in trial_rows:  # each row counts for its scene and for "all"
+        for scene in (r["scene"], "all"):
+            groups.setdefault((int(r["point"]), scene), []).append(r)
     out = []
     for summary in overall + by_scene:
         point = spec.points[int(summary["point"])]
-        members = [r for r in trial_rows if int(r["point"]) == point.index
-                   and summary["scene"] in ("all", r["scene"])]
+        members = groups[(point.index, summary["scene"])]
         regrets = [float(r["regret_s_pick"]) for r in members if _present(r, "regret_s_pick")]
         extra = [float(r["extra_iterations"]) for r in members
                  if _present(r, "extra_iterations") and metrics._truthy(r["success"])]

@@ -120,13 +120,6 @@ def _fail(key: str, message: str) -> SweepFileError:
     return SweepFileError(f"{key}: {message}")
 
 
-def _expect(value, types, key: str, what: str):
-    if not isinstance(value, types) or isinstance(value, bool) and bool not in (
-            types if isinstance(types, tuple) else (types,)):
-        raise _fail(key, f"must be {what}, got {value!r}")
-    return value
-
-
 def _param_shape(name: str) -> tuple[int, ...]:
     return tuple(np.shape(getattr(config.Params(), name)))
 
@@ -287,7 +280,8 @@ def parse(text: str, source: str = "<sweep>", preset_override: str | None = None
         if k not in TOP_KEYS:
             raise _fail(k, f"unknown key; allowed: {', '.join(sorted(TOP_KEYS))}")
     name = data.get("name", pathlib.Path(source).stem)
-    _expect(name, str, "name", "a string")
+    if not isinstance(name, str):
+        raise _fail("name", f"must be a string, got {name!r}")
     planners = data.get("planners", ["gsnbv"])
     if not isinstance(planners, list) or not planners or any(
             p not in config.PLANNERS for p in planners):
@@ -333,9 +327,6 @@ def parse(text: str, source: str = "<sweep>", preset_override: str | None = None
     if not axes:
         raise _fail("params", "no parameter to vary: give at least one axis, e.g. "
                               "ring_radius = { values = [0.18, 0.21] }")
-    for axis in axes:
-        if axis.kind in ("values", "choice") and len(axis.spec) == 0:
-            raise _fail(axis.name, "empty grid")
 
     if search == "grid":
         if "count" in search_body or "seed" in search_body:

@@ -120,6 +120,22 @@ def decode_observation(
     return cls, confidence
 
 
+def ray_segments(
+    depth: Float[Array, "H W"], pose: Pose, static: StaticConfig, params: Params
+) -> tuple[Float[Array, "R 3"], Float[Array, "R 3"], Bool[Array, " R"]]:
+    """Each pixel ray's segment, from z-depth ``near`` to min(depth, far), and whether
+    it ends in a return. A skipped ray (depth below ``near`` or NaN) has end = start."""
+    rays = camera.pixel_rays_world(pose, static, params).reshape(-1, 3)
+    depth = depth.reshape(-1)
+    valid_return = (depth >= params.near) & (depth <= params.far)
+    no_return = depth > params.far  # +inf included; NaN compares False everywhere
+    walked = valid_return | no_return
+    t_end = jnp.where(valid_return, depth, params.far)
+    starts = pose.position + rays * params.near
+    ends = jnp.where(walked[:, None], pose.position + rays * t_end[:, None], starts)
+    return starts, ends, valid_return
+
+
 def frame_observations(
     grid: GridSpec,
     depth: Float[Array, "H W"],
@@ -138,14 +154,7 @@ def frame_observations(
     """
     assert depth.shape == pixel_class.shape == pixel_confidence.shape == (static.image_size,) * 2
     n = grid.num_voxels
-    rays = camera.pixel_rays_world(pose, static, params).reshape(-1, 3)
-    depth = depth.reshape(-1)
-    valid_return = (depth >= params.near) & (depth <= params.far)
-    no_return = depth > params.far  # +inf included; NaN compares False everywhere
-    walked = valid_return | no_return
-    t_end = jnp.where(valid_return, depth, params.far)
-    starts = pose.position + rays * params.near
-    ends = jnp.where(walked[:, None], pose.position + rays * t_end[:, None], starts)
+    starts, ends, valid_return = ray_segments(depth, pose, static, params)
 
     # Hits: one int32 scatter-max of the rays' end voxels.
     cls = pixel_class.reshape(-1).astype(jnp.int32)
@@ -157,8 +166,8 @@ def frame_observations(
 
     # Misses: rays in chunks; a start == end ray (skipped or padding) walks nothing.
     max_steps = static.derived_dda_steps()
-    chunk = static.map_chunk(rays.shape[0])
-    pad = (-rays.shape[0]) % chunk
+    chunk = static.map_chunk(starts.shape[0])
+    pad = (-starts.shape[0]) % chunk
     starts = jnp.concatenate([starts, jnp.zeros((pad, 3), starts.dtype)]).reshape(-1, chunk, 3)
     ends = jnp.concatenate([ends, jnp.zeros((pad, 3), ends.dtype)]).reshape(-1, chunk, 3)
     strides = (grid.dims[1] * grid.dims[2], grid.dims[2], 1)
