@@ -25,6 +25,7 @@ import numpy as np
 REFERENCE_WIDTH_PX = 640
 MIN_WIDTH_PX = 320  # SPEC §2: below this the fruit and peduncle fall under the px floors
 PLANNERS = ("gsnbv", "gnbv", "scnbvp")
+WALK_KERNELS = ("auto", "xla", "pallas")
 
 
 def scaled_kernel(size_at_640: int, width: int) -> int:
@@ -64,6 +65,11 @@ class StaticConfig:
     # for fewer launches. Not yet measured on a GPU: benchmarks/bench_perf.py
     # --loop-unroll compares values.
     loop_unroll: int = 1
+    # The voxel walks (map update, line of sight): "xla" runs them as while_loops of
+    # steps, "pallas" as one GPU kernel in which each thread walks one ray to its end
+    # (walk_kernel.py; on a CPU it runs interpreted, for tests). "auto" = pallas on a
+    # GPU, xla elsewhere. Speed only: both visit the same voxels.
+    walk_kernel: str = "auto"
     gnbv_samples_per_ray: int = 128
     gnbv_ray_stride: int = 1  # use every k-th pixel row/col for the GNBV gain
     scnbvp_pool: int = 64  # candidates drawn per sphere before filtering
@@ -99,6 +105,12 @@ class StaticConfig:
     def unroll(self, length: int) -> int:
         """The ``unroll`` of a ``scan``/``fori_loop`` of ``length`` steps."""
         return max(1, min(self.loop_unroll, length))
+
+    def pallas_walk(self) -> bool:
+        """Whether the voxel walks run as the Pallas kernel (``walk_kernel``)."""
+        if self.walk_kernel == "auto":
+            return jax.default_backend() == "gpu"
+        return self.walk_kernel == "pallas"
 
     def render_chunk(self) -> int:
         """Image rows ray-cast per step; always a divisor of image_size."""
@@ -141,6 +153,8 @@ def check_static(cfg: StaticConfig) -> None:
                  "loop_unroll"):
         if getattr(cfg, name) < 1:
             raise ValueError(f"{name} must be >= 1, got {getattr(cfg, name)}")
+    if cfg.walk_kernel not in WALK_KERNELS:
+        raise ValueError(f"walk_kernel must be one of {WALK_KERNELS}, got {cfg.walk_kernel!r}")
     if cfg.samples_per_iteration < 2:
         raise ValueError(f"samples_per_iteration must be >= 2, got {cfg.samples_per_iteration}")
 

@@ -28,7 +28,7 @@ import jax
 import jax.numpy as jnp
 from jaxtyping import Array, Bool, Float, Int
 
-from gsnbv_jax import camera, geometry
+from gsnbv_jax import camera, geometry, walk_kernel
 from gsnbv_jax import voxel_map as vm
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.traversal import GridSpec, ray_advance, ray_start
@@ -155,6 +155,24 @@ def segment_clear(
     return ~blocked
 
 
+def segments_clear(
+    occupied_flat: Bool[Array, " N"],
+    grid: GridSpec,
+    start: Float[Array, " 3"],
+    ends: Float[Array, "R 3"],
+    static: StaticConfig,
+) -> Bool[Array, " R"]:
+    """``segment_clear`` from one start to each end, by ``static.walk_kernel``'s walk."""
+    max_steps = los_max_steps(grid)
+    if static.pallas_walk():
+        walks = walk_kernel.start_walks(grid, jnp.broadcast_to(start, ends.shape), ends)
+        return walk_kernel.segments_clear(occupied_flat, grid, walks, max_steps,
+                                          interpret=jax.default_backend() != "gpu")
+    unroll = static.unroll(LOS_STEPS_PER_CHUNK)
+    return jax.vmap(lambda end: segment_clear(occupied_flat, grid, start, end, max_steps,
+                                              unroll=unroll))(ends)
+
+
 @jax.tree_util.register_dataclass
 @dataclasses.dataclass(frozen=True)
 class SemanticGain:
@@ -180,17 +198,9 @@ def semantic_gain_info(
     its centre, its own voxel excluded (the traversal never visits the end voxel).
     """
     in_view = targets.valid & in_frustum(pose, targets.centers, static, params)
-    occupied_flat = occupied.reshape(-1)
-    max_steps = los_max_steps(grid)
-
-    def clear(center, look):
-        # Out-of-view targets start with an empty segment, so they never hold the
-        # while_loop open.
-        end = jnp.where(look, center, pose.position)
-        return segment_clear(occupied_flat, grid, pose.position, end, max_steps,
-                             unroll=static.unroll(LOS_STEPS_PER_CHUNK))
-
-    visible = in_view & jax.vmap(clear)(targets.centers, in_view)
+    # Out-of-view targets get an empty segment, so they never hold the walk open.
+    ends = jnp.where(in_view[:, None], targets.centers, pose.position)
+    visible = in_view & segments_clear(occupied.reshape(-1), grid, pose.position, ends, static)
     gain = jnp.sum(jnp.where(visible, targets.entropy, 0.0))
     return SemanticGain(gain=gain, visible=visible, in_view=in_view)
 

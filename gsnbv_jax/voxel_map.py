@@ -21,7 +21,7 @@ import jax
 import jax.numpy as jnp
 from jaxtyping import Array, Bool, Float, Int, UInt8
 
-from gsnbv_jax import camera
+from gsnbv_jax import camera, walk_kernel
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.traversal import GridSpec, linear_index, point_keys, ray_advance, ray_start
 from gsnbv_jax.types import AVOCADO, BACKGROUND, PEDUNCLE, UNKNOWN, Pose
@@ -164,8 +164,14 @@ def frame_observations(
         encode_observation(cls, conf), mode="drop"
     )
 
-    # Misses: rays in chunks; a start == end ray (skipped or padding) walks nothing.
+    # Misses: a start == end ray (skipped or padding) walks nothing.
     max_steps = static.derived_dda_steps()
+    if static.pallas_walk():
+        walks = walk_kernel.start_walks(grid, starts, ends)
+        missed = walk_kernel.mark_missed(grid, walks, max_steps,
+                                         interpret=jax.default_backend() != "gpu")
+        return missed, hit_code
+    # Under XLA: rays in chunks.
     chunk = static.map_chunk(starts.shape[0])
     pad = (-starts.shape[0]) % chunk
     starts = jnp.concatenate([starts, jnp.zeros((pad, 3), starts.dtype)]).reshape(-1, chunk, 3)

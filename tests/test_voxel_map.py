@@ -391,10 +391,13 @@ def test_bit_identical_and_chunking_independent():
     # A ragged last chunk, and the walk's steps unrolled (fused launches on a GPU).
     ragged = dataclasses.replace(static, map_rays_per_chunk=3000, loop_unroll=8)
     third = _update_fn(ragged, grid)(vmap0, depth, label, conf, pose, params)
-    for a, b, c in zip(jax.tree.leaves(first), jax.tree.leaves(second), jax.tree.leaves(third),
-                       strict=True):
-        a, b, c = np.asarray(a), np.asarray(b), np.asarray(c)
-        assert a.tobytes() == b.tobytes() == c.tobytes()
+    # The walk as one Pallas kernel (interpreted here): the same voxels, bit for bit.
+    pallas = dataclasses.replace(static, walk_kernel="pallas")
+    fourth = _update_fn(pallas, grid)(vmap0, depth, label, conf, pose, params)
+    for a, b, c, d in zip(jax.tree.leaves(first), jax.tree.leaves(second),
+                          jax.tree.leaves(third), jax.tree.leaves(fourth), strict=True):
+        a, b, c, d = np.asarray(a), np.asarray(b), np.asarray(c), np.asarray(d)
+        assert a.tobytes() == b.tobytes() == c.tobytes() == d.tobytes()
 
 
 def test_observation_code_orders_by_confidence_then_class():

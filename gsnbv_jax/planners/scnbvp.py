@@ -44,10 +44,7 @@ def background_blocking(vmap_: VoxelMap) -> Bool[Array, " N"]:
 
 def shielding(blocking_flat, ctx, targets, position) -> Float[Array, ""]:
     """SC(v): fraction of ROI points whose line of sight from v is blocked."""
-    steps = visibility.los_max_steps(ctx.grid)
-    unroll = ctx.static.unroll(visibility.LOS_STEPS_PER_CHUNK)
-    clear = jax.vmap(lambda end: visibility.segment_clear(blocking_flat, ctx.grid, position, end,
-                                                          steps, unroll=unroll))(targets)
+    clear = visibility.segments_clear(blocking_flat, ctx.grid, position, targets, ctx.static)
     return 1.0 - jnp.mean(clear.astype(jnp.float32))
 
 
