@@ -20,54 +20,80 @@ def _ms(seconds: float) -> str:
     return f"{1e3 * seconds:.2f} ms"
 
 
-def rows(perf: dict, trials: dict, study: dict) -> list[tuple[str, str, str, str, str, str]]:
+def _over(measured: float, target: float) -> str:
+    """A lower-is-better figure against its target."""
+    r = measured / target
+    return f"{r:.2f}× (met)" if r <= 1 else f"{r:.1f}× over"
+
+
+def _ratio(target: float, measured: float) -> str:
+    """A higher-is-better figure against its target."""
+    if measured >= target:
+        return f"met, {measured / target:.1f}× the target"
+    return f"{target / measured:.1f}× short"
+
+
+def profiled(profile: dict, stage: str) -> str:
+    """One stage's trace summary (results/perf-gpu/profile.json): launches, GPU time, top kernel."""
+    runs = profile.get("runs", {})
+    run = runs.get("walk_pallas_unroll_1") or next(iter(runs.values()), {})
+    p = run.get(stage)
+    if not p or "kernels_per_call" not in p:
+        return "not profiled"
+    top = p["top_kernels"][0]
+    return (f"profile: {p['kernels_per_call']:.0f} kernel launches, {_ms(p['kernel_s_per_call'])}"
+            f" of GPU time in {_ms(p['run_s'])} ({100 * p['busy']:.0f} % busy); largest "
+            f"`{top['name'][:40]}` ×{top['per_call']:.0f} {top['us_per_call'] / 1e3:.2f} ms")
+
+
+def rows(perf: dict, trials: dict, study: dict, profile: dict) -> list[tuple[str, ...]]:
     """(what, paper, target, measured, measured / target, where the time goes)."""
     out = []
     stages = study.get("stage_times", {}).get("gsnbv", {})
     gain1 = perf.get("gain_batch_1", {}).get("run_s")
     if gain1:
         out.append(("one candidate evaluation (G_sem, batch 1)", "199 ms", "≤ 0.2 ms", _ms(gain1),
-                    f"{gain1 / 0.2e-3:.1f}×",
-                    f"not profiled: {perf.get('semantic_targets')} line-of-sight walks of "
-                    "≤ ~150 voxels are ~0.2 M voxel reads, microseconds of work; the walk's "
-                    "while_loop of 32-step blocks (sequential launches) is the likely cost"))
+                    _over(gain1, 0.2e-3),
+                    f"{perf.get('semantic_targets')} line-of-sight walks in one kernel; "
+                    + profiled(profile, "gain_1")))
     step = stages.get("planning_step", {}).get("run_s")
     if step:
         samp = stages["sampling"]["run_s"]
         evals = stages["all_evaluations"]["run_s"]
         out.append(("one GS-NBV planning step", "1,576 ms", "≤ 2 ms", _ms(step),
-                    f"{step / 2e-3:.1f}×",
+                    _over(step, 2e-3),
                     f"sampling (ring IK, 30 DLS steps × 8 restarts) {_ms(samp)}, "
-                    f"4 evaluations {_ms(evals)}"))
+                    f"4 evaluations {_ms(evals)}; sampling's "
+                    + profiled(profile, "gsnbv_sampling")))
     view = perf.get("one_view_1", {}).get("run_s")
     if view:
         out.append(("one view (render 640² + perception + map update)", "—", "≤ 2 ms", _ms(view),
-                    f"{view / 2e-3:.1f}×",
+                    _over(view, 2e-3),
                     f"render {_ms(perf['render_1']['run_s'])}, perception "
                     f"{_ms(perf['perception_1']['run_s'])}, map update "
-                    f"{_ms(perf['map_update_1']['run_s'])}"))
+                    f"{_ms(perf['map_update_1']['run_s'])}; render's "
+                    + profiled(profile, "render")))
     octo, mapped = perf.get("octomap_insert_s"), perf.get("map_update_1", {}).get("run_s")
     if octo and mapped:
         out.append(("map update vs OctoMap insertPointCloud (same cloud)", "—", "≥ 100×",
                     f"{octo / mapped:.1f}× ({_ms(mapped)} vs {_ms(octo)})",
-                    f"{100 / (octo / mapped):.1f}× short",
-                    "not profiled: 409,600 rays walked in 32-voxel blocks until the last ray "
-                    "ends (tens of millions of voxel visits, each an int32 scatter); OctoMap "
-                    "on one core of the same machine"))
+                    _ratio(100, octo / mapped),
+                    "OctoMap on one core of the same machine; "
+                    + profiled(profile, "map_update")))
     if study:
         run, comp = study["run_s"], study["compile_s"]
         out.append(("60-trial study after compile", "—", "≤ 5 s", f"{run:.1f} s",
-                    f"{run / 5:.1f}×", ", ".join(
+                    _over(run, 5), ", ".join(
                         f"{p} {t['run_s']:.1f} s" for p, t in study["batch"].items())))
         out.append(("60-trial study with compile", "—", "≤ 60 s", f"{run + comp:.1f} s",
-                    f"{(run + comp) / 60:.1f}×",
+                    _over(run + comp, 60),
                     f"compile {comp:.1f} s (3 planners, one compile each)"))
     best = max((v for k, v in perf.items() if k.startswith("gain_batch_")),
                key=lambda v: v.get("evaluations_per_s", 0), default=None)
     if best:
         eps = best["evaluations_per_s"]
         out.append(("candidate evaluations per second, batched", "5 /s", "≥ 100,000 /s",
-                    f"{eps:,.0f} /s", f"{100_000 / eps:.1f}× short",
+                    f"{eps:,.0f} /s", _ratio(100_000, eps),
                     "G_sem over a batch of ring poses on a map after 3 views"))
     for key in sorted(trials, key=lambda k: int(k.rsplit("_", 1)[-1]) if k[-1].isdigit() else 0):
         if key.startswith("trials_batch_") and "trials_per_s" in trials[key]:
@@ -92,15 +118,35 @@ def work_lines(work: dict, perf: dict) -> list[str]:
         "tests every geom (no culling) |",
         f"| map update | {m['voxel_visits']:,} voxel visits ({m['rays']:,} rays, longest "
         f"{m['longest_ray']}) | {_ms(t_m)} | {m['voxel_visits'] / t_m / 1e9:.1f} G visits/s | "
-        f"the block walk executes {m['block_walk_steps']:,} steps "
-        f"({m['block_walk_steps'] / m['voxel_visits']:.2f}× the visits) |",
+        "one thread walks each ray to its end: no wasted steps (the XLA block walk "
+        f"executed {m['block_walk_steps']:,}, {m['block_walk_steps'] / m['voxel_visits']:.2f}× "
+        "the visits); the floor is the random byte stores |",
         f"| G_sem, one candidate | {g['voxel_reads']:,} voxel reads ({g['in_view']} targets in "
         f"view, longest {g['longest_segment']}) | {_ms(t_g)} | "
         f"{g['voxel_reads'] / t_g / 1e6:.0f} M reads/s | "
-        f"{-(-g['longest_segment'] // 32)} sequential 32-step blocks: latency, not work |",
+        "the walk itself is ~0.03 ms; the rest is the launches of set-up and sum "
+        "(see the profile note) |",
         "", "Counts are for Group 1's initial view (noise off) and a ring candidate after "
         "three views; the GPU times are perf.json's (noise on, so its target count differs "
         f"slightly: {perf.get('semantic_targets')}).", ""]
+
+
+def before_after(old: dict, new: dict) -> list[str]:
+    """The XLA walks (perf_xla_walk.json) against the Pallas walk kernel (perf.json)."""
+    keys = [k for k in ("map_update_1", "one_view_1", "gain_batch_1", "gain_batch_64",
+                        "gain_batch_1024", "gain_batch_4096") if k in old and k in new]
+    if not keys or old.get("device_kind") != new.get("device_kind"):
+        return []
+    lines = [f"## The voxel walks: XLA loops → one Pallas kernel ({new['device_kind']})", "",
+             "| figure | XLA walks | Pallas walk | speed-up |", "|---|---|---|---|"]
+    for k in keys:
+        a, b = old[k]["run_s"], new[k]["run_s"]
+        lines.append(f"| {k} | {_ms(a)} | {_ms(b)} | {a / b:.1f}× |")
+    lines += ["", "From `perf_xla_walk.json` (walk_kernel did not exist yet) and `perf.json` "
+              "(`bench_perf.py --walk-kernel pallas`); `walk_kernel.json` "
+              "(`benchmarks/walk_kernel_check.py`) checks on the device that both give "
+              "bit-identical maps after four views and G_sem over 64 candidates.", ""]
+    return lines
 
 
 def main() -> None:
@@ -111,7 +157,8 @@ def main() -> None:
     lines = [f"# GPU targets (DESIGN.md) on {device}, paper fidelity (640², 3 mm)", "",
              "| what | paper | target | measured | measured / target | where the time goes |",
              "|---|---|---|---|---|---|"]
-    lines += ["| " + " | ".join(r) + " |" for r in rows(perf, trials, study)]
+    profile = _load(ROOT / "results/perf-gpu/profile.json")
+    lines += ["| " + " | ".join(r) + " |" for r in rows(perf, trials, study, profile)]
     lines += ["", "Made by `python benchmarks/targets.py` from `results/perf-gpu/perf.json`, "
               "`perf_trials.json` and `results/paper-gpu/manifest.json`. Peers (C "
               f"`mj_multiRay`: {perf.get('c_multiray_s', float('nan')) * 1e3:.0f} ms a view; "
@@ -120,6 +167,7 @@ def main() -> None:
     work = _load(ROOT / "results/perf-gpu/work.json")
     if work and perf:
         lines += work_lines(work, perf)
+    lines += before_after(_load(ROOT / "results/perf-gpu/perf_xla_walk.json"), perf)
     path = ROOT / "results/perf-gpu/targets.md"
     path.write_text("\n".join(lines))
     print("\n".join(lines))
