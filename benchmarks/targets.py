@@ -81,13 +81,16 @@ def rows(perf: dict, trials: dict, study: dict, profile: dict) -> list[tuple[str
                     "OctoMap on one core of the same machine; "
                     + profiled(profile, "map_update")))
     if study:
-        run, comp = study["run_s"], study["compile_s"]
+        run = study["run_s"]
+        comp = study.get("compile_wall_s", study["compile_s"])
         out.append(("60-trial study after compile", "—", "≤ 5 s", f"{run:.1f} s",
                     _over(run, 5), ", ".join(
                         f"{p} {t['run_s']:.1f} s" for p, t in study["batch"].items())))
         out.append(("60-trial study with compile", "—", "≤ 60 s", f"{run + comp:.1f} s",
                     _over(run + comp, 60),
-                    f"compile {comp:.1f} s (3 planners, one compile each)"))
+                    f"compile {comp:.1f} s (3 planners, one compile each"
+                    + ("; traced in turn, compiled in parallel threads)"
+                       if "compile_wall_s" in study else ", one after another)")))
     best = max((v for k, v in perf.items() if k.startswith("gain_batch_")),
                key=lambda v: v.get("evaluations_per_s", 0), default=None)
     if best:

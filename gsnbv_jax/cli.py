@@ -170,7 +170,9 @@ def bench(
     if jax.process_index() != 0:
         return
     print((out_dir / "table3.md").read_text())
-    print(f"{total} trials on {manifest['device_kind']}: compile {manifest['compile_s']:.1f} s, "
+    print(f"{total} trials on {manifest['device_kind']}: "
+          f"compile {manifest['compile_wall_s']:.1f} s (traced in turn, compiled in parallel; "
+          f"{manifest['compile_s']:.1f} s of XLA compile summed), "
           f"batched run {manifest['run_s']:.1f} s, wall {manifest['wall_s']:.1f} s")
     print(f"wrote {out_dir}/manifest.json, trials.csv, views.csv, table3.md, table2.md"
           + (", fig_unoccluded.png, fig_views.png" if figures else ""))

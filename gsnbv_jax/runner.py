@@ -11,6 +11,7 @@ from __future__ import annotations
 import dataclasses
 import time
 from collections.abc import Callable, Sequence
+from typing import Any
 
 import jax
 import jax.numpy as jnp
@@ -99,10 +100,12 @@ def init_distributed(coordinator: str, num_processes: int, process_id: int) -> N
 def run_trials(
     ctx: trial.TrialContext, scenes: Scene, params: Params, items: Sequence[BatchItem],
     chunk_size: int = 0, progress: Callable[[int], None] | None = None,
-    on_chunk: ChunkHook | None = None,
+    on_chunk: ChunkHook | None = None, compiled: Compiled | None = None,
 ) -> tuple[trial.TrialResult, trial.ViewLog, BatchTiming]:
     """Run every item; ``scenes``/``params`` are stacked (leading axis) pytrees.
 
+    ``compiled`` (``compile_trials`` of the same arguments) skips the compile; a
+    multi-process run compiles for its own share of the items and ignores it.
     ``on_chunk(positions, result, log)`` sees each finished chunk (positions into
     ``items``, numpy arrays), e.g. to write it out before the next one runs; it is
     called in a single process only.
@@ -112,7 +115,7 @@ def run_trials(
     """
     count, index = jax.process_count(), jax.process_index()
     if count == 1:
-        return _run_local(ctx, scenes, params, items, chunk_size, progress, on_chunk)
+        return _run_local(ctx, scenes, params, items, chunk_size, progress, on_chunk, compiled)
     if on_chunk is not None:
         raise ValueError("on_chunk is for single-process runs (results gather at the end)")
     from jax.experimental import multihost_utils
@@ -129,34 +132,74 @@ def run_trials(
     return result, log, timing
 
 
+@dataclasses.dataclass(frozen=True)
+class Compiled:
+    """``batched_trials`` compiled for one context and chunk shape (``compile_trials``)."""
+
+    executable: Any
+    chunk: int
+    compile_s: float
+
+
+def _chunk_size(ctx: trial.TrialContext, n_items: int, chunk_size: int) -> int:
+    devices = jax.local_device_count()
+    chunk = chunk_size or default_chunk_size(ctx.static, n_items, devices)
+    return int(-(-chunk // devices) * devices)
+
+
+def _chunk_args(scenes: Scene, params: Params, items: Sequence[BatchItem], idx: np.ndarray,
+                chunk: int):
+    """Keys, scenes and params of items ``idx``, padded to ``chunk`` and sharded."""
+    pad = np.concatenate([idx, np.full(chunk - len(idx), idx[0])])
+    seeds = np.array([items[i].seed for i in pad], np.uint32)
+    keys = jax.vmap(jax.random.key)(jnp.asarray(seeds))
+    args = (keys, _pick(scenes, np.array([items[i].scene for i in pad], np.int64)),
+            _pick(params, np.array([items[i].point for i in pad], np.int64)))
+    return jax.device_put(args, NamedSharding(_mesh(), PartitionSpec("batch")))
+
+
+def lower_trials(
+    ctx: trial.TrialContext, scenes: Scene, params: Params, items: Sequence[BatchItem],
+    chunk_size: int = 0,
+) -> tuple[Any, int]:
+    """``batched_trials`` traced and lowered for ``run_trials``'s chunks: (lowered, chunk)."""
+    chunk = _chunk_size(ctx, len(items), chunk_size)
+    args = _chunk_args(scenes, params, items, np.arange(min(chunk, len(items))), chunk)
+    return make_batched(ctx).lower(*args), chunk
+
+
+def compile_lowered(lowered: Any, chunk: int) -> Compiled:
+    """XLA's compile of a ``lower_trials`` result. It releases the GIL, so compiles of
+    several contexts from threads overlap (``study.run_study``); tracing does not."""
+    t0 = time.perf_counter()
+    executable = lowered.compile()
+    return Compiled(executable, chunk, time.perf_counter() - t0)
+
+
+def compile_trials(
+    ctx: trial.TrialContext, scenes: Scene, params: Params, items: Sequence[BatchItem],
+    chunk_size: int = 0,
+) -> Compiled:
+    """Compile ahead of ``run_trials`` (same arguments)."""
+    return compile_lowered(*lower_trials(ctx, scenes, params, items, chunk_size))
+
+
 def _run_local(
     ctx: trial.TrialContext, scenes: Scene, params: Params, items: Sequence[BatchItem],
     chunk_size: int = 0, progress: Callable[[int], None] | None = None,
-    on_chunk: ChunkHook | None = None,
+    on_chunk: ChunkHook | None = None, compiled: Compiled | None = None,
 ) -> tuple[trial.TrialResult, trial.ViewLog, BatchTiming]:
     devices = jax.local_device_count()
-    chunk = chunk_size or default_chunk_size(ctx.static, len(items), devices)
-    chunk = int(-(-chunk // devices) * devices)
-    batched = make_batched(ctx)
-    sharding = NamedSharding(_mesh(), PartitionSpec("batch"))
-    timing = BatchTiming(chunk_size=chunk, devices=devices, trials=len(items))
-    seeds = np.array([it.seed for it in items], np.uint32)
-    scene_idx = np.array([it.scene for it in items], np.int64)
-    point_idx = np.array([it.point for it in items], np.int64)
+    compiled = compiled or compile_trials(ctx, scenes, params, items, chunk_size)
+    chunk = compiled.chunk
+    timing = BatchTiming(chunk_size=chunk, devices=devices, trials=len(items),
+                         compile_s=compiled.compile_s)
     outputs = []
-    compiled = None
     for lo in range(0, len(items), chunk):
         idx = np.arange(lo, min(lo + chunk, len(items)))
-        pad = np.concatenate([idx, np.full(chunk - len(idx), idx[0])])
-        keys = jax.vmap(jax.random.key)(jnp.asarray(seeds[pad]))
-        args = (keys, _pick(scenes, scene_idx[pad]), _pick(params, point_idx[pad]))
-        args = jax.device_put(args, sharding)
-        if compiled is None:
-            t0 = time.perf_counter()
-            compiled = batched.lower(*args).compile()
-            timing.compile_s = time.perf_counter() - t0
+        args = _chunk_args(scenes, params, items, idx, chunk)
         t0 = time.perf_counter()
-        out = jax.block_until_ready(compiled(*args))
+        out = jax.block_until_ready(compiled.executable(*args))
         timing.run_s += time.perf_counter() - t0
         timing.chunks += 1
         real = len(idx)

@@ -6,6 +6,7 @@ Writes manifest.json, trials.csv, views.csv, table3.md, table2.md and the figure
 
 from __future__ import annotations
 
+import concurrent.futures
 import dataclasses
 import pathlib
 import time
@@ -65,6 +66,24 @@ def stacked_scenes(scenes: tuple[LoadedScene, ...]):
     return runner.stack(padded)
 
 
+def _compile_all(jobs, scenes, chunk_size: int) -> dict:
+    """{planner: runner.Compiled}: traced one after another, compiled at once in threads.
+
+    Each planner's compile_s is its own compile; the study's compile_wall_s is the
+    time until all are done (less than their sum where the machine has spare cores).
+    A multi-process run compiles inside run_trials instead (its share of the items).
+    """
+    import jax
+
+    if jax.process_count() > 1 or not jobs:
+        return {}
+    lowered = {p: runner.lower_trials(ctx, scenes, runner.stack([params]), items, chunk_size)
+               for p, params, ctx, items in jobs}
+    with concurrent.futures.ThreadPoolExecutor(max_workers=len(lowered)) as pool:
+        futures = {p: pool.submit(runner.compile_lowered, *lw) for p, lw in lowered.items()}
+        return {p: f.result() for p, f in futures.items()}
+
+
 def run_study(plan: StudyPlan, out_dir: pathlib.Path, command: str, progress=None) -> dict:
     """Run the study and write its files; returns the manifest."""
     check_plan(plan)
@@ -73,15 +92,21 @@ def run_study(plan: StudyPlan, out_dir: pathlib.Path, command: str, progress=Non
     scenes = stacked_scenes(plan.scenes)
     trial_rows, view_rows, timings, stage_times = [], [], {}, {}
     t_start = time.perf_counter()
+    jobs = []
     for planner in plan.planners:
         cfg = config.preset(plan.preset, planner=planner)
         params = cfg.params if plan.noise else cfg.params.replace(noise_on=0.0)
         ctx = trial.make_context(cfg.static, plan.scenes[0].scene)
         items = [runner.BatchItem(seed=plan.first_seed + t, scene=s)
                  for s in range(len(plan.scenes)) for t in range(plan.trials)]
+        jobs.append((planner, params, ctx, items))
+    compiled = _compile_all(jobs, scenes, plan.chunk_size)
+    compile_wall = time.perf_counter() - t_start
+    for planner, params, ctx, items in jobs:
         result, log, timing = runner.run_trials(
             ctx, scenes, runner.stack([params]), items, plan.chunk_size,
-            progress=None if progress is None else lambda n, p=planner: progress(p, n))
+            progress=None if progress is None else lambda n, p=planner: progress(p, n),
+            compiled=compiled.get(planner))
         timings[planner] = dataclasses.asdict(timing)
         for i, item in enumerate(items):
             name = plan.scenes[item.scene].name
@@ -99,6 +124,7 @@ def run_study(plan: StudyPlan, out_dir: pathlib.Path, command: str, progress=Non
         seeds=list(range(plan.first_seed, plan.first_seed + plan.trials)),
         batch={p: t for p, t in timings.items()},
         compile_s=sum(t["compile_s"] for t in timings.values()),
+        compile_wall_s=compile_wall,
         run_s=sum(t["run_s"] for t in timings.values()),
         wall_s=wall, stage_times=stage_times, processes=jax.process_count(),
         chunking="trials of one planner run in chunks of chunk_size per compiled call; "

@@ -8,6 +8,7 @@ import subprocess
 import sys
 import textwrap
 
+import jax
 import numpy as np
 import pytest
 
@@ -69,6 +70,19 @@ def test_batch_equals_one_at_a_time(setup):
                                                                           records.TRIAL_FIELDS)
     assert records.csv_text(v_a, records.VIEW_FIELDS) == records.csv_text(v_b,
                                                                          records.VIEW_FIELDS)
+
+
+def test_precompiled_runs_the_same_trials_without_compiling(setup):
+    cfg, ctx, scenes, names = setup
+    items = [runner.BatchItem(seed=s, scene=g) for g in (0, 1) for s in (0, 1)]
+    params = runner.stack([cfg.params])
+    compiled = runner.compile_trials(ctx, scenes, params, items, chunk_size=2)
+    assert compiled.chunk == 2 and compiled.compile_s > 0
+    pre = runner.run_trials(ctx, scenes, params, items, chunk_size=2, compiled=compiled)
+    plain = runner.run_trials(ctx, scenes, params, items, chunk_size=2)
+    assert pre[2].compile_s == compiled.compile_s and pre[2].chunks == 2
+    for a, b in zip(jax.tree.leaves(pre[:2]), jax.tree.leaves(plain[:2]), strict=True):
+        np.testing.assert_array_equal(np.asarray(a), np.asarray(b))
 
 
 def test_noise_off_makes_gsnbv_trials_identical(setup):
