@@ -191,22 +191,22 @@ def main() -> None:
                     help="comma list; 'max' = the runner's memory-bound chunk; default by preset")
     ap.add_argument("--loop-unroll", type=int, default=1,
                     help="StaticConfig.loop_unroll: walk/IK steps fused per launch")
-    ap.add_argument("--walk-kernel", default="auto", choices=config.WALK_KERNELS,
-                    help="StaticConfig.walk_kernel: voxel walks as XLA loops or one Pallas kernel")
+    ap.add_argument("--kernels", default="auto", choices=config.KERNELS,
+                    help="StaticConfig.kernels: voxel walks as XLA loops or one Pallas kernel")
     args = ap.parse_args()
     sections = [x for x in args.sections.split(",") if x]
     for name in sections:
         if name not in SECTIONS:
             ap.error(f"--sections: {name!r} is not one of {', '.join(SECTIONS)}")
     cfg = config.preset("quick" if args.quick else "paper", loop_unroll=args.loop_unroll,
-                        walk_kernel=args.walk_kernel)
+                        kernels=args.kernels)
     static, params = cfg.static, cfg.params
     loaded = scene.load_paper_scene(1)
     s = loaded.scene
     ctx = trial.make_context(static, s)
     out: dict = {"preset": "quick" if args.quick else "paper", "sections": sections,
-                 "loop_unroll": args.loop_unroll, "walk_kernel": args.walk_kernel,
-                 "pallas_walk": static.pallas_walk(),
+                 "loop_unroll": args.loop_unroll, "kernels": args.kernels,
+                 "pallas": static.use_pallas(),
                  **io.environment()}
     path = args.out or pathlib.Path("results") / (
         f"perf-{'cpu' if jax.default_backend() == 'cpu' else 'gpu'}") / "perf.json"

@@ -10,8 +10,8 @@ stage waits on launches and host round trips, not on the GPU's arithmetic or mem
     python benchmarks/profile_stages.py --out results/perf-gpu/profile.json   # paper fidelity
     python benchmarks/profile_stages.py --quick --stages render,map_update    # CPU smoke run
 
-``--loop-unroll 1,8`` and ``--walk-kernel xla,pallas`` profile every stage at each
-``StaticConfig.loop_unroll`` and ``walk_kernel`` (all pairs).
+``--loop-unroll 1,8`` and ``--kernels xla,pallas`` profile every stage at each
+``StaticConfig.loop_unroll`` and ``kernels`` (all pairs).
 On the CPU the trace has no device plane, so only wall times are reported.
 """
 
@@ -164,8 +164,8 @@ def main() -> None:
     ap.add_argument("--quick", action="store_true", help="quick preset (CPU smoke runs)")
     ap.add_argument("--stages", default=",".join(STAGES), help=f"comma list of {', '.join(STAGES)}")
     ap.add_argument("--loop-unroll", default="1", help="comma list of StaticConfig.loop_unroll")
-    ap.add_argument("--walk-kernel", default="auto",
-                    help="comma list of StaticConfig.walk_kernel: auto, xla, pallas")
+    ap.add_argument("--kernels", default="auto",
+                    help="comma list of StaticConfig.kernels: auto, xla, pallas")
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--out", type=pathlib.Path, default=None)
     args = ap.parse_args()
@@ -176,10 +176,10 @@ def main() -> None:
     unrolls = [int(u) for u in args.loop_unroll.split(",") if u]
     if any(u < 1 for u in unrolls):
         ap.error("--loop-unroll: every value must be an integer >= 1")
-    walks = [w for w in args.walk_kernel.split(",") if w]
+    walks = [w for w in args.kernels.split(",") if w]
     for w in walks:
-        if w not in config.WALK_KERNELS:
-            ap.error(f"--walk-kernel: {w!r} is not one of {', '.join(config.WALK_KERNELS)}")
+        if w not in config.KERNELS:
+            ap.error(f"--kernels: {w!r} is not one of {', '.join(config.KERNELS)}")
     path = args.out or pathlib.Path("results") / (
         f"perf-{'cpu' if jax.default_backend() == 'cpu' else 'gpu'}") / "profile.json"
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -188,12 +188,12 @@ def main() -> None:
     loaded = scene.load_paper_scene(1)
     for walk, unroll in itertools.product(walks, unrolls):
         cfg = config.preset("quick" if args.quick else "paper", loop_unroll=unroll,
-                            walk_kernel=walk)
+                            kernels=walk)
         ctx = trial.make_context(cfg.static, loaded.scene)
         calls = stage_calls(ctx, loaded, cfg.static, cfg.params)
         if "gnbv_value_and_grad" in stages:
             calls["gnbv_value_and_grad"] = gnbv_call(cfg.static, cfg.params)
-        run = out["runs"].setdefault(f"walk_{walk}_unroll_{unroll}", {})
+        run = out["runs"].setdefault(f"kernels_{walk}_unroll_{unroll}", {})
         for name in stages:
             t0 = time.perf_counter()
             run[name] = profile(*calls[name], repeats=args.repeats)

@@ -36,7 +36,8 @@ def _ratio(target: float, measured: float) -> str:
 def profiled(profile: dict, stage: str) -> str:
     """One stage's trace summary (results/perf-gpu/profile.json): launches, GPU time, top kernel."""
     runs = profile.get("runs", {})
-    run = runs.get("walk_pallas_unroll_1") or next(iter(runs.values()), {})
+    run = (runs.get("kernels_pallas_unroll_1") or runs.get("walk_pallas_unroll_1")
+           or next(iter(runs.values()), {}))
     p = run.get(stage)
     if not p or "kernels_per_call" not in p:
         return "not profiled"
@@ -135,20 +136,21 @@ def work_lines(work: dict, perf: dict) -> list[str]:
 
 
 def before_after(old: dict, new: dict) -> list[str]:
-    """The XLA walks (perf_xla_walk.json) against the Pallas walk kernel (perf.json)."""
-    keys = [k for k in ("map_update_1", "one_view_1", "gain_batch_1", "gain_batch_64",
+    """The XLA paths (perf_xla_walk.json) against the Pallas kernels (perf.json)."""
+    keys = [k for k in ("render_1", "map_update_1", "one_view_1", "gain_batch_1", "gain_batch_64",
                         "gain_batch_1024", "gain_batch_4096") if k in old and k in new]
     if not keys or old.get("device_kind") != new.get("device_kind"):
         return []
-    lines = [f"## The voxel walks: XLA loops → one Pallas kernel ({new['device_kind']})", "",
-             "| figure | XLA walks | Pallas walk | speed-up |", "|---|---|---|---|"]
+    lines = [f"## XLA paths → Pallas kernels (voxel walks, ray casting) ({new['device_kind']})", "",
+             "| figure | XLA | Pallas | speed-up |", "|---|---|---|---|"]
     for k in keys:
         a, b = old[k]["run_s"], new[k]["run_s"]
         lines.append(f"| {k} | {_ms(a)} | {_ms(b)} | {a / b:.1f}× |")
-    lines += ["", "From `perf_xla_walk.json` (walk_kernel did not exist yet) and `perf.json` "
-              "(`bench_perf.py --walk-kernel pallas`); `walk_kernel.json` "
-              "(`benchmarks/walk_kernel_check.py`) checks on the device that both give "
-              "bit-identical maps after four views and G_sem over 64 candidates.", ""]
+    lines += ["", "From `perf_xla_walk.json` (before the kernels existed) and `perf.json` "
+              "(`bench_perf.py --kernels pallas`); `kernel_check.json` "
+              "(`benchmarks/kernel_check.py`) checks on the device that both give "
+              "bit-identical maps after four views and G_sem over 64 candidates, and how "
+              "their ray-cast images agree.", ""]
     return lines
 
 

@@ -25,7 +25,7 @@ import numpy as np
 REFERENCE_WIDTH_PX = 640
 MIN_WIDTH_PX = 320  # SPEC §2: below this the fruit and peduncle fall under the px floors
 PLANNERS = ("gsnbv", "gnbv", "scnbvp")
-WALK_KERNELS = ("auto", "xla", "pallas")
+KERNELS = ("auto", "xla", "pallas")
 
 
 def scaled_kernel(size_at_640: int, width: int) -> int:
@@ -65,11 +65,12 @@ class StaticConfig:
     # for fewer launches. Not yet measured on a GPU: benchmarks/bench_perf.py
     # --loop-unroll compares values.
     loop_unroll: int = 1
-    # The voxel walks (map update, line of sight): "xla" runs them as while_loops of
-    # steps, "pallas" as one GPU kernel in which each thread walks one ray to its end
-    # (walk_kernel.py; on a CPU it runs interpreted, for tests). "auto" = pallas on a
-    # GPU, xla elsewhere. Speed only: both visit the same voxels.
-    walk_kernel: str = "auto"
+    # The voxel walks (map update, line of sight) and the ray casting: "xla" runs
+    # them as XLA loops and fusions, "pallas" as GPU kernels in which each thread
+    # walks or casts one ray (walk_kernel.py, render_kernel.py; on a CPU they run
+    # interpreted, for tests). "auto" = pallas on a GPU, xla elsewhere. The walks
+    # visit the same voxels either way; ray-cast depths agree to float32 rounding.
+    kernels: str = "auto"
     gnbv_samples_per_ray: int = 128
     gnbv_ray_stride: int = 1  # use every k-th pixel row/col for the GNBV gain
     scnbvp_pool: int = 64  # candidates drawn per sphere before filtering
@@ -106,11 +107,11 @@ class StaticConfig:
         """The ``unroll`` of a ``scan``/``fori_loop`` of ``length`` steps."""
         return max(1, min(self.loop_unroll, length))
 
-    def pallas_walk(self) -> bool:
-        """Whether the voxel walks run as the Pallas kernel (``walk_kernel``)."""
-        if self.walk_kernel == "auto":
+    def use_pallas(self) -> bool:
+        """Whether the walks and the ray casting run as Pallas kernels (``kernels``)."""
+        if self.kernels == "auto":
             return jax.default_backend() == "gpu"
-        return self.walk_kernel == "pallas"
+        return self.kernels == "pallas"
 
     def render_chunk(self) -> int:
         """Image rows ray-cast per step; always a divisor of image_size."""
@@ -153,8 +154,8 @@ def check_static(cfg: StaticConfig) -> None:
                  "loop_unroll"):
         if getattr(cfg, name) < 1:
             raise ValueError(f"{name} must be >= 1, got {getattr(cfg, name)}")
-    if cfg.walk_kernel not in WALK_KERNELS:
-        raise ValueError(f"walk_kernel must be one of {WALK_KERNELS}, got {cfg.walk_kernel!r}")
+    if cfg.kernels not in KERNELS:
+        raise ValueError(f"kernels must be one of {KERNELS}, got {cfg.kernels!r}")
     if cfg.samples_per_iteration < 2:
         raise ValueError(f"samples_per_iteration must be >= 2, got {cfg.samples_per_iteration}")
 

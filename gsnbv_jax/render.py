@@ -28,65 +28,79 @@ from gsnbv_jax.types import (
 _MIN_VAL = 1e-12  # MuJoCo's mjMINVAL: directions closer to parallel than this never hit
 
 
-def _closest_approach_root(o, d, radius_sq, dims):
-    """Smallest t >= 0 where |(o + t d)[dims]| = radius, else inf (entry, or exit from inside).
+# Vectors are tuples of components (scalars, or arrays of one shape), so the same
+# code runs per ray under ``vmap`` and on blocks of rays inside render_kernel.py.
 
-    Solved around the point of closest approach q = o + t0 d rather than from the
-    expanded quadratic: for thin leaves (scaled by 1/thickness) the expanded
-    discriminant loses everything to float32 cancellation at grazing incidence.
+
+def _dot(a, b):
+    return sum(x * y for x, y in zip(a, b, strict=True))
+
+
+def _closest_approach_root(o, d, radius_sq):
+    """Smallest t >= 0 where |o + t d| = radius (o, d: 2 or 3 components), else inf.
+
+    Entry, or exit from inside. Solved around the point of closest approach
+    q = o + t0 d rather than from the expanded quadratic: for thin leaves (scaled
+    by 1/thickness) the expanded discriminant loses everything to float32
+    cancellation at grazing incidence.
     """
-    o, d = o[jnp.array(dims)], d[jnp.array(dims)]
-    a = d @ d
+    a = _dot(d, d)
     safe_a = jnp.where(a < _MIN_VAL, 1.0, a)
-    t0 = -(o @ d) / safe_a
-    q = o + t0 * d
-    half_sq = (radius_sq - q @ q) / safe_a
+    t0 = -_dot(o, d) / safe_a
+    q = tuple(oi + t0 * di for oi, di in zip(o, d, strict=True))
+    half_sq = (radius_sq - _dot(q, q)) / safe_a
     half = jnp.sqrt(jnp.maximum(half_sq, 0.0))
     t1, t2 = t0 - half, t0 + half
     t = jnp.where(t1 >= 0, t1, jnp.where(t2 >= 0, t2, jnp.inf))
     return jnp.where((half_sq < 0) | (a < _MIN_VAL), jnp.inf, t)
 
 
-_XYZ, _XY = (0, 1, 2), (0, 1)
+def sphere_t(o, d, radius):
+    return _closest_approach_root(o, d, radius * radius)
 
 
-def _sphere_t(o, d, radius):
-    return _closest_approach_root(o, d, radius * radius, _XYZ)
+def ellipsoid_t(o, d, size):
+    """``size`` must be positive (callers pass 1 for unused components)."""
+    return sphere_t(tuple(x / s for x, s in zip(o, size, strict=True)),
+                    tuple(x / s for x, s in zip(d, size, strict=True)), 1.0)
 
 
-def _ellipsoid_t(o, d, size):
-    return _sphere_t(o / size, d / size, 1.0)
-
-
-def _capsule_t(o, d, size):
+def capsule_t(o, d, size):
     radius, half = size[0], size[1]
-    t_side = _closest_approach_root(o, d, radius * radius, _XY)
+    t_side = _closest_approach_root(o[:2], d[:2], radius * radius)
     z_side = o[2] + t_side * d[2]
     t_side = jnp.where(jnp.abs(z_side) <= half, t_side, jnp.inf)
-    offset = jnp.array([0.0, 0.0, 1.0]) * half
-    return jnp.minimum(t_side, jnp.minimum(_sphere_t(o - offset, d, radius),
-                                           _sphere_t(o + offset, d, radius)))
+    below = (o[0], o[1], o[2] - half)
+    above = (o[0], o[1], o[2] + half)
+    return jnp.minimum(t_side, jnp.minimum(sphere_t(below, d, radius), sphere_t(above, d, radius)))
 
 
-def _box_t(o, d, size):
-    safe_d = jnp.where(jnp.abs(d) < _MIN_VAL, _MIN_VAL, d)
-    t_lo, t_hi = (-size - o) / safe_d, (size - o) / safe_d
-    t_near = jnp.max(jnp.minimum(t_lo, t_hi))
-    t_far = jnp.min(jnp.maximum(t_lo, t_hi))
-    # Axes the ray is parallel to: it must lie within that slab.
-    inside_slab = jnp.all((jnp.abs(d) >= _MIN_VAL) | (jnp.abs(o) <= size))
+def box_t(o, d, size):
+    t_near, t_far, inside_slab = -jnp.inf, jnp.inf, True
+    for oi, di, si in zip(o, d, size, strict=True):
+        safe = jnp.where(jnp.abs(di) < _MIN_VAL, _MIN_VAL, di)
+        lo, hi = (-si - oi) / safe, (si - oi) / safe
+        t_near = jnp.maximum(t_near, jnp.minimum(lo, hi))
+        t_far = jnp.minimum(t_far, jnp.maximum(lo, hi))
+        # Axes the ray is parallel to: it must lie within that slab.
+        inside_slab = inside_slab & ((jnp.abs(di) >= _MIN_VAL) | (jnp.abs(oi) <= si))
     t = jnp.where(t_near >= 0, t_near, t_far)
     return jnp.where(inside_slab & (t_near <= t_far) & (t_far >= 0), t, jnp.inf)
 
 
-def _plane_t(o, d, size):
+def plane_t(o, d, size):
     # MuJoCo: only the front (+z) face is hit, within the rendered rectangle if sized.
     safe_dz = jnp.where(d[2] > -_MIN_VAL, -1.0, d[2])
     t = -o[2] / safe_dz
-    p = o + t * d
-    inside = ((size[0] <= 0) | (jnp.abs(p[0]) <= size[0])) & (
-        (size[1] <= 0) | (jnp.abs(p[1]) <= size[1]))
+    px, py = o[0] + t * d[0], o[1] + t * d[1]
+    inside = ((size[0] <= 0) | (jnp.abs(px) <= size[0])) & (
+        (size[1] <= 0) | (jnp.abs(py) <= size[1]))
     return jnp.where((d[2] > -_MIN_VAL) | (t < 0) | ~inside, jnp.inf, t)
+
+
+def to_geom_frame(v, mat):
+    """World vector -> geom frame: R^T v, with ``mat`` as rows of components."""
+    return tuple(sum(v[j] * mat[j][k] for j in range(3)) for k in range(3))
 
 
 def ray_geom_distance(
@@ -94,16 +108,18 @@ def ray_geom_distance(
     size: Float[Array, 3], pos: Float[Array, 3], mat: Float[Array, "3 3"],
 ) -> Float[Array, ""]:
     """Ray parameter of the first hit of one geom (in units of |direction|), inf on a miss."""
-    o = (origin - pos) @ mat  # world -> geom frame: R^T (o - p)
-    d = direction @ mat
-    sphere_size = jnp.where(gtype == GEOM_SPHERE, size[0], 1.0)
-    ellipsoid_size = jnp.where(gtype == GEOM_SPHERE, jnp.full(3, sphere_size), size)
-    safe_size = jnp.where(ellipsoid_size > 0, ellipsoid_size, 1.0)
+    mat_rows = tuple(tuple(mat[j, k] for k in range(3)) for j in range(3))
+    o = to_geom_frame(tuple(origin[j] - pos[j] for j in range(3)), mat_rows)
+    d = to_geom_frame(tuple(direction[j] for j in range(3)), mat_rows)
+    size = tuple(size[k] for k in range(3))
+    sphere_size = (size[0],) * 3
+    safe_size = tuple(jnp.where(s > 0, s, 1.0) for s in size)
     t = jnp.select(
-        [(gtype == GEOM_SPHERE) | (gtype == GEOM_ELLIPSOID), gtype == GEOM_CAPSULE,
+        [gtype == GEOM_SPHERE, gtype == GEOM_ELLIPSOID, gtype == GEOM_CAPSULE,
          gtype == GEOM_BOX, gtype == GEOM_PLANE],
-        [_ellipsoid_t(o, d, safe_size), _capsule_t(o, d, size), _box_t(o, d, size),
-         _plane_t(o, d, size)],
+        [ellipsoid_t(o, d, tuple(jnp.where(s > 0, s, 1.0) for s in sphere_size)),
+         ellipsoid_t(o, d, safe_size), capsule_t(o, d, size), box_t(o, d, size),
+         plane_t(o, d, size)],
         jnp.inf,
     )
     return t
@@ -128,13 +144,18 @@ def render(
     """Noise-free z-depth (inf = no return before ``far``) and class labels for one pose."""
     size = static.image_size
     rays = camera.pixel_rays_world(pose, static, params)
-    chunk = static.render_chunk()
-    rays = rays.reshape(size // chunk, chunk * size, 3)
+    if static.use_pallas():
+        from gsnbv_jax import render_kernel  # it imports this module's intersections
 
-    def cast_block(block):
-        return cast_rays(scene, pose.position, block)
+        depth, geom = render_kernel.cast_rays(scene, pose.position, rays.reshape(-1, 3),
+                                              interpret=jax.default_backend() != "gpu")
+    else:
+        chunk = static.render_chunk()
 
-    depth, geom = jax.lax.map(cast_block, rays)
+        def cast_block(block):
+            return cast_rays(scene, pose.position, block)
+
+        depth, geom = jax.lax.map(cast_block, rays.reshape(size // chunk, chunk * size, 3))
     depth, geom = depth.reshape(size, size), geom.reshape(size, size)
     no_return = (geom < 0) | (depth > params.far)
     labels = jnp.where(no_return, BACKGROUND, scene.geom_class[jnp.maximum(geom, 0)])

@@ -162,9 +162,9 @@ def segments_clear(
     ends: Float[Array, "R 3"],
     static: StaticConfig,
 ) -> Bool[Array, " R"]:
-    """``segment_clear`` from one start to each end, by ``static.walk_kernel``'s walk."""
+    """``segment_clear`` from one start to each end, by ``static.kernels``'s walk."""
     max_steps = los_max_steps(grid)
-    if static.pallas_walk():
+    if static.use_pallas():
         walks = walk_kernel.start_walks(grid, jnp.broadcast_to(start, ends.shape), ends)
         return walk_kernel.segments_clear(occupied_flat, grid, walks, max_steps,
                                           interpret=jax.default_backend() != "gpu")

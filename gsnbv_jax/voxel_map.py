@@ -166,7 +166,7 @@ def frame_observations(
 
     # Misses: a start == end ray (skipped or padding) walks nothing.
     max_steps = static.derived_dda_steps()
-    if static.pallas_walk():
+    if static.use_pallas():
         walks = walk_kernel.start_walks(grid, starts, ends)
         missed = walk_kernel.mark_missed(grid, walks, max_steps,
                                          interpret=jax.default_backend() != "gpu")

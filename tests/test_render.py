@@ -93,3 +93,25 @@ def test_every_class_is_rendered(paper_scenes, quick, render_fn):
     _, labels = render_fn(s, geometry.look_at(eye[0], s.fruit_position), quick.static,
                           quick.params)
     assert set(np.unique(np.asarray(labels)).tolist()) == {0, 1, 2}
+
+
+def test_pallas_kernel_matches_c_and_the_xla_path(paper_scenes, quick, render_fn):
+    """render_kernel.py (interpreted here) against C, and against the XLA path: the same
+    intersections in another op order, so labels agree and depths to float32 rounding."""
+    import dataclasses
+
+    from gsnbv_jax import scene as scene_mod
+
+    pallas = dataclasses.replace(quick.static, kernels="pallas")
+    loaded = paper_scenes[2]
+    _check(loaded, pallas, quick.params, render_fn)
+    padded = scene_mod.load_model(
+        loaded.model, "padded", capacity=loaded.model.ngeom + 5)  # padding: never hit
+    for pose in _poses(loaded)[:3]:
+        d_x, l_x = (np.asarray(a) for a in render_fn(loaded.scene, pose, quick.static,
+                                                     quick.params))
+        d_p, l_p = (np.asarray(a) for a in render_fn(padded.scene, pose, pallas, quick.params))
+        assert (l_x == l_p).mean() >= 0.9999
+        np.testing.assert_array_equal(np.isfinite(d_x), np.isfinite(d_p))
+        hit = np.isfinite(d_x)
+        np.testing.assert_allclose(d_p[hit], d_x[hit], rtol=1e-6)

@@ -392,7 +392,7 @@ def test_bit_identical_and_chunking_independent():
     ragged = dataclasses.replace(static, map_rays_per_chunk=3000, loop_unroll=8)
     third = _update_fn(ragged, grid)(vmap0, depth, label, conf, pose, params)
     # The walk as one Pallas kernel (interpreted here): the same voxels, bit for bit.
-    pallas = dataclasses.replace(static, walk_kernel="pallas")
+    pallas = dataclasses.replace(static, kernels="pallas")
     fourth = _update_fn(pallas, grid)(vmap0, depth, label, conf, pose, params)
     for a, b, c, d in zip(jax.tree.leaves(first), jax.tree.leaves(second),
                           jax.tree.leaves(third), jax.tree.leaves(fourth), strict=True):

@@ -32,7 +32,7 @@ def _segments(seed: int, n: int):
     starts = rng.uniform(lo, hi, (n, 3)).astype(np.float32)
     ends = rng.uniform(lo, hi, (n, 3)).astype(np.float32)
     ends[:5] = starts[:5]  # empty segments walk nothing
-    starts[5] = np.array(GRID.origin) + 0.4 * GRID.voxel_size  # voxel 0 is walked
+    starts[n - 1] = np.array(GRID.origin) + 0.4 * GRID.voxel_size  # voxel 0 is walked
     return jnp.asarray(starts), jnp.asarray(ends)
 
 
@@ -91,7 +91,7 @@ def test_semantic_gain_is_the_same_with_either_walk():
     poses = jax.vmap(lambda e: geometry.look_at(e, jnp.asarray([0.0, 0.02, 0.07])))(eyes)
 
     def gains(walk):
-        cfg = dataclasses.replace(static, walk_kernel=walk)
+        cfg = dataclasses.replace(static, kernels=walk)
         return jax.jit(jax.vmap(lambda p: vis.semantic_gain_info(
             targets, occupied, GRID, p, cfg, Params())))(poses)
 
@@ -102,10 +102,10 @@ def test_semantic_gain_is_the_same_with_either_walk():
 
 
 def test_walk_kernel_field_is_checked():
-    with pytest.raises(ValueError, match="walk_kernel must be one of"):
-        StaticConfig(walk_kernel="cuda")
-    assert not StaticConfig().pallas_walk() or jax.default_backend() == "gpu"
-    assert StaticConfig(walk_kernel="pallas").pallas_walk()
+    with pytest.raises(ValueError, match="kernels must be one of"):
+        StaticConfig(kernels="cuda")
+    assert not StaticConfig().use_pallas() or jax.default_backend() == "gpu"
+    assert StaticConfig(kernels="pallas").use_pallas()
 
 
 def test_kernels_lower_to_triton():
