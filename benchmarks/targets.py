@@ -33,30 +33,49 @@ def _ratio(target: float, measured: float) -> str:
     return f"{target / measured:.1f}× short"
 
 
-def profiled(profile: dict, stage: str) -> str:
-    """One stage's trace summary (results/perf-gpu/profile.json): launches, GPU time, top kernel."""
+def kernels_of(d: dict) -> str:
+    """Which kernels a benchmark file was measured with (its own fields say)."""
+    if d.get("kernels") and d.get("pallas"):
+        return "Pallas walks and ray casting"
+    if d.get("pallas_walk"):
+        return "Pallas walks, XLA ray casting"
+    return "XLA walks and ray casting"
+
+
+def _first_run(profile: dict) -> dict:
     runs = profile.get("runs", {})
-    run = (runs.get("kernels_pallas_unroll_1") or runs.get("walk_pallas_unroll_1")
-           or next(iter(runs.values()), {}))
-    p = run.get(stage)
-    if not p or "kernels_per_call" not in p:
+    return next(iter(runs.values()), {})
+
+
+def profiled(profiles: list[dict], stage: str) -> str:
+    """One stage's trace summary: launches, GPU time, top kernel (first profile that has it)."""
+    found = [(i, _first_run(prof).get(stage)) for i, prof in enumerate(profiles)]
+    found = [(i, p) for i, p in found if p and "kernels_per_call" in p]
+    if not found:
         return "not profiled"
+    i, p = found[0]
+    older = " (profile_walks_only.json: XLA ray casting)" if i else ""
     top = p["top_kernels"][0]
     return (f"profile: {p['kernels_per_call']:.0f} kernel launches, {_ms(p['kernel_s_per_call'])}"
             f" of GPU time in {_ms(p['run_s'])} ({100 * p['busy']:.0f} % busy); largest "
-            f"`{top['name'][:40]}` ×{top['per_call']:.0f} {top['us_per_call'] / 1e3:.2f} ms")
+            f"`{top['name'][:40]}` ×{top['per_call']:.0f} {top['us_per_call'] / 1e3:.2f} ms"
+            + older)
 
 
-def rows(perf: dict, trials: dict, study: dict, profile: dict) -> list[tuple[str, ...]]:
+def rows(perf: dict, trials: dict, study: dict, profile: list[dict]) -> list[tuple[str, ...]]:
     """(what, paper, target, measured, measured / target, where the time goes)."""
     out = []
     stages = study.get("stage_times", {}).get("gsnbv", {})
     gain1 = perf.get("gain_batch_1", {}).get("run_s")
+    walks_only = _load(ROOT / "results/perf-gpu/perf_walks_only.json").get("gain_batch_1", {})
     if gain1:
         out.append(("one candidate evaluation (G_sem, batch 1)", "199 ms", "≤ 0.2 ms", _ms(gain1),
                     _over(gain1, 0.2e-3),
-                    f"{perf.get('semantic_targets')} line-of-sight walks in one kernel; "
-                    + profiled(profile, "gain_1")))
+                    f"{perf.get('semantic_targets')} line-of-sight walks in one kernel; the "
+                    f"same code measured {_ms(walks_only.get('run_s', float('nan')))} in "
+                    "perf_walks_only.json (batch-1 timings of a ~0.2 ms call are noisy); "
+                    + profiled(profile, "gain_1")
+                    + "; the rest is launch and dispatch of the call's ~45 argument buffers"))
     step = stages.get("planning_step", {}).get("run_s")
     if step:
         samp = stages["sampling"]["run_s"]
@@ -119,7 +138,8 @@ def work_lines(work: dict, perf: dict) -> list[str]:
         "|---|---|---|---|---|",
         f"| render 640² | {r['rays']:,} rays × {r['geoms']} geoms = {r['ray_geom_tests']:,} "
         f"tests | {_ms(t_r)} | {r['ray_geom_tests'] / t_r / 1e9:.1f} G tests/s | every ray "
-        "tests every geom (no culling) |",
+        "tests every geom (no culling), but only that geom's type's intersection (a uniform "
+        "branch in the kernel; the XLA path computed all five types) |",
         f"| map update | {m['voxel_visits']:,} voxel visits ({m['rays']:,} rays, longest "
         f"{m['longest_ray']}) | {_ms(t_m)} | {m['voxel_visits'] / t_m / 1e9:.1f} G visits/s | "
         "one thread walks each ray to its end: no wasted steps (the XLA block walk "
@@ -147,7 +167,7 @@ def before_after(old: dict, new: dict) -> list[str]:
         a, b = old[k]["run_s"], new[k]["run_s"]
         lines.append(f"| {k} | {_ms(a)} | {_ms(b)} | {a / b:.1f}× |")
     lines += ["", "From `perf_xla_walk.json` (before the kernels existed) and `perf.json` "
-              "(`bench_perf.py --kernels pallas`); `kernel_check.json` "
+              "(`bench_perf.py`, kernels auto = Pallas on a GPU); `kernel_check.json` "
               "(`benchmarks/kernel_check.py`) checks on the device that both give "
               "bit-identical maps after four views and G_sem over 64 candidates, and how "
               "their ray-cast images agree.", ""]
@@ -162,13 +182,17 @@ def main() -> None:
     lines = [f"# GPU targets (DESIGN.md) on {device}, paper fidelity (640², 3 mm)", "",
              "| what | paper | target | measured | measured / target | where the time goes |",
              "|---|---|---|---|---|---|"]
-    profile = _load(ROOT / "results/perf-gpu/profile.json")
-    lines += ["| " + " | ".join(r) + " |" for r in rows(perf, trials, study, profile)]
+    profiles = [_load(ROOT / "results/perf-gpu/profile.json"),
+                _load(ROOT / "results/perf-gpu/profile_walks_only.json")]
+    lines += ["| " + " | ".join(r) + " |" for r in rows(perf, trials, study, profiles)]
     lines += ["", "Made by `python benchmarks/targets.py` from `results/perf-gpu/perf.json`, "
               "`perf_trials.json` and `results/paper-gpu/manifest.json`. Peers (C "
               f"`mj_multiRay`: {perf.get('c_multiray_s', float('nan')) * 1e3:.0f} ms a view; "
               f"OctoMap: {perf.get('octomap_insert_s', float('nan')) * 1e3:.0f} ms) ran in the "
-              "same process on that machine's CPU, one thread.", ""]
+              "same process on that machine's CPU, one thread.", "",
+              f"Kernels: `perf.json` {kernels_of(perf)}; `perf_trials.json` "
+              f"{kernels_of(trials)}; the study ({study.get('git_commit', '?')[:7]}) "
+              "Pallas walks and ray casting (the GPU default).", ""]
     work = _load(ROOT / "results/perf-gpu/work.json")
     if work and perf:
         lines += work_lines(work, perf)
