@@ -14,6 +14,7 @@ import time
 import numpy as np
 
 from gsnbv_jax import config, io, records, runner, stage_timing, trial
+from gsnbv_jax.planners.base import CAND_EMPTY
 from gsnbv_jax.scene import LoadedScene
 
 
@@ -108,6 +109,8 @@ def run_study(plan: StudyPlan, out_dir: pathlib.Path, command: str, progress=Non
             progress=None if progress is None else lambda n, p=planner: progress(p, n),
             compiled=compiled.get(planner))
         timings[planner] = dataclasses.asdict(timing)
+        timings[planner]["candidate_evaluations"] = int(
+            (np.asarray(log.candidates.status) != CAND_EMPTY).sum())
         for i, item in enumerate(items):
             name = plan.scenes[item.scene].name
             trial_rows.append(records.trial_row(result, planner, name, item.seed, index=i))
@@ -127,6 +130,8 @@ def run_study(plan: StudyPlan, out_dir: pathlib.Path, command: str, progress=Non
         compile_wall_s=compile_wall,
         run_s=sum(t["run_s"] for t in timings.values()),
         wall_s=wall, stage_times=stage_times, processes=jax.process_count(),
+        device_peak_bytes=[(d.memory_stats() or {}).get("peak_bytes_in_use")
+                           for d in jax.local_devices()],
         chunking="trials of one planner run in chunks of chunk_size per compiled call; "
                  "each chunk's batch axis is sharded over all local devices; under "
                  "jax.distributed process p runs items p, p + P, ...",
