@@ -13,6 +13,10 @@ per-axis tuples of scalars broadcast to tuples of ``(BLOCK,)`` vectors), and the
 set-up is ``traversal.ray_start`` under ``vmap`` outside the kernel, so both paths
 visit exactly the same voxels: the same float32 additions and comparisons, in the
 same order. ``interpret=True`` runs the kernel on the CPU for the tests.
+
+Upstream has deprecated the Pallas Triton backend in favour of Mosaic GPU; jax is
+pinned (pyproject.toml), and ``StaticConfig(kernels="xla")`` is the fallback should
+it go.
 """
 
 from __future__ import annotations
