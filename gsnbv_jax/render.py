@@ -103,6 +103,22 @@ def to_geom_frame(v, mat):
     return tuple(sum(v[j] * mat[j][k] for j in range(3)) for k in range(3))
 
 
+# The geom types ray casting handles, in the order of ``type_intersections``.
+CAST_TYPES = (GEOM_SPHERE, GEOM_ELLIPSOID, GEOM_CAPSULE, GEOM_BOX, GEOM_PLANE)
+
+
+def type_intersections(o, d, size):
+    """Per ``CAST_TYPES`` entry, a thunk of that type's hit parameter for a geom-frame ray.
+
+    Thunks, so the XLA path evaluates all of them (a geom's type is data there) and
+    render_kernel.py only the one its uniform branch takes.
+    """
+    safe = tuple(jnp.where(s > 0, s, 1.0) for s in size)
+    return (lambda: ellipsoid_t(o, d, (safe[0],) * 3), lambda: ellipsoid_t(o, d, safe),
+            lambda: capsule_t(o, d, size), lambda: box_t(o, d, size),
+            lambda: plane_t(o, d, size))
+
+
 def ray_geom_distance(
     origin: Float[Array, 3], direction: Float[Array, 3], gtype: Int[Array, ""],
     size: Float[Array, 3], pos: Float[Array, 3], mat: Float[Array, "3 3"],
@@ -111,18 +127,8 @@ def ray_geom_distance(
     mat_rows = tuple(tuple(mat[j, k] for k in range(3)) for j in range(3))
     o = to_geom_frame(tuple(origin[j] - pos[j] for j in range(3)), mat_rows)
     d = to_geom_frame(tuple(direction[j] for j in range(3)), mat_rows)
-    size = tuple(size[k] for k in range(3))
-    sphere_size = (size[0],) * 3
-    safe_size = tuple(jnp.where(s > 0, s, 1.0) for s in size)
-    t = jnp.select(
-        [gtype == GEOM_SPHERE, gtype == GEOM_ELLIPSOID, gtype == GEOM_CAPSULE,
-         gtype == GEOM_BOX, gtype == GEOM_PLANE],
-        [ellipsoid_t(o, d, tuple(jnp.where(s > 0, s, 1.0) for s in sphere_size)),
-         ellipsoid_t(o, d, safe_size), capsule_t(o, d, size), box_t(o, d, size),
-         plane_t(o, d, size)],
-        jnp.inf,
-    )
-    return t
+    hits = type_intersections(o, d, tuple(size[k] for k in range(3)))
+    return jnp.select([gtype == code for code in CAST_TYPES], [hit() for hit in hits], jnp.inf)
 
 
 def cast_rays(
@@ -147,8 +153,7 @@ def render(
     if static.use_pallas():
         from gsnbv_jax import render_kernel  # it imports this module's intersections
 
-        depth, geom = render_kernel.cast_rays(scene, pose.position, rays.reshape(-1, 3),
-                                              interpret=jax.default_backend() != "gpu")
+        depth, geom = render_kernel.cast_rays(scene, pose.position, rays.reshape(-1, 3))
     else:
         chunk = static.render_chunk()
 

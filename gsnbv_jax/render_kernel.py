@@ -19,32 +19,27 @@ import jax.numpy as jnp
 from jax.experimental import pallas as pl
 from jaxtyping import Array, Float, Int
 
-from gsnbv_jax import render
-from gsnbv_jax.types import (
-    GEOM_BOX,
-    GEOM_CAPSULE,
-    GEOM_ELLIPSOID,
-    GEOM_PLANE,
-    GEOM_SPHERE,
-    Scene,
-)
+from gsnbv_jax import render, walk_kernel
+from gsnbv_jax.types import Scene
 
 BLOCK = 128  # rays per program: one per thread of 4 warps
 
 
 def _branch_index(gtype):
-    """lax.switch's branch for a geom type; 5 = a type that is never hit (padding)."""
-    index = jnp.int32(5)
-    for i, code in enumerate((GEOM_SPHERE, GEOM_ELLIPSOID, GEOM_CAPSULE, GEOM_BOX, GEOM_PLANE)):
+    """lax.switch's branch: the type's place in ``render.CAST_TYPES``, else a never-hit one."""
+    index = jnp.int32(len(render.CAST_TYPES))
+    for i, code in enumerate(render.CAST_TYPES):
         index = jnp.where(gtype == code, i, index)
     return index
 
 
 def cast_rays(
     scene: Scene, origin: Float[Array, " 3"], directions: Float[Array, "N 3"],
-    interpret: bool = False,
+    interpret: bool | None = None,
 ) -> tuple[Float[Array, " N"], Int[Array, " N"]]:
-    """``render.cast_rays``: nearest hit parameter and geom index per ray (inf / -1)."""
+    """``render.cast_rays``: nearest hit parameter and geom index per ray (inf / -1).
+
+    ``interpret`` None: compiled on a GPU, interpreted elsewhere."""
     n = directions.shape[0]
     pad = (-n) % BLOCK
     dirs = [jnp.pad(directions[:, k], (0, pad)) for k in range(3)]
@@ -62,16 +57,9 @@ def cast_rays(
             m = tuple(tuple(mat[9 * g + 3 * j + k] for k in range(3)) for j in range(3))
             o = render.to_geom_frame(tuple(origin[j] - p[j] for j in range(3)), m)
             d = render.to_geom_frame(d_world, m)
-            safe = tuple(jnp.where(x > 0, x, 1.0) for x in s)
-            sphere = jnp.where(s[0] > 0, s[0], 1.0)
-            t = jax.lax.switch(_branch_index(gtype[g]), [
-                lambda: render.ellipsoid_t(o, d, (sphere,) * 3),
-                lambda: render.ellipsoid_t(o, d, safe),
-                lambda: render.capsule_t(o, d, s),
-                lambda: render.box_t(o, d, s),
-                lambda: render.plane_t(o, d, s),
-                lambda: jnp.full(d[0].shape, jnp.inf, d[0].dtype),
-            ])
+            never = lambda: jnp.full(d[0].shape, jnp.inf, d[0].dtype)  # noqa: E731
+            t = jax.lax.switch(_branch_index(gtype[g]),
+                               [*render.type_intersections(o, d, s), never])
             closer = t < best  # strict: the first geom wins a tie, as argmin does
             return jnp.where(closer, t, best), jnp.where(closer, g, best_g)
 
@@ -86,7 +74,7 @@ def cast_rays(
         grid=(padded // BLOCK,),
         out_shape=(jax.ShapeDtypeStruct((padded,), jnp.float32),
                    jax.ShapeDtypeStruct((padded,), jnp.int32)),
-        interpret=interpret,
+        interpret=walk_kernel.interpret_default(interpret),
         name="cast_rays",
     )(*dirs, origin.astype(jnp.float32), scene.geom_type.astype(jnp.int32),
       scene.geom_size.reshape(-1), scene.geom_pos.reshape(-1), scene.geom_mat.reshape(-1))

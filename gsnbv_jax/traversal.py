@@ -153,6 +153,11 @@ def ray_start(grid: GridSpec, start: Float[Array, " 3"], end: Float[Array, " 3"]
     )
 
 
+def start_walks(grid: GridSpec, starts: Float[Array, "R 3"], ends: Float[Array, "R 3"]) -> RayWalk:
+    """``ray_start`` of every segment: a batch of walks, fields of shape (R,)."""
+    return jax.vmap(lambda s, e: ray_start(grid, s, e))(starts, ends)
+
+
 def ray_advance(grid: GridSpec, walk: RayWalk) -> RayWalk:
     """Step into the next voxel along the axis whose wall is nearest (OctoMap's order)."""
     tx, ty, tz = walk.t_max

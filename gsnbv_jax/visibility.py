@@ -31,7 +31,7 @@ from jaxtyping import Array, Bool, Float, Int
 from gsnbv_jax import camera, geometry, walk_kernel
 from gsnbv_jax import voxel_map as vm
 from gsnbv_jax.config import Params, StaticConfig
-from gsnbv_jax.traversal import GridSpec, ray_advance, ray_start
+from gsnbv_jax.traversal import GridSpec, ray_advance, ray_start, start_walks
 from gsnbv_jax.types import AVOCADO, PEDUNCLE, Pose
 
 # TODO(config): StaticConfig.semantic_target_capacity (0 = this default per voxel size).
@@ -165,9 +165,8 @@ def segments_clear(
     """``segment_clear`` from one start to each end, by ``static.kernels``'s walk."""
     max_steps = los_max_steps(grid)
     if static.use_pallas():
-        walks = walk_kernel.start_walks(grid, jnp.broadcast_to(start, ends.shape), ends)
-        return walk_kernel.segments_clear(occupied_flat, grid, walks, max_steps,
-                                          interpret=jax.default_backend() != "gpu")
+        walks = start_walks(grid, jnp.broadcast_to(start, ends.shape), ends)
+        return walk_kernel.segments_clear(occupied_flat, grid, walks, max_steps)
     unroll = static.unroll(LOS_STEPS_PER_CHUNK)
     return jax.vmap(lambda end: segment_clear(occupied_flat, grid, start, end, max_steps,
                                               unroll=unroll))(ends)

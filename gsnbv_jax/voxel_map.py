@@ -23,7 +23,7 @@ from jaxtyping import Array, Bool, Float, Int, UInt8
 
 from gsnbv_jax import camera, walk_kernel
 from gsnbv_jax.config import Params, StaticConfig
-from gsnbv_jax.traversal import GridSpec, linear_index, point_keys, ray_advance, ray_start
+from gsnbv_jax.traversal import GridSpec, linear_index, point_keys, ray_advance, start_walks
 from gsnbv_jax.types import AVOCADO, BACKGROUND, PEDUNCLE, UNKNOWN, Pose
 
 STEP_BLOCK = 32  # voxels walked between checks for rays still running (speed only)
@@ -167,17 +167,13 @@ def frame_observations(
     # Misses: a start == end ray (skipped or padding) walks nothing.
     max_steps = static.derived_dda_steps()
     if static.use_pallas():
-        walks = walk_kernel.start_walks(grid, starts, ends)
-        missed = walk_kernel.mark_missed(grid, walks, max_steps,
-                                         interpret=jax.default_backend() != "gpu")
-        return missed, hit_code
+        return walk_kernel.mark_missed(grid, start_walks(grid, starts, ends), max_steps), hit_code
     # Under XLA: rays in chunks.
     chunk = static.map_chunk(starts.shape[0])
     pad = (-starts.shape[0]) % chunk
     starts = jnp.concatenate([starts, jnp.zeros((pad, 3), starts.dtype)]).reshape(-1, chunk, 3)
     ends = jnp.concatenate([ends, jnp.zeros((pad, 3), ends.dtype)]).reshape(-1, chunk, 3)
     strides = (grid.dims[1] * grid.dims[2], grid.dims[2], 1)
-    start_walks = jax.vmap(lambda s, e: ray_start(grid, s, e))
     advance = jax.vmap(lambda w: ray_advance(grid, w))
 
     def mark_chunk(missed, chunk_rays):
@@ -199,7 +195,7 @@ def frame_observations(
         def more(carry):
             return jnp.any(carry[1].active) & (carry[2] < max_steps)
 
-        init = (missed, start_walks(*chunk_rays), jnp.asarray(0, jnp.int32))
+        init = (missed, start_walks(grid, *chunk_rays), jnp.asarray(0, jnp.int32))
         missed, _, _ = jax.lax.while_loop(more, block, init)
         return missed, None
 

@@ -27,18 +27,18 @@ import jax
 import jax.numpy as jnp
 from jax.experimental import pallas as pl
 from jax.experimental.pallas import triton as plgpu
-from jaxtyping import Array, Bool, Float
+from jaxtyping import Array, Bool
 
-from gsnbv_jax.traversal import GridSpec, RayWalk, ray_advance, ray_start
+from gsnbv_jax.traversal import GridSpec, RayWalk, ray_advance
 
 BLOCK = 128  # rays per program: one per thread of 4 warps
 
 _FIELDS = ("key", "t_max", "t_delta", "step", "key_end")  # 3-tuples; then length, active
 
 
-def start_walks(grid: GridSpec, starts: Float[Array, "R 3"], ends: Float[Array, "R 3"]) -> RayWalk:
-    """``traversal.ray_start`` of every segment (a batch of walks, fields of shape (R,))."""
-    return jax.vmap(lambda s, e: ray_start(grid, s, e))(starts, ends)
+def interpret_default(interpret: bool | None) -> bool:
+    """None: compile the kernel on a GPU, interpret it anywhere else (the CPU tests)."""
+    return jax.default_backend() != "gpu" if interpret is None else interpret
 
 
 def _flatten(walks: RayWalk) -> list[Array]:
@@ -66,7 +66,7 @@ def _linear(grid: GridSpec, key) -> Array:
 
 
 def mark_missed(
-    grid: GridSpec, walks: RayWalk, max_steps: int, interpret: bool = False
+    grid: GridSpec, walks: RayWalk, max_steps: int, interpret: bool | None = None
 ) -> Bool[Array, " N"]:
     """Voxels any walk passes through (at most ``max_steps`` each), as a flat mask.
 
@@ -98,7 +98,7 @@ def mark_missed(
         grid=(fields[0].shape[0] // BLOCK,),
         out_shape=jax.ShapeDtypeStruct(zeros.shape, jnp.uint8),
         input_output_aliases={17: 0},
-        interpret=interpret,
+        interpret=interpret_default(interpret),
         name="mark_missed",
     )(*fields, zeros)
     return missed[:-1].astype(jnp.bool_)
@@ -106,7 +106,7 @@ def mark_missed(
 
 def segments_clear(
     occupied_flat: Bool[Array, " N"], grid: GridSpec, walks: RayWalk, max_steps: int,
-    interpret: bool = False,
+    interpret: bool | None = None,
 ) -> Bool[Array, " R"]:
     """Per walk: True iff no occupied voxel lies on it (``visibility.segment_clear``)."""
     n_rays = walks.length.shape[0]
@@ -137,7 +137,7 @@ def segments_clear(
         kernel,
         grid=(fields[0].shape[0] // BLOCK,),
         out_shape=jax.ShapeDtypeStruct(fields[0].shape, jnp.int32),
-        interpret=interpret,
+        interpret=interpret_default(interpret),
         name="segments_clear",
     )(*fields, occupied)
     return clear[:n_rays] != 0

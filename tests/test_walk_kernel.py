@@ -16,10 +16,11 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 
-from gsnbv_jax import geometry, traversal, walk_kernel
+from gsnbv_jax import geometry, render_kernel, traversal, walk_kernel
 from gsnbv_jax import visibility as vis
 from gsnbv_jax import voxel_map as vm
 from gsnbv_jax.config import Params, StaticConfig
+from gsnbv_jax.scene import load_paper_scene
 
 GRID = traversal.GridSpec(origin=(-0.06, -0.03, 0.0), dims=(20, 17, 23), voxel_size=0.006)
 STEPS = vis.los_max_steps(GRID)
@@ -39,7 +40,7 @@ def _segments(seed: int, n: int):
 @pytest.mark.parametrize("n", [1, 300])  # one ray (all padding but one), a ragged block
 def test_mark_missed_equals_the_traversal(n):
     starts, ends = _segments(0, n)
-    walks = walk_kernel.start_walks(GRID, starts, ends)
+    walks = traversal.start_walks(GRID, starts, ends)
     got = jax.jit(lambda w: walk_kernel.mark_missed(GRID, w, STEPS, interpret=True))(walks)
     index = jax.vmap(lambda s, e: traversal.ray_linear_indices(GRID, s, e, STEPS))(starts, ends)
     expected = np.zeros(GRID.num_voxels + 1, bool)
@@ -51,7 +52,7 @@ def test_mark_missed_equals_the_traversal(n):
 
 def test_mark_missed_stops_at_max_steps():
     starts, ends = _segments(1, 64)
-    walks = walk_kernel.start_walks(GRID, starts, ends)
+    walks = traversal.start_walks(GRID, starts, ends)
     got = jax.jit(lambda w: walk_kernel.mark_missed(GRID, w, 3, interpret=True))(walks)
     index = jax.vmap(lambda s, e: traversal.ray_linear_indices(GRID, s, e, 3))(starts, ends)
     expected = np.zeros(GRID.num_voxels + 1, bool)
@@ -63,7 +64,7 @@ def test_segments_clear_equals_segment_clear_and_batches():
     starts, ends = _segments(2, 300)
     rng = np.random.default_rng(3)
     grids = jnp.asarray(rng.uniform(size=(2, GRID.num_voxels)) < [[0.01], [0.05]])
-    walks = walk_kernel.start_walks(GRID, starts, ends)
+    walks = traversal.start_walks(GRID, starts, ends)
     one_by_one = jax.jit(jax.vmap(lambda o: jax.vmap(
         lambda s, e: vis.segment_clear(o, GRID, s, e, STEPS))(starts, ends)))(grids)
     # vmapped over occupancy grids, as the runner batches trials
@@ -120,12 +121,20 @@ def test_kernels_lower_to_triton():
     registration.gpu_info_lib.get_gpu_info = lambda: types.SimpleNamespace(compute_capability=90)
     try:
         starts, ends = _segments(5, 256)
-        walks = walk_kernel.start_walks(GRID, starts, ends)
+        walks = traversal.start_walks(GRID, starts, ends)
         occ = jnp.zeros((3, GRID.num_voxels), bool)
-        clear = jax.vmap(lambda o, w: walk_kernel.segments_clear(o, GRID, w, STEPS),
+        # interpret=False: the GPU lowering, whatever backend runs the test.
+        clear = jax.vmap(lambda o, w: walk_kernel.segments_clear(o, GRID, w, STEPS,
+                                                                 interpret=False),
                          in_axes=(0, None))
-        for fn in (lambda w: walk_kernel.mark_missed(GRID, w, STEPS), lambda w: clear(occ, w)):
-            text = jax.jit(fn).trace(walks).lower(lowering_platforms=("cuda",)).as_text()
+        scene = load_paper_scene(1).scene
+        directions = geometry.normalize(ends - starts)
+        for fn, arg in (
+            (lambda w: walk_kernel.mark_missed(GRID, w, STEPS, interpret=False), walks),
+            (lambda w: clear(occ, w), walks),
+            (lambda d: render_kernel.cast_rays(scene, starts[0], d, interpret=False), directions),
+        ):
+            text = jax.jit(fn).trace(arg).lower(lowering_platforms=("cuda",)).as_text()
             assert "xla.gpu.triton" in text
     finally:
         registration.gpu_info_lib.get_gpu_info = saved
