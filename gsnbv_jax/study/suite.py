@@ -381,7 +381,11 @@ def build_suite(
         def stats_of(seed: int) -> dict:
             return scene_statistics(suite, seed, arm)
 
+    last = [t0]
+
     def on_record(record: dict) -> None:
+        now = time.perf_counter()
+        took, last[0] = now - last[0], now
         if record["kept"]:
             name = scene_name(suite, record["index"])
             xml = scene_xml(suite, record["seed"], name)
@@ -396,6 +400,7 @@ def build_suite(
             f"seed {record['seed']}: "
             + (f"oracle pickable fraction {frac:.3f}; " if frac is not None else "")
             + what
+            + f" ({took:.1f} s)"
         )
         with progress_path.open("a") as f:
             f.write(json.dumps(record) + "\n")

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# The hard-suite work on one GPU, resumable across device commands of at most 10 minutes.
+#
+#   bash benchmarks/gpu_suite.sh OUT [SECONDS]
+#
+# Unpacks the state an earlier call packed (.devcarry/state.tgz, when carried), then, in
+# two processes sharing the GPU (each takes under half its memory):
+#   A. `gsnbv build-suite hard-v1` until the suite is complete, then the study on it
+#      (`bench --suite hard-v1 --sensor realistic`, paper fidelity, 10 seeds a scene);
+#   B. the paper study on the dense paper scenes with both sensors.
+# Every command is resumable (progress.jsonl, parts/); each is stopped with SIGINT (the
+# CLI's clean stop) before SECONDS are up. OUT/state.tgz holds the suite and the results
+# folders; OUT/log-*.txt the logs. Unpack state.tgz into .devcarry/ here and carry it.
+set -u
+OUT=${1:?usage: gpu_suite.sh OUT [SECONDS]}
+LIMIT=${2:-560}
+T0=$SECONDS
+left() { echo $((LIMIT - (SECONDS - T0))); }
+[ -f .devcarry/state.tgz ] && tar xzf .devcarry/state.tgz
+export XLA_PYTHON_CLIENT_MEM_FRACTION=0.45 PYTHONUNBUFFERED=1 MUJOCO_GL=disable
+export JAX_COMPILATION_CACHE_DIR=/tmp/jaxcache
+nvidia-smi --query-gpu=name,memory.total --format=csv,noheader >"$OUT/log-device.txt" 2>&1
+stop_in() { timeout --signal=INT --kill-after=30 "$@"; }
+
+suite_work() {
+    if [ ! -f suites/hard-v1/manifest.json ]; then
+        stop_in $(($(left) - 30)) python -m gsnbv_jax build-suite hard-v1 --budget $(($(left) - 90))
+    fi
+    [ -f suites/hard-v1/manifest.json ] || return
+    stop_in $(($(left) - 40)) python -m gsnbv_jax bench --suite hard-v1 --sensor realistic \
+        --out results/suite-hard-v1-gpu --no-figures
+}
+
+dense_work() {
+    local sensor
+    for sensor in ideal realistic; do
+        [ "$(left)" -gt 120 ] || return
+        stop_in $(($(left) - 40)) python -m gsnbv_jax bench --sensor $sensor \
+            --scene gsnbv_jax/scenes/paper_dense_group1.xml \
+            --scene gsnbv_jax/scenes/paper_dense_group2.xml \
+            --out results/paper-dense-$sensor-gpu --no-figures
+    done
+}
+
+suite_work >"$OUT/log-suite.txt" 2>&1 &
+a=$!
+dense_work >"$OUT/log-dense.txt" 2>&1 &
+b=$!
+wait $a $b
+tar czf "$OUT/state.tgz" suites/hard-v1 results/suite-hard-v1-gpu results/paper-dense-*-gpu \
+    2>>"$OUT/log-device.txt"
+ls -la "$OUT"
