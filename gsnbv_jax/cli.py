@@ -24,7 +24,16 @@ from gsnbv_jax.planners import base  # noqa: E402
 from gsnbv_jax.sim import canopy, paper  # noqa: E402
 from gsnbv_jax.sim import scene as scene_mod  # noqa: E402
 from gsnbv_jax.sim.scene import SceneError  # noqa: E402
-from gsnbv_jax.study import compile_cache, families, folder, io, scene_stats, single, spec  # noqa: E402
+from gsnbv_jax.study import (  # noqa: E402
+    compile_cache,
+    estimate,
+    families,
+    folder,
+    io,
+    scene_stats,
+    single,
+    spec,
+)
 from gsnbv_jax.study import run as run_mod  # noqa: E402
 from gsnbv_jax.study import suite as suite_mod  # noqa: E402
 from gsnbv_jax.study.io import OutputError  # noqa: E402
@@ -517,6 +526,12 @@ def sweep(
         bool, typer.Option(help="discard a different sweep's results in --out")
     ] = False,
     chunk: Annotated[int, typer.Option(help="trials per compiled call (0 = automatic)")] = 0,
+    dry_run: Annotated[
+        bool,
+        typer.Option(
+            help="print the points, trials, compiles and a time estimate; run and write nothing"
+        ),
+    ] = False,
 ) -> None:
     """Run a sweep file: points x scenes x seeds, batched, resumable (run again to continue)."""
     if chunk < 0:
@@ -525,6 +540,9 @@ def sweep(
     out_dir = out or pathlib.Path("runs") / "sweeps" / (
         f"{sweep_spec.name}{'-quick' if sweep_spec.preset == 'quick' else ''}-{_device()}"
     )
+    if dry_run:
+        print("\n".join(estimate.describe(sweep_spec, out_dir)))
+        return
     outcome = _run(sweep_spec, text, out_dir, force, chunk, stages=False)
     manifest = outcome["manifest"]
     if outcome["ran"] == 0:

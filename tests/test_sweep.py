@@ -13,7 +13,7 @@ import time
 import numpy as np
 import pytest
 
-from gsnbv_jax.study import folder, metrics, records, tables
+from gsnbv_jax.study import estimate, folder, metrics, records, tables
 from gsnbv_jax.study import run as run_mod
 from gsnbv_jax.study import spec as sweep_spec
 from gsnbv_jax.study.spec import SweepFileError
@@ -335,3 +335,48 @@ def test_dotted_keys_as_tables_and_quoted_keys():
 def test_shipped_sweep_files_parse():
     for path in sorted((ROOT / "sweeps").glob("*.toml")):
         sweep_spec.load(path, preset_override="quick")
+
+
+def test_dry_run_counts_estimates_and_writes_nothing(reference, tmp_path, monkeypatch):
+    out, _, _ = reference
+    spec = _parse(TINY)
+    fresh = tmp_path / "fresh"
+    plan = estimate.plan(spec, fresh)
+    assert (plan.trials, plan.compiles, plan.done) == (16, 1, 0)
+    # The reference run recorded its compile and per-trial run time for this device.
+    assert plan.compile_s is not None and plan.compile_s > 0 and plan.run_s > 0
+    assert estimate.plan(spec, out).done == 16 and estimate.plan(spec, out).run_s == 0
+    lines = estimate.describe(spec, fresh)
+    assert lines[0].startswith("sweep tiny: preset quick, 8 points x 1 scenes x 2 seeds")
+    assert len([line for line in lines if line.startswith("      ")]) == 8  # a row a point
+    assert any(line.startswith("estimate on ") for line in lines)
+    monkeypatch.setenv("JAX_COMPILATION_CACHE_DIR", str(tmp_path / "empty"))  # no rates
+    unknown = estimate.plan(spec, fresh)
+    assert unknown.compile_s is None and unknown.missing == ("gsnbv",)
+    assert any(line.startswith("no estimate: ") for line in estimate.describe(spec, fresh))
+    assert not fresh.exists()
+
+
+def test_dry_run_on_the_command_line_writes_nothing(tmp_path):
+    sweep_file = tmp_path / "tiny.toml"
+    sweep_file.write_text(TINY)
+    out = tmp_path / "never"
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "gsnbv_jax",
+            "sweep",
+            str(sweep_file),
+            "--dry-run",
+            "--out",
+            str(out),
+        ],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert "= 16 trials, 1 compile" in proc.stdout and "nothing was run or written" in proc.stdout
+    assert not out.exists()

@@ -35,13 +35,18 @@ def default_dir() -> pathlib.Path:
     return pathlib.Path(base) / "gsnbv_jax"
 
 
+def cache_dir() -> pathlib.Path:
+    """Where the cache lives: ``JAX_COMPILATION_CACHE_DIR`` where set, else the default."""
+    return pathlib.Path(os.environ.get("JAX_COMPILATION_CACHE_DIR") or default_dir())
+
+
 def enable(enabled: bool = True) -> None:
     """Turn the cache on (``JAX_COMPILATION_CACHE_DIR`` or the default folder) or off."""
     if not enabled:
         jax.config.update("jax_enable_compilation_cache", False)
         _state.update(enabled=False, dir=None)
         return
-    where = os.environ.get("JAX_COMPILATION_CACHE_DIR") or str(default_dir())
+    where = str(cache_dir())
     pathlib.Path(where).mkdir(parents=True, exist_ok=True)
     jax.config.update("jax_compilation_cache_dir", where)
     jax.config.update("jax_enable_compilation_cache", True)

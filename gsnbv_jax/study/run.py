@@ -28,7 +28,17 @@ from gsnbv_jax.planners.base import CAND_EMPTY
 from gsnbv_jax.sim import scene as scene_mod
 from gsnbv_jax.sim.scene import LoadedScene
 from gsnbv_jax.sim.stack import check_same_frame, stacked_scenes
-from gsnbv_jax.study import compile_cache, families, folder, io, metrics, records, tables, timing
+from gsnbv_jax.study import (
+    compile_cache,
+    estimate,
+    families,
+    folder,
+    io,
+    metrics,
+    records,
+    tables,
+    timing,
+)
 from gsnbv_jax.study.spec import SweepFileError, SweepSpec, parse, value_label
 
 Progress = Callable[[int, int, str], None]  # (trials just finished, total, group label)
@@ -323,6 +333,7 @@ def _run_todo(
     ]
     if jax.process_index() == 0:
         folder.append_session(out_dir, session)
+        estimate.record(spec.preset, session["groups"])  # for a later --dry-run's estimate
 
 
 def assemble(spec: SweepSpec, out_dir: pathlib.Path, items, scenes, command: str) -> dict:

@@ -1,0 +1,156 @@
+"""What a run would do and roughly how long it would take, without running it.
+
+``gsnbv sweep FILE --dry-run`` prints the points, the trials (points x scenes x seeds),
+the compiles (one per group of points sharing their static values, ``SweepSpec.group_key``)
+and a time estimate, and writes nothing. The estimate comes from the rates that earlier
+runs on the same device recorded (``rates.json`` beside the compile cache, written by
+``record`` after every run): each planner and preset's last compile time and run time
+per trial. A compile that the persistent cache already holds costs a load of seconds,
+so the compile figure is an upper bound.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import pathlib
+
+import jax
+
+from gsnbv_jax.study import compile_cache, folder, io
+from gsnbv_jax.study.spec import SweepSpec, value_label
+
+RATES_FILE = "rates.json"
+
+
+def rates_path() -> pathlib.Path:
+    return compile_cache.cache_dir()
+
+
+def device_kind() -> str:
+    return jax.devices()[0].device_kind
+
+
+def _key(device: str, preset: str, planner: str) -> str:
+    return f"{device} | {preset} | {planner}"
+
+
+def read_rates() -> dict:
+    path = rates_path() / RATES_FILE
+    if not path.is_file():
+        return {}
+    try:
+        return json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError):
+        return {}  # a damaged rates file only loses the estimate
+
+
+def record(preset: str, groups: list[dict]) -> None:
+    """Store each group's compile time and run time a trial (a session's group records)."""
+    rates = read_rates()
+    device = device_kind()
+    for g in groups:
+        if not g.get("trials"):
+            continue
+        rates[_key(device, preset, g["planner"])] = {
+            "compile_s": round(float(g["compile_s"]), 2),
+            "run_s_per_trial": float(g["run_s"]) / int(g["trials"]),
+            "trials": int(g["trials"]),
+        }
+    path = rates_path()
+    path.mkdir(parents=True, exist_ok=True)
+    io.write_json(path / RATES_FILE, rates)
+
+
+@dataclasses.dataclass(frozen=True)
+class Plan:
+    trials: int
+    done: int  # trials already in the output folder (a resumed run skips them)
+    compiles: int
+    compile_s: float | None  # None: no rate recorded on this device for some group
+    run_s: float | None
+    missing: tuple[str, ...]  # planners without a recorded rate
+
+
+def n_scenes(spec: SweepSpec) -> int:
+    fam = spec.scenes.family
+    count = len(spec.scenes.groups) + len(spec.scenes.files)
+    if fam is None:
+        return count
+    if fam.directory:
+        meta = pathlib.Path(fam.directory) / "family.json"
+        if meta.is_file():
+            return count + len(json.loads(meta.read_text())["scenes"])
+    return count + fam.count  # generated at run time; a family may keep fewer
+
+
+def _done(out_dir: pathlib.Path) -> int:
+    """Trials already in ``out_dir``: its parts, or its trials.csv once assembled."""
+    if (out_dir / folder.PARTS).is_dir():
+        return len(folder.read_parts(out_dir)[0])
+    if (out_dir / "trials.csv").is_file():
+        return len(io.read_csv(out_dir / "trials.csv"))
+    return 0
+
+
+def plan(spec: SweepSpec, out_dir: pathlib.Path) -> Plan:
+    scenes = n_scenes(spec)
+    per_point = scenes * spec.trials
+    total = per_point * len(spec.points)
+    done = _done(out_dir)
+    groups: dict[tuple, list] = {}
+    for point in spec.points:
+        groups.setdefault(spec.group_key(point), []).append(point)
+    rates, device = read_rates(), device_kind()
+    compile_s = run_s = 0.0
+    missing = []
+    for key, points in groups.items():
+        rate = rates.get(_key(device, spec.preset, key[0]))
+        if rate is None:
+            missing.append(key[0])
+            continue
+        compile_s = max(compile_s, rate["compile_s"])  # groups compile in parallel
+        run_s += rate["run_s_per_trial"] * per_point * len(points)
+    left = (total - done) / total if total else 0.0
+    known = not missing
+    return Plan(
+        trials=total,
+        done=done,
+        compiles=len(groups),
+        compile_s=compile_s if known else None,
+        run_s=run_s * left if known else None,
+        missing=tuple(sorted(set(missing))),
+    )
+
+
+def describe(spec: SweepSpec, out_dir: pathlib.Path) -> list[str]:
+    """The dry run's lines: the points, the counts and the estimate."""
+    p = plan(spec, out_dir)
+    axes = [a.name for a in spec.axes]
+    lines = [
+        f"sweep {spec.name}: preset {spec.preset}, {len(spec.points)} points x "
+        f"{n_scenes(spec)} scenes x {spec.trials} seeds = {p.trials} trials, "
+        f"{p.compiles} compile{'s' if p.compiles != 1 else ''}",
+        "  point  planner  " + "  ".join(axes),
+    ]
+    for point in spec.points:
+        values = dict(point.values)
+        cells = "  ".join(str(value_label(values[a])) for a in axes if a in values)
+        lines.append(f"  {point.index:>5}  {point.planner:<7}  {cells}")
+    if p.done:
+        lines.append(f"already in {out_dir}: {p.done} of {p.trials} trials (a run resumes)")
+    device = device_kind()
+    if p.compile_s is None:
+        lines.append(
+            f"no estimate: no earlier run of {', '.join(p.missing)} at preset {spec.preset} "
+            f"recorded on this device ({device}); any bench or sweep records one"
+        )
+    else:
+        total = p.compile_s + p.run_s
+        lines.append(
+            f"estimate on {device} from earlier runs here: compile at most {p.compile_s:.0f} s "
+            f"(less where the compile cache holds it), run {p.run_s:.0f} s; "
+            f"about {total / 60:.1f} min"
+        )
+    lines.append("dry run: nothing was run or written")
+    return lines
