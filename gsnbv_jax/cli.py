@@ -137,9 +137,17 @@ def scene(
         group = 1
     loaded, path = _scene_arg(group, scene_file)
     out_dir = io.prepare_out_dir(out or pathlib.Path("runs") / f"scene-{loaded.name}")
-    stats = scene_stats.write_scene_record(
-        loaded, path, out_dir, "quick" if quick else "paper", " ".join(["gsnbv", *sys.argv[1:]])
+    preset = "quick" if quick else "paper"
+    print(
+        f"compiling the renderer, the perception and the ring oracle for {loaded.name} "
+        f"({preset} preset): {COMPILE_NOTE} ...",
+        flush=True,
     )
+    t0 = time.perf_counter()
+    stats = scene_stats.write_scene_record(
+        loaded, path, out_dir, preset, " ".join(["gsnbv", *sys.argv[1:]])
+    )
+    print(f"computed in {time.perf_counter() - t0:.1f} s (compile and run)", flush=True)
     for key, value in stats.items():
         if not isinstance(value, list | dict):
             print(f"{key}: {value}")
@@ -181,7 +189,16 @@ def run(
         cfg = dataclasses.replace(cfg, params=cfg.params.replace(noise_on=0.0))
     out_dir = io.prepare_out_dir(out or _stamped(f"{planner}-{loaded.name}-seed{seed}"))
     command = " ".join(["gsnbv", *sys.argv[1:]])
+    print(
+        f"compiling {planner} for one trial on {loaded.name} ({preset} preset): {COMPILE_NOTE} ...",
+        flush=True,
+    )
     row = single.write_run(loaded, path, cfg, seed, out_dir, command, preset)
+    took = io.read_json(out_dir / single.RUN_FILE)["timing"]
+    print(
+        f"compile {took['compile_s']:.1f} s, run {took['run_s']:.1f} s; drawing the views ...",
+        flush=True,
+    )
     run_figures.write_run_figures(out_dir)
     html.write_index(out_dir)
     verdict = "pickable view found" if row["success"] else f"failed ({row['failure_reason']})"
@@ -205,6 +222,9 @@ def _csv_list(value: str, name: str, allowed=None) -> tuple[str, ...]:
             if item not in allowed:
                 raise UserError(f"{name}: {item!r} is not one of {', '.join(allowed)}")
     return items
+
+
+COMPILE_NOTE = "about a minute the first time on a CPU, loaded from the compile cache afterwards"
 
 
 class _Progress:

@@ -261,13 +261,14 @@ def _f32(x: Any) -> jax.Array:
     return jnp.asarray(x, dtype=jnp.float32)
 
 
-def knob(default: Any, lo: float, hi: float, *, was: str | None = None) -> Any:
+def knob(default: Any, lo: float, hi: float, *, was: str | None = None, unit: str = "") -> Any:
     """A traced float32 field and its allowed range [lo, hi] (vectors element-wise).
 
     ``was`` is the flat name a planner's knob had before it moved into its group:
-    sweep files naming it are told the new dotted name.
+    sweep files naming it are told the new dotted name. ``unit`` labels tables ("" for a
+    ratio, a probability or a count; px at 640 px for the ``*_px_640`` knobs).
     """
-    metadata: dict[str, Any] = {"range": (float(lo), float(hi))}
+    metadata: dict[str, Any] = {"range": (float(lo), float(hi)), "unit": unit}
     if was is not None:
         metadata["was"] = was
     return dataclasses.field(default_factory=lambda: _f32(default), metadata=metadata)
@@ -321,32 +322,32 @@ class Params:
     """
 
     # Camera and noise (SPEC §2). Focal length is given for 640 px.
-    focal_640: jax.Array = knob(462.14, 50.0, 5000.0)
-    near: jax.Array = knob(0.03, 0.0, 0.5)
-    far: jax.Array = knob(0.72, 0.1, 5.0)
+    focal_640: jax.Array = knob(462.14, 50.0, 5000.0, unit="px")
+    near: jax.Array = knob(0.03, 0.0, 0.5, unit="m")
+    far: jax.Array = knob(0.72, 0.1, 5.0, unit="m")
     noise_on: jax.Array = knob(1.0, 0.0, 1.0)
-    depth_noise_sigma: jax.Array = knob(0.001, 0.0, 0.05)
-    mask_jitter_px_640: jax.Array = knob(1.0, 0.0, 10.0)
+    depth_noise_sigma: jax.Array = knob(0.001, 0.0, 0.05, unit="m")
+    mask_jitter_px_640: jax.Array = knob(1.0, 0.0, 10.0, unit="px")
     confidence_low: jax.Array = knob(0.80, 0.0, 1.0)
     confidence_high: jax.Array = knob(0.95, 0.0, 1.0)
-    detect_min_area_px_640: jax.Array = knob(30.0, 0.0, 1e5)
+    detect_min_area_px_640: jax.Array = knob(30.0, 0.0, 1e5, unit="px²")
     detect_min_confidence: jax.Array = knob(0.62, 0.0, 1.0)
     # The realistic stereo sensor (StaticConfig.sensor = "realistic"; sim/sensor.py;
     # sources in docs/scores.md). sigma_z = z^2 * subpixel / (f_px * baseline), f_px =
     # focal_640 (Intel, "Tuning depth cameras for best performance": RMS error formula,
     # subpixel 0.08 on a textured target; D435 baseline 50 mm).
-    stereo_subpixel: jax.Array = knob(0.08, 0.0, 2.0)
-    stereo_baseline: jax.Array = knob(0.050, 0.005, 1.0)
+    stereo_subpixel: jax.Array = knob(0.08, 0.0, 2.0, unit="px")
+    stereo_baseline: jax.Array = knob(0.050, 0.005, 1.0, unit="m")
     # No return closer than this (Intel support: D435 min depth 0.11 m; SPEC's near
     # 0.03 m is the renderer's clip, not the sensor's).
-    stereo_min_range: jax.Array = knob(0.11, 0.0, 1.0)
+    stereo_min_range: jax.Array = knob(0.11, 0.0, 1.0, unit="m")
     # Share of pixels without return, at random (D400 datasheet: fill rate >= 99 %).
     depth_dropout: jax.Array = knob(0.01, 0.0, 1.0)
     # The band along depth jumps: pixels within edge_band_px_640 (x W/640) px of a jump
     # larger than edge_jump drop out (edge_dropout) or take an in-between depth
     # (edge_flying, "flying pixels"); the rest keep theirs. Chosen, no datasheet figure.
-    edge_band_px_640: jax.Array = knob(2.0, 0.0, 20.0)
-    edge_jump: jax.Array = knob(0.02, 0.0, 1.0)
+    edge_band_px_640: jax.Array = knob(2.0, 0.0, 20.0, unit="px")
+    edge_jump: jax.Array = knob(0.02, 0.0, 1.0, unit="m")
     edge_dropout: jax.Array = knob(0.5, 0.0, 1.0)
     edge_flying: jax.Array = knob(0.25, 0.0, 1.0)
     # The realistic detector (StaticConfig.detector = "realistic"; perception/realistic.py).
@@ -366,43 +367,43 @@ class Params:
     # A whole-mask dilation (> 0) or erosion (< 0) per view and class, an integer drawn
     # uniformly in [-b, b], b = mask_bias_px_640 * W/640 (YOLOv8-seg masks come from
     # 160 x 160 prototypes at 640 px: a 4 px grid, so edges off by up to 2 px).
-    mask_bias_px_640: jax.Array = knob(2.0, 0.0, 20.0)
+    mask_bias_px_640: jax.Array = knob(2.0, 0.0, 20.0, unit="px")
     # False-positive blobs: per view and class with this probability, a disc of this
     # radius on leaf pixels (background with a return), confidence
     # false_positive_confidence + N(0, confidence_sigma).
     false_positive_rate_fruit: jax.Array = knob(0.05, 0.0, 1.0)
     false_positive_rate_peduncle: jax.Array = knob(0.05, 0.0, 1.0)
-    false_positive_radius_px_640_fruit: jax.Array = knob(10.0, 0.0, 200.0)
-    false_positive_radius_px_640_peduncle: jax.Array = knob(4.0, 0.0, 200.0)
+    false_positive_radius_px_640_fruit: jax.Array = knob(10.0, 0.0, 200.0, unit="px")
+    false_positive_radius_px_640_peduncle: jax.Array = knob(4.0, 0.0, 200.0, unit="px")
     false_positive_confidence: jax.Array = knob(0.7, 0.0, 1.0)
     # Perception (SPEC §3).
-    proximity_px_640: jax.Array = knob(5.0, 0.0, 100.0)
-    occlusion_offset: jax.Array = knob(0.06, 0.0, 0.5)
+    proximity_px_640: jax.Array = knob(5.0, 0.0, 100.0, unit="px")
+    occlusion_offset: jax.Array = knob(0.06, 0.0, 0.5, unit="m")
     pick_threshold: jax.Array = knob(0.9, 0.0, 1.0)
-    axis_max_tilt_deg: jax.Array = knob(30.0, 0.0, 90.0)
+    axis_max_tilt_deg: jax.Array = knob(30.0, 0.0, 90.0, unit="deg")
     fruit_update_gain: jax.Array = knob(0.7, 0.0, 1.0)
     position_filter_sigmas: jax.Array = knob(1.0, 0.1, 10.0)
     # Voxel map (SPEC §4).
-    hit_logodds: jax.Array = knob(2.2, 0.0, 10.0)
-    miss_logodds: jax.Array = knob(-1.4, -10.0, 0.0)
+    hit_logodds: jax.Array = knob(2.2, 0.0, 10.0, unit="log-odds")
+    miss_logodds: jax.Array = knob(-1.4, -10.0, 0.0, unit="log-odds")
     clamp_min_prob: jax.Array = knob(0.12, 0.001, 0.5)
     clamp_max_prob: jax.Array = knob(0.97, 0.5, 0.999)
     semantic_kappa: jax.Array = knob(0.9, 0.0, 1.0)
     background_confidence: jax.Array = knob(0.5, 0.0, 1.0)
-    roi_size: jax.Array = knob([0.2, 0.2, 0.3], 0.01, 1.0)
+    roi_size: jax.Array = knob([0.2, 0.2, 0.3], 0.01, 1.0, unit="m")
     roi_confidence_init: jax.Array = knob(0.5, 0.0, 1.0)
     outside_confidence_init: jax.Array = knob(1e-7, 0.0, 1.0)
     # The authors' code's ROI (StaticConfig.roi_at_truth) and proximity rule
     # (StaticConfig.proximity_rows_only).
-    roi_size_truth: jax.Array = knob([0.06, 0.06, 0.09], 0.01, 1.0)
-    proximity_rows_px_640: jax.Array = knob(8.0, 0.0, 100.0)
+    roi_size_truth: jax.Array = knob([0.06, 0.06, 0.09], 0.01, 1.0, unit="m")
+    proximity_rows_px_640: jax.Array = knob(8.0, 0.0, 100.0, unit="px")
     # Arm reach (SPEC §5, §6: GS-NBV's and SC-NBVP's reach shell).
-    reach_min: jax.Array = knob(0.10, 0.0, 1.0)
-    reach_max: jax.Array = knob(0.60, 0.0, 2.0)
-    shoulder: jax.Array = knob([0.0, 0.0, 0.2755], -2.0, 2.0)
+    reach_min: jax.Array = knob(0.10, 0.0, 1.0, unit="m")
+    reach_max: jax.Array = knob(0.60, 0.0, 2.0, unit="m")
+    shoulder: jax.Array = knob([0.0, 0.0, 0.2755], -2.0, 2.0, unit="m")
     # Arm (SPEC §7).
-    ik_position_tol: jax.Array = knob(1e-3, 1e-5, 0.1)
-    ik_axis_tol_deg: jax.Array = knob(2.0, 0.01, 45.0)
+    ik_position_tol: jax.Array = knob(1e-3, 1e-5, 0.1, unit="m")
+    ik_axis_tol_deg: jax.Array = knob(2.0, 0.01, 45.0, unit="deg")
     ik_damping: jax.Array = knob(1e-2, 1e-6, 1.0)
     # Each planner's own knobs, by planner name (a dict is a pytree: sorted keys).
     groups: dict[str, Any] = dataclasses.field(default_factory=dict)

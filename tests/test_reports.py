@@ -3,6 +3,8 @@ kernels made unavailable, and makes the same PNG files ``gsnbv run`` / ``scene``
 
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 
 import mujoco
@@ -47,8 +49,18 @@ def _redraw(folder, monkeypatch) -> list[str]:
 @pytest.fixture(scope="module")
 def run_dir(tmp_path_factory):
     out = tmp_path_factory.mktemp("run")
-    cli.main(["run", "--quick", "--planner", "gsnbv", "--seed", "0", "--out", str(out)])
+    with contextlib.redirect_stdout(io.StringIO()) as printed:
+        cli.main(["run", "--quick", "--planner", "gsnbv", "--seed", "0", "--out", str(out)])
+    (out.parent / "printed.txt").write_text(printed.getvalue())
     return out
+
+
+def test_run_says_it_compiles_first_and_how_long_each_took(run_dir):
+    lines = (run_dir.parent / "printed.txt").read_text().splitlines()
+    assert lines[0].startswith("compiling gsnbv for one trial on paper_group1 (quick preset)")
+    took = json.loads((run_dir / "run.json").read_text())["timing"]
+    assert took["compile_s"] > 0 and took["run_s"] > 0
+    assert lines[1].startswith(f"compile {took['compile_s']:.1f} s, run {took['run_s']:.1f} s")
 
 
 def test_run_folder_records_what_its_figures_need(run_dir):

@@ -198,6 +198,8 @@ def test_eight_traced_values_compile_once(reference):
     assert len(points) == 8 * 2  # each point over "all" and its one scene
     for name in ("manifest.json", "summary.md", "fig_gsnbv.ring_radius.png", "sweep.toml"):
         assert (out / name).is_file(), name
+    summary = (out / "summary.md").read_text()
+    assert "| gsnbv.ring_radius (m) |" in summary  # swept values with their unit
     again, compiles = _run(_parse(TINY), TINY, out)
     assert again["ran"] == 0 and compiles == 0  # nothing left to do
 

@@ -33,10 +33,10 @@ class GnbvParams:
     weight_decay: jax.Array = knob(0.01, 0.0, 1.0, was="gnbv_weight_decay")
     beta: jax.Array = knob(1e7, 1e-3, 1e9, was="gnbv_beta")  # opacity sigmoid's sharpness
     opacity_threshold: jax.Array = knob(0.51, 0.0, 1.0, was="gnbv_opacity_threshold")
-    clamp_x: jax.Array = knob(0.26, 0.0, 1.0, was="gnbv_clamp_x")
-    clamp_y_back: jax.Array = knob(0.148, 0.0, 1.0, was="gnbv_clamp_y_back")
-    clamp_z: jax.Array = knob([-0.11, 0.21], -1.0, 1.0, was="gnbv_clamp_z")
-    target_clamp: jax.Array = knob([0.03, 0.03, 0.045], 0.0, 0.5, was="gnbv_target_clamp")
+    clamp_x: jax.Array = knob(0.26, 0.0, 1.0, was="gnbv_clamp_x", unit="m")
+    clamp_y_back: jax.Array = knob(0.148, 0.0, 1.0, was="gnbv_clamp_y_back", unit="m")
+    clamp_z: jax.Array = knob([-0.11, 0.21], -1.0, 1.0, was="gnbv_clamp_z", unit="m")
+    target_clamp: jax.Array = knob([0.03, 0.03, 0.045], 0.0, 0.5, was="gnbv_target_clamp", unit="m")
 
 
 class GNBVState(NamedTuple):

@@ -30,16 +30,16 @@ RESAMPLE_OFFSETS = (0.0, 0.5, 0.25, 0.75, 0.125)  # fractions of a sample spacin
 class GsnbvParams:
     """GS-NBV's own knobs (SPEC §5): ``params.gsnbv.<knob>``."""
 
-    ring_radius: jax.Array = knob(0.21, 0.05, 0.6, was="ring_radius")
-    rear_arc_deg: jax.Array = knob(90.0, 0.0, 359.0, was="rear_arc_deg")
-    motion_lambda: jax.Array = knob(-1.0, -20.0, 20.0, was="motion_lambda")
-    gain_min: jax.Array = knob(0.0, 0.0, 1e9, was="gain_min")
-    dissimilarity_radius: jax.Array = knob(0.1, 0.0, 1.0, was="dissimilarity_radius")
+    ring_radius: jax.Array = knob(0.21, 0.05, 0.6, was="ring_radius", unit="m")
+    rear_arc_deg: jax.Array = knob(90.0, 0.0, 359.0, was="rear_arc_deg", unit="deg")
+    motion_lambda: jax.Array = knob(-1.0, -20.0, 20.0, was="motion_lambda", unit="1/m")
+    gain_min: jax.Array = knob(0.0, 0.0, 1e9, was="gain_min", unit="bits")
+    dissimilarity_radius: jax.Array = knob(0.1, 0.0, 1.0, was="dissimilarity_radius", unit="m")
     # n as a traced count under StaticConfig.samples_per_iteration (0 = all of it), so a
     # sweep over n shares one compile.
     active_samples: jax.Array = knob(0.0, 0.0, 1000.0, was="active_samples")
     # The authors' code's hard-coded rear arc, world ring azimuths (StaticConfig.rear_arc_fixed).
-    rear_arc_fixed_deg: jax.Array = knob([225.0, 315.0], 0.0, 360.0)
+    rear_arc_fixed_deg: jax.Array = knob([225.0, 315.0], 0.0, 360.0, unit="deg")
 
     def check(self, static: StaticConfig) -> None:
         active = float(self.active_samples)

@@ -27,16 +27,16 @@ from gsnbv_jax.types import BACKGROUND
 class ScnbvpParams:
     """SC-NBVP's own knobs (SPEC §6): ``params.scnbvp.<knob>``."""
 
-    picking_offset: jax.Array = knob(0.06, -0.3, 0.3, was="scnbvp_picking_offset")
-    sphere_radius: jax.Array = knob(0.21, 0.05, 0.6, was="scnbvp_sphere_radius")
-    local_radius: jax.Array = knob(0.1, 0.0, 0.5, was="scnbvp_local_radius")
-    motion_lambda: jax.Array = knob(1.0, -20.0, 20.0, was="scnbvp_lambda")
-    rrt_step: jax.Array = knob(0.1, 0.005, 0.5, was="rrt_step")
-    rrt_goal_radius: jax.Array = knob(0.1, 0.001, 0.5, was="rrt_goal_radius")
+    picking_offset: jax.Array = knob(0.06, -0.3, 0.3, was="scnbvp_picking_offset", unit="m")
+    sphere_radius: jax.Array = knob(0.21, 0.05, 0.6, was="scnbvp_sphere_radius", unit="m")
+    local_radius: jax.Array = knob(0.1, 0.0, 0.5, was="scnbvp_local_radius", unit="m")
+    motion_lambda: jax.Array = knob(1.0, -20.0, 20.0, was="scnbvp_lambda", unit="1/m")
+    rrt_step: jax.Array = knob(0.1, 0.005, 0.5, was="rrt_step", unit="m")
+    rrt_goal_radius: jax.Array = knob(0.1, 0.001, 0.5, was="rrt_goal_radius", unit="m")
     # SPEC is silent on goal bias; without any, 10 random nodes rarely head for the goal.
     rrt_goal_bias: jax.Array = knob(0.2, 0.0, 1.0, was="rrt_goal_bias")
-    rrt_bounds_min: jax.Array = knob([-0.5, -0.5, 0.23], -3.0, 3.0, was="rrt_bounds_min")
-    rrt_bounds_max: jax.Array = knob([0.5, 0.5, 1.07], -3.0, 3.0, was="rrt_bounds_max")
+    rrt_bounds_min: jax.Array = knob([-0.5, -0.5, 0.23], -3.0, 3.0, was="rrt_bounds_min", unit="m")
+    rrt_bounds_max: jax.Array = knob([0.5, 0.5, 1.07], -3.0, 3.0, was="rrt_bounds_max", unit="m")
 
 
 class SCNBVPState(NamedTuple):

@@ -33,7 +33,7 @@ from gsnbv_jax.perception.sense import sense
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import render
 from gsnbv_jax.sim import scene as scene_mod
-from gsnbv_jax.study import io, records
+from gsnbv_jax.study import io, records, timing
 from gsnbv_jax.types import Pose
 
 TRIAL_FILE = "trial.json"
@@ -55,11 +55,16 @@ class RunRecord(NamedTuple):
 
 
 def run_one(loaded: scene_mod.LoadedScene, cfg: config_mod.Config, seed: int):
-    """Run one trial: (ctx, result, log), the result and log as numpy arrays."""
+    """Run one trial: (ctx, result, log, timing), the result and log as numpy arrays and
+    timing {compile_s, run_s} (the compile may be a load from the persistent cache)."""
     ctx = trial.make_context(cfg.static, loaded.scene)
-    run = jax.jit(lambda key, scene, params: trial.run_trial(key, ctx, scene, params))
-    result, log = run(jax.random.key(seed), loaded.scene, cfg.params)
-    return ctx, jax.device_get(result), jax.device_get(log)
+
+    def run(key, scene, params):
+        return trial.run_trial(key, ctx, scene, params)
+
+    once = timing.timed(run, jax.random.key(seed), loaded.scene, cfg.params, repeats=1, warm=False)
+    result, log = once.output
+    return ctx, jax.device_get(result), jax.device_get(log), once.as_dict()
 
 
 def logged_pose(log: trial.ViewLog, k: int) -> Pose:
@@ -127,8 +132,9 @@ def write_run(
     command: str,
     preset: str,
 ) -> dict:
-    """Run one trial and record it in ``out_dir``; returns the trial row."""
-    ctx, result, log = run_one(loaded, cfg, seed)
+    """Run one trial and record it in ``out_dir``; returns the trial row (its run.json
+    holds the compile and run seconds under ``timing``)."""
+    ctx, result, log, took = run_one(loaded, cfg, seed)
     static, params = cfg.static, cfg.params
     planner = static.planner
     row = records.trial_row(result, planner, loaded.name, seed)
@@ -151,6 +157,7 @@ def write_run(
         rear_arc_deg=float(params.gsnbv.rear_arc_deg),
         static=dataclasses.asdict(static),
         params=params_record(params),
+        timing=took,
     )
     io.write_json(out_dir / TRIAL_FILE, row)
     io.atomic_write_text(out_dir / VIEWS_CSV, records.csv_text(views, records.VIEW_FIELDS))

@@ -230,6 +230,22 @@ def owner_of(key: str) -> str | None:
     return group if dot else config.static_owner(key)
 
 
+def unit_of(key: str) -> str:
+    """A swept name's unit as its field declares it ("" where it has none)."""
+    knob = _knobs().get(key)
+    if knob is not None:
+        return knob[0].metadata.get("unit", "")
+    field = next((f for f in dataclasses.fields(config.StaticConfig) if f.name == key), None)
+    return "" if field is None else field.metadata.get("unit", "")
+
+
+def with_unit(key: str) -> str:
+    """A column header: the name and its unit in parentheses, where it has one."""
+    unit = unit_of(key)
+    unit = unit.strip()
+    return f"{key} ({unit})" if unit else key
+
+
 def _knobs() -> dict[str, tuple[dataclasses.Field, Any]]:
     """Every traced knob by (dotted) name, at its default: the registered planners' too."""
     return {name: (field, value) for name, field, value in config.knobs(base.default_params())}

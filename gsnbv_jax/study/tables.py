@@ -9,7 +9,7 @@ import pathlib
 import numpy as np
 
 from gsnbv_jax.study import io, metrics, records
-from gsnbv_jax.study.spec import SweepSpec, owner_of, value_label
+from gsnbv_jax.study.spec import SweepSpec, owner_of, value_label, with_unit
 from gsnbv_jax.study.timing import STAGES
 
 STAGE_TITLES = {
@@ -254,8 +254,9 @@ def summary_markdown(spec: SweepSpec, points: list[dict], top: int = 10) -> str:
         f"# Sweep {spec.name}: best points ({spec.preset} preset, {spec.trials} trials per "
         "point and scene)",
         "",
-        "| planner | point | " + " | ".join(axes) + " | success (95 % CI) | iterations | "
-        "regret s_pick |",
+        "| planner | point | "
+        + " | ".join(with_unit(a) for a in axes)
+        + " | success (95 % CI) | planning iterations | regret in s_pick (0–1) |",
         "|---" * (len(axes) + 5) + "|",
     ]
     for planner in spec.planners:

@@ -16,7 +16,7 @@ from collections import defaultdict
 import numpy as np
 
 from gsnbv_jax.study import metrics, records
-from gsnbv_jax.study.spec import SweepSpec
+from gsnbv_jax.study.spec import SweepSpec, with_unit
 from gsnbv_jax.study.tables import uses
 from gsnbv_jax.viz.style import planner_colour, planner_title, pyplot, save_figure
 
@@ -75,7 +75,7 @@ def axis_figure(spec: SweepSpec, trial_rows: list[dict], axis: str, path: pathli
         return False
     if any(a.name == axis and a.kind == "log_uniform" for a in spec.axes):
         ax.set_xscale("log")
-    ax.set_xlabel(axis)
+    ax.set_xlabel(with_unit(axis))
     ax.set_ylabel("success rate (95 % Wilson interval)")
     ax.set_ylim(-0.02, 1.02)
     ax.set_title(f"{spec.name}: success vs {axis} ({spec.preset})")
@@ -113,8 +113,8 @@ def heatmap_figure(spec: SweepSpec, points: list[dict], path: pathlib.Path) -> b
                 )
         ax.set_xticks(range(len(xs)), xs, rotation=45, fontsize=7)
         ax.set_yticks(range(len(ys)), ys, fontsize=7)
-        ax.set_xlabel(a)
-        ax.set_ylabel(b)
+        ax.set_xlabel(with_unit(a))
+        ax.set_ylabel(with_unit(b))
         ax.set_title(f"{planner_title(planner)}: success %")
     fig.colorbar(im, ax=axes[0].tolist(), shrink=0.8)
     save_figure(fig, path)
