@@ -76,9 +76,9 @@ def bench(repeats: int, static: StaticConfig) -> dict:
     qs = jnp.asarray(np.random.default_rng(0).uniform(lo, hi, (N_POSES, 6)), jnp.float32)
     rows = {}
 
-    c, run, times, _ = timed(jax.vmap(lambda q: arm_lib.camera_fk(arm, q)), qs, repeats=repeats)
+    c, run, times, _, _ = timed(jax.vmap(lambda q: arm_lib.camera_fk(arm, q)), qs, repeats=repeats)
     rows["fk_mjx"] = {"n": N_POSES, "compile_s": c, "run_s": run, "run_s_all": times}
-    c, run, times, frames = timed(
+    c, run, times, frames, _ = timed(
         jax.vmap(lambda q: arm_lib.chain_frames(arm, q)), qs, repeats=repeats
     )
     rows["fk_chain"] = {"n": N_POSES, "compile_s": c, "run_s": run, "run_s_all": times}
@@ -111,7 +111,7 @@ def bench(repeats: int, static: StaticConfig) -> dict:
             def solve(p, a, s, scene=scene):
                 return arm_lib.solve_ik_batch(arm, p, a, arm.home, static, s, scene)
 
-            c, run, times, out = timed(solve, points, axes, params, repeats=repeats)
+            c, run, times, out, _ = timed(solve, points, axes, params, repeats=repeats)
             reach = np.asarray(out.reachable)
             rows[f"ik_{name}_{scene_name}"] = {
                 "n": int(points.shape[0]),

@@ -6,6 +6,7 @@ import hashlib
 import json
 import pathlib
 
+import jax
 import pytest
 
 from gsnbv_jax.study import suite
@@ -243,6 +244,9 @@ def test_build_writes_scenes_and_manifest(tmp_path):
     }
     assert manifest["skipped"] and all("reason" in r for r in manifest["skipped"])
     assert manifest["generator_version"] and manifest["git_commit"] is not None
+    # Each build session names the device and commit its statistics came from.
+    (session,) = manifest["sessions"]
+    assert session["device"] == jax.devices()[0].device_kind and session["git_commit"]
     files, best, strata, order = suite.study_scenes("tiny", 2, tmp_path)
     assert len(files) == 2 and best == (0.95, 0.95) and order[0] == "(0, 0.10)"
     # a changed scene file is refused in one line

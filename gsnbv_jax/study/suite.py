@@ -375,6 +375,9 @@ def build_suite(
         progress_path.write_text(json.dumps(header) + "\n")
     t0 = time.perf_counter()
     started = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())
+    # The statistics are float32 renders: a resumed build names each session's device and
+    # code (as they were when it started) so a scene decided elsewhere can be told apart.
+    code_and_device = {"device": jax.devices()[0].device_kind, "git_commit": io.git_commit()}
     if stats_of is None:
         arm = arm_mod.load_arm()  # every canopy has its arm base at the origin
 
@@ -413,6 +416,7 @@ def build_suite(
         "wall_s": round(time.perf_counter() - t0, 1),
         "seeds_drawn": len(records) - len(done),
         "command": command,
+        **code_and_device,
     }
     with (folder / "sessions.jsonl").open("a") as f:
         f.write(json.dumps(session) + "\n")

@@ -32,6 +32,7 @@ class Timed(NamedTuple):
     run_s: float  # median of the timed calls
     runs: list[float]  # every timed call, seconds
     output: Any  # the last call's output
+    compiled: Any  # the compiled program (call it again without compiling)
 
     def as_dict(self) -> dict:
         return {"compile_s": self.compile_s, "run_s": self.run_s}
@@ -50,7 +51,7 @@ def timed(fn, *args, repeats: int = 5, warm: bool = True) -> Timed:
         t0 = time.perf_counter()
         out = jax.block_until_ready(compiled(*args))
         runs.append(time.perf_counter() - t0)
-    return Timed(compile_s, float(np.median(runs)), runs, out)
+    return Timed(compile_s, float(np.median(runs)), runs, out, compiled)
 
 
 def _gsnbv_stages(ctx, obs, state, params):

@@ -19,6 +19,7 @@ import numpy as np
 
 from gsnbv_jax import geometry
 from gsnbv_jax.planners import base
+from gsnbv_jax.study import compile_cache, timing
 from gsnbv_jax.types import Pose
 from gsnbv_jax.viz.style import CONTOUR_RGB, RING_RGB, overlay_contour_ring, planner_colour
 
@@ -27,6 +28,7 @@ __all__ = [
     "MASK_RGB",
     "RING_RGB",
     "candidate_rows",
+    "compile_and_run",
     "mask_box",
     "mask_image",
     "overlay_contour_ring",
@@ -45,6 +47,20 @@ MASK_RGB = {
     "contour": CONTOUR_RGB,
     "ring": RING_RGB,
 }
+
+
+def compile_and_run(fn, *args):
+    """(output, compiled, line): ``jax.jit(fn)`` compiled for ``args`` and run once.
+
+    ``line`` says how long each took and whether the program was compiled or loaded
+    from the persistent compilation cache, so a notebook's saved timings say what they
+    include; ``compiled`` is the compiled program, to call again without compiling."""
+    before = compile_cache.stats()["hits"]
+    once = timing.timed(fn, *args, repeats=1, warm=False)
+    loaded = compile_cache.stats()["hits"] > before
+    how = "loaded from the compile cache" if loaded else "compiled"
+    line = f"{how} in {once.compile_s:.1f} s, ran in {once.run_s:.2f} s"
+    return once.output, once.compiled, line
 
 
 def mask_image(detections, seen) -> np.ndarray:
