@@ -284,6 +284,28 @@ def test_build_resumes_from_progress(tmp_path):
     assert again == sorted(again)
 
 
+def test_interrupted_build_records_its_session_and_resumes(tmp_path):
+    (tmp_path / "tiny.toml").write_text(tiny_text(count=1))
+    s, text = suite.load("tiny", tmp_path)
+
+    def interrupted(seed):
+        if seed == s.first_seed + 2:
+            raise KeyboardInterrupt  # Ctrl-C while the third seed is computed
+        return full_stub_stats(seed)
+
+    with pytest.raises(KeyboardInterrupt):
+        suite.build_suite(s, text, tmp_path, "test", log=lambda _: None, stats_of=interrupted)
+    folder = tmp_path / "tiny"
+    sessions = [json.loads(line) for line in (folder / "sessions.jsonl").read_text().splitlines()]
+    assert [x["seeds_drawn"] for x in sessions] == [2] and sessions[0]["device"]
+    out = suite.build_suite(s, text, tmp_path, "test", log=lambda _: None, stats_of=full_stub_stats)
+    assert out["complete"]
+    manifest = json.loads((folder / "manifest.json").read_text())
+    assert len(manifest["sessions"]) == 2 and manifest["seeds_drawn"] == sum(
+        x["seeds_drawn"] for x in manifest["sessions"]
+    )
+
+
 def test_bench_suite_bad_input_is_one_line(tmp_path, capsys):
     from gsnbv_jax import cli
 

@@ -409,17 +409,25 @@ def build_suite(
             f.write(json.dumps(record) + "\n")
 
     stop = None if budget_s is None else (lambda: time.perf_counter() - t0 > budget_s)
-    records = select(suite, stats_of, done, on_record, stop)
-    session = {
-        "started": started,
-        "ended": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
-        "wall_s": round(time.perf_counter() - t0, 1),
-        "seeds_drawn": len(records) - len(done),
-        "command": command,
-        **code_and_device,
-    }
-    with (folder / "sessions.jsonl").open("a") as f:
-        f.write(json.dumps(session) + "\n")
+    drawn = [0]  # seeds decided in this session, counted as they are
+
+    def on_record_counted(record: dict) -> None:
+        on_record(record)
+        drawn[0] += 1
+
+    try:
+        records = select(suite, stats_of, done, on_record_counted, stop)
+    finally:  # an interrupted session (Ctrl-C) is recorded too
+        session = {
+            "started": started,
+            "ended": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+            "wall_s": round(time.perf_counter() - t0, 1),
+            "seeds_drawn": drawn[0],
+            "command": command,
+            **code_and_device,
+        }
+        with (folder / "sessions.jsonl").open("a") as f:
+            f.write(json.dumps(session) + "\n")
     kept = sum(r["kept"] for r in records)
     spent = bool(records) and records[-1]["seed"] >= suite.first_seed + suite.max_seeds - 1
     complete = is_complete(suite, records)
