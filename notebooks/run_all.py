@@ -3,13 +3,18 @@
     .venv/bin/python notebooks/run_all.py          # QUICK mode (GSNBV_QUICK=1), as committed
     .venv/bin/python notebooks/run_all.py --full   # paper preset, full counts (long on a CPU)
     .venv/bin/python notebooks/run_all.py --no-save 03_batch_and_jax.ipynb   # check one
+    .venv/bin/python notebooks/run_all.py --warm   # reuse the compile cache (faster, but the
+                                                   # saved timings are then cache loads)
 
 Each notebook runs in a fresh ``python3`` kernel of this interpreter, with the
 notebooks folder as its working directory. Two lanes run at once (``--jobs``): XLA
 compiles on one core, so on a 2-core machine two kernels finish in about half the
 time; within a lane notebooks run in order, so 04 finds the trial program 03
-compiled in the persistent compilation cache (``.jax_cache/``, or
-``$JAX_COMPILATION_CACHE_DIR`` when set).
+compiled in the persistent compilation cache. By default that cache starts empty (a
+fresh temporary folder), so the saved outputs' compile times are real compiles, as a
+clean checkout pays them; ``--warm`` uses ``.jax_cache/`` (or
+``$JAX_COMPILATION_CACHE_DIR``) instead, and the timings then say "loaded from the
+compile cache".
 """
 
 from __future__ import annotations
@@ -19,6 +24,7 @@ import asyncio
 import os
 import pathlib
 import sys
+import tempfile
 import time
 
 HERE = pathlib.Path(__file__).resolve().parent
@@ -103,13 +109,18 @@ def run(
     jobs: int = 2,
     timeout: int = CELL_TIMEOUT_S,
     log=print,
+    cold: bool = True,
 ) -> dict[str, Outcome]:
-    """Execute notebooks (names in this folder); returns {name: (notebook, seconds or error)}."""
+    """Execute notebooks (names in this folder); returns {name: (notebook, seconds or error)}.
+
+    ``cold``: every kernel gets one fresh, empty compilation cache."""
     paths = [HERE / n for n in names]
     for path in paths:
         if not path.is_file():
             raise FileNotFoundError(f"no notebook {path}")
     os.environ["GSNBV_QUICK"] = "1" if quick else "0"  # inherited by every kernel
+    if cold:
+        os.environ["JAX_COMPILATION_CACHE_DIR"] = tempfile.mkdtemp(prefix="gsnbv-notebooks-xla-")
     return asyncio.run(_execute(paths, save, jobs, timeout, log))
 
 
@@ -121,6 +132,9 @@ def main() -> int:
     ap.add_argument("--full", action="store_true", help="paper preset and full counts")
     ap.add_argument("--no-save", action="store_true", help="execute without writing outputs")
     ap.add_argument("--jobs", type=int, default=2, help="notebooks run at once (default 2)")
+    ap.add_argument(
+        "--warm", action="store_true", help="use the persistent compile cache (timings: loads)"
+    )
     args = ap.parse_args()
     t0 = time.perf_counter()
     results = run(
@@ -128,6 +142,7 @@ def main() -> int:
         quick=not args.full,
         save=not args.no_save,
         jobs=args.jobs,
+        cold=not args.warm,
     )
     failed = [n for n, (_, r) in results.items() if isinstance(r, BaseException)]
     summary = f"{len(results) - len(failed)} of {len(results)} notebooks ran in "

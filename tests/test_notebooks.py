@@ -95,7 +95,7 @@ def executed(tmp_path_factory):
     saved = {k: os.environ.get(k) for k in ("JAX_COMPILATION_CACHE_DIR", "GSNBV_QUICK")}
     os.environ["JAX_COMPILATION_CACHE_DIR"] = str(cache)
     try:
-        yield RUN_ALL.run(quick=True, save=False, jobs=2, log=lambda msg: None)
+        yield RUN_ALL.run(quick=True, save=False, jobs=2, log=lambda msg: None, cold=False)
     finally:
         for key, value in saved.items():
             if value is None:
@@ -113,3 +113,22 @@ def test_notebook_executes_in_quick_mode(executed, name):
     assert [c.execution_count for c in code] == list(range(1, len(code) + 1))
     images = sum("image/png" in out.get("data", {}) for c in code for out in c.outputs)
     assert images >= 1, f"{name} drew no figure"
+
+
+def _printed(name: str) -> str:
+    return "".join(
+        "".join(out.get("text", ""))
+        for cell in _cells(name)
+        if cell["cell_type"] == "code"
+        for out in cell.get("outputs", [])
+    )
+
+
+def test_committed_walk_through_takes_several_steps_and_compiled_cold():
+    text = _printed("02_one_trial.ipynb")
+    # The walk-through needs more than one plan, on the dense paper scene, uncapped.
+    assert "scene paper_dense_group2" in text and "at most 10 planning iterations" in text
+    assert "step to view 2:" in text and "plan 2:" in text
+    # Saved once with an empty compile cache: its timings are real compiles, not loads.
+    assert "reset: compiled in" in text and "step to view 1: compiled in" in text
+    assert "loaded from the compile cache" not in text
