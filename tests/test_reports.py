@@ -180,3 +180,20 @@ def test_mean_interval_and_plain_numbers():
         "0.2",
         "12",
     ]
+
+
+def test_detection_table_counts_views_and_trials_with_s_dis_zero():
+    def view(planner, seed, k, s_dis):
+        return {"planner": planner, "scene": "a", "seed": str(seed), "view": str(k), "s_dis": s_dis}
+
+    views = [
+        view("gsnbv", 0, 0, "1"),
+        view("gsnbv", 0, 1, "0"),
+        view("gsnbv", 1, 0, "1.0"),
+        view("gnbv", 0, 0, "0.0"),
+    ]
+    text = tables.detection_table(views, {"sensor": "realistic"})
+    assert "(sensor: realistic)" in text
+    assert "| a | GS-NBV | 3 | 1 (33 %) | 2 | 1 (50 %) |" in text
+    assert "| all | GNBV | 1 | 1 (100 %) | 1 | 1 (100 %) |" in text
+    assert text.index("| a | GS-NBV") < text.index("| a | GNBV")  # the paper's planner order

@@ -161,9 +161,53 @@ def write_tables(out_dir: pathlib.Path) -> None:
         )
     io.atomic_write_text(out_dir / "table3.md", text)
     io.atomic_write_text(out_dir / "table2.md", table2(manifest))
+    if (out_dir / "views.csv").is_file():
+        views = records.read_csv(out_dir / "views.csv")
+        io.atomic_write_text(out_dir / "detection.md", detection_table(views, manifest))
     if rows and "stratum" in rows[0]:
         order = list((manifest.get("suite") or {}).get("strata", [])) or None
         io.atomic_write_text(out_dir / "suite_table.md", suite_table(rows, order))
+
+
+def detection_table(views: list[dict], manifest: dict | None = None) -> str:
+    """How often discoverability failed: views with s_dis = 0 (fruit or peduncle not
+    detected, or the two more than 5 px apart; docs/scores.md), per scene and planner and
+    overall, and the trials with at least one such view."""
+    sensor = (manifest or {}).get("sensor", "?")
+    groups: dict[tuple[str, str], list[dict]] = {}
+    for v in views:
+        groups.setdefault((v["scene"], v["planner"]), []).append(v)
+        groups.setdefault(("all", v["planner"]), []).append(v)
+    lines = [
+        f"# Discoverability: views with s_dis = 0 (sensor: {sensor})",
+        "",
+        "| scene | planner | views | s_dis = 0 views | trials | trials with an s_dis = 0 view |",
+        "|---|---|---|---|---|---|",
+    ]
+    scenes = sorted({k[0] for k in groups if k[0] != "all"}) + ["all"]
+    known = list(metrics.PLANNER_TITLES)
+    planners = sorted(
+        {k[1] for k in groups}, key=lambda p: (known.index(p) if p in known else len(known), p)
+    )
+    for scene in scenes:
+        for planner in planners:
+            rows = groups.get((scene, planner))
+            if not rows:
+                continue
+            missed = [r for r in rows if float(r["s_dis"]) == 0.0]
+            trials = {(r["scene"], r["seed"]) for r in rows}
+            hit = {(r["scene"], r["seed"]) for r in missed}
+            lines.append(
+                f"| {scene} | {metrics.PLANNER_TITLES.get(planner, planner)} | {len(rows)} | "
+                f"{len(missed)} ({100 * len(missed) / len(rows):.0f} %) | {len(trials)} | "
+                f"{len(hit)} ({100 * len(hit) / len(trials):.0f} %) |"
+            )
+    lines += [
+        "",
+        "Every view a trial took, the initial view included. s_dis = 0: the fruit or the "
+        "peduncle was not detected, or the two were more than 5 px apart (docs/scores.md).",
+    ]
+    return "\n".join(lines) + "\n"
 
 
 # ------------------------------------------------------------------ sweeps

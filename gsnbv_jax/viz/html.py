@@ -237,7 +237,10 @@ def study_page(folder: pathlib.Path, manifest: dict) -> str:
     kind = manifest.get("kind", "sweep" if (folder / "sweep.toml").is_file() else "study")
     body = []
     if kind == "study":
-        body += [_md_section(folder, "table3.md"), _md_section(folder, "table2.md")]
+        body += [
+            _md_section(folder, name)
+            for name in ("table3.md", "suite_table.md", "detection.md", "table2.md")
+        ]
     else:
         body.append(_md_section(folder, "summary.md"))
         if (folder / "points.csv").is_file():
@@ -255,6 +258,8 @@ def study_page(folder: pathlib.Path, manifest: dict) -> str:
                 "views.csv",
                 "points.csv",
                 "table3.md",
+                "suite_table.md",
+                "detection.md",
                 "table2.md",
                 "summary.md",
                 "sweep.toml",
