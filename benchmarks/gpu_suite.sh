@@ -16,7 +16,10 @@ OUT=${1:?usage: gpu_suite.sh OUT [SECONDS]}
 LIMIT=${2:-560}
 T0=$SECONDS
 left() { echo $((LIMIT - (SECONDS - T0))); }
-[ -f .devcarry/state.tgz ] && tar xzf .devcarry/state.tgz
+# The latest state: carried in (.devcarry/, a fresh machine) or left by the previous
+# call on this warm machine (.devstate/, git-ignored, kept between calls).
+if [ -f .devcarry/state.tgz ]; then tar xzf .devcarry/state.tgz
+elif [ -f .devstate/state.tgz ]; then tar xzf .devstate/state.tgz; fi
 export XLA_PYTHON_CLIENT_MEM_FRACTION=0.45 PYTHONUNBUFFERED=1 MUJOCO_GL=disable
 export JAX_COMPILATION_CACHE_DIR=/tmp/jaxcache
 nvidia-smi --query-gpu=name,memory.total --format=csv,noheader >"$OUT/log-device.txt" 2>&1
@@ -27,8 +30,9 @@ suite_work() {
         stop_in $(($(left) - 30)) python -m gsnbv_jax build-suite hard-v1 --budget $(($(left) - 90))
     fi
     [ -f suites/hard-v1/manifest.json ] || return
+    # SUITE_SCENES=N: the suite's first N scenes only (manifest order); default all.
     stop_in $(($(left) - 40)) python -m gsnbv_jax bench --suite hard-v1 --sensor realistic \
-        --out results/suite-hard-v1-gpu --no-figures
+        ${SUITE_SCENES:+--scenes $SUITE_SCENES} --out results/suite-hard-v1-gpu --no-figures
 }
 
 dense_work() {
@@ -49,4 +53,5 @@ b=$!
 wait $a $b
 tar czf "$OUT/state.tgz" suites/hard-v1 results/suite-hard-v1-gpu results/paper-dense-*-gpu \
     2>>"$OUT/log-device.txt"
+mkdir -p .devstate && cp "$OUT/state.tgz" .devstate/state.tgz
 ls -la "$OUT"
