@@ -5,8 +5,8 @@ the compiles (one per group of points sharing their static values, ``SweepSpec.g
 and a time estimate, and writes nothing. The estimate comes from the rates that earlier
 runs on the same device recorded (``rates.json`` beside the compile cache, written by
 ``record`` after every run): each planner and preset's last compile time and run time
-per trial. A compile that the persistent cache already holds costs a load of seconds,
-so the compile figure is an upper bound.
+per trial. The compile figure is the slowest compile seen (a cold one); a compile the
+persistent cache already holds is a load of seconds.
 """
 
 from __future__ import annotations
@@ -46,14 +46,18 @@ def read_rates() -> dict:
 
 
 def record(preset: str, groups: list[dict]) -> None:
-    """Store each group's compile time and run time a trial (a session's group records)."""
+    """Store each group's compile time (the slowest seen) and its latest run time a trial
+    (a session's group records)."""
     rates = read_rates()
     device = device_kind()
     for g in groups:
         if not g.get("trials"):
             continue
-        rates[_key(device, preset, g["planner"])] = {
-            "compile_s": round(float(g["compile_s"]), 2),
+        key = _key(device, preset, g["planner"])
+        # The slowest compile seen: a cache load (seconds) must not hide a cold compile.
+        cold = max(float(g["compile_s"]), rates.get(key, {}).get("compile_s", 0.0))
+        rates[key] = {
+            "compile_s": round(cold, 2),
             "run_s_per_trial": float(g["run_s"]) / int(g["trials"]),
             "trials": int(g["trials"]),
         }
@@ -148,9 +152,9 @@ def describe(spec: SweepSpec, out_dir: pathlib.Path) -> list[str]:
     else:
         total = p.compile_s + p.run_s
         lines.append(
-            f"estimate on {device} from earlier runs here: compile at most {p.compile_s:.0f} s "
-            f"(less where the compile cache holds it), run {p.run_s:.0f} s; "
-            f"about {total / 60:.1f} min"
+            f"estimate on {device} from earlier runs here: compile up to {p.compile_s:.0f} s "
+            f"(the slowest compile seen; seconds where the compile cache holds it), run "
+            f"{p.run_s:.0f} s; about {total / 60:.1f} min in all"
         )
     lines.append("dry run: nothing was run or written")
     return lines
