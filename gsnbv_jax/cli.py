@@ -401,7 +401,8 @@ def bench(
     if suite is not None:
         print((out_dir / "suite_table.md").read_text())
     print(
-        f"wrote {out_dir}/manifest.json, trials.csv, views.csv, table3.md, table2.md"
+        f"wrote {out_dir}/manifest.json, trials.csv, views.csv, table3.md, table2.md, "
+        "detection.md"
         + (", suite_table.md" if suite is not None else "")
         + "".join(f", {f}" for f in drawn)
     )
@@ -467,7 +468,8 @@ def _report(out_dir: pathlib.Path, seed: int | None = None) -> None:
     if kind == "study":
         scenes = {name: _scene_of(name, manifest) for name in manifest.get("scenes", [])}
         drawn = _draw_figures("study", out_dir, None, scenes, seed)
-        tables = "table3.md, table2.md"
+        made = ("table3.md", "table2.md", "detection.md", "suite_table.md")
+        tables = ", ".join(n for n in made if (out_dir / n).is_file())
     else:
         drawn = _draw_figures("sweep", out_dir, run_mod.sweep_spec_of(out_dir, manifest), {})
         tables = "points.csv, summary.md"
