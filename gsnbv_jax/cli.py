@@ -42,6 +42,7 @@ from gsnbv_jax.viz import replay as replay_mod  # noqa: E402
 from gsnbv_jax.viz import run as run_figures  # noqa: E402
 from gsnbv_jax.viz import scene as scene_figures  # noqa: E402
 from gsnbv_jax.viz import sweep as sweep_figures  # noqa: E402
+from gsnbv_jax.viz.rgb import RgbUnavailable  # noqa: E402
 
 # Typer vendors click; its exception base is reached through a public subclass.
 SENSOR_HELP = (
@@ -505,7 +506,21 @@ def _scene_of(name: str, manifest: dict):
     """A study's scene by the path its manifest records (older manifests: by name)."""
     recorded = manifest.get("scene_files", {}).get(name)
     if recorded is not None:
-        return scene_mod.load_scene(recorded["path"])
+        path = pathlib.Path(recorded["path"])
+        # A path recorded relative to where the study ran, or on another machine: the
+        # same file (same sha256) among the shipped scenes or the built suites will do.
+        suite = (manifest.get("suite") or {}).get("name")
+        for candidate in (
+            path,
+            scene_mod.SCENES_DIR / path.name,
+            *([suite_mod.SUITES_DIR / suite / path.name] if suite else []),
+        ):
+            if candidate.is_file() and io.sha256_file(candidate) == recorded.get("sha256"):
+                return scene_mod.load_scene(candidate)
+        raise OutputError(
+            f"scene {name}: {path} not found (or changed since the study; sha256 "
+            f"{recorded.get('sha256', '?')[:12]}...)"
+        )
     if name.startswith("paper_group"):
         return scene_mod.load_paper_scene(int(name[-1]))
     return scene_mod.load_scene(scene_mod.SCENES_DIR / f"{name}.xml")
@@ -666,6 +681,13 @@ def main(argv: list[str] | None = None) -> None:
         _interrupted()
     except (UserError, SceneError, OutputError, folder.FolderStateError, ValueError) as err:
         print(f"gsnbv: error: {err}", file=sys.stderr)  # SweepFileError is a ValueError
+        sys.exit(2)
+    except RgbUnavailable as err:  # raised while drawing: the results are already written
+        print(
+            f"gsnbv: error: figures not drawn: {err}; the results files are written, and "
+            "`gsnbv report DIR` draws the figures where MuJoCo can render",
+            file=sys.stderr,
+        )
         sys.exit(2)
     if status == INTERRUPTED:
         _interrupted()

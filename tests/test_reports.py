@@ -197,3 +197,18 @@ def test_detection_table_counts_views_and_trials_with_s_dis_zero():
     assert "| a | GS-NBV | 3 | 1 (33 %) | 2 | 1 (50 %) |" in text
     assert "| all | GNBV | 1 | 1 (100 %) | 1 | 1 (100 %) |" in text
     assert text.index("| a | GS-NBV") < text.index("| a | GNBV")  # the paper's planner order
+
+
+def test_no_opengl_is_one_line_naming_the_fix_and_keeps_the_files(run_dir, monkeypatch, capsys):
+    def no_gl(*args, **kwargs):
+        raise AttributeError("module 'mujoco.rendering.classic.gl_context' has no 'GLContext'")
+
+    monkeypatch.setattr(mujoco, "Renderer", no_gl)
+    monkeypatch.setenv("MUJOCO_GL", "disable")
+    with pytest.raises(SystemExit) as exit_info:
+        cli.main(["report", str(run_dir)])
+    assert exit_info.value.code == 2
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1 and "figures not drawn" in lines[0] and "MUJOCO_GL=disable" in lines[0]
+    assert "set MUJOCO_GL=egl or osmesa" in lines[0]
+    assert (run_dir / "trial.json").is_file() and (run_dir / "views.npz").is_file()

@@ -2,12 +2,29 @@
 
 from __future__ import annotations
 
+import os
+
 import mujoco
 import numpy as np
 
 from gsnbv_jax.geometry import MJ_FROM_CV, mat_to_quat
 
 NEAR_PLANE_M = 0.01  # RGB figures: anything beyond 1 cm of the lens is drawn
+
+
+class RgbUnavailable(RuntimeError):
+    """MuJoCo cannot open an OpenGL context here (no EGL/OSMesa, or MUJOCO_GL=disable)."""
+
+
+def _renderer(model: mujoco.MjModel, size: int) -> mujoco.Renderer:
+    try:
+        return mujoco.Renderer(model, size, size)
+    except Exception as err:  # noqa: BLE001 - MuJoCo raises several kinds for "no GL"
+        backend = os.environ.get("MUJOCO_GL", "(unset)")
+        raise RgbUnavailable(
+            f"MuJoCo cannot render RGB images here (MUJOCO_GL={backend}: "
+            f"{type(err).__name__}: {err}); set MUJOCO_GL=egl or osmesa"
+        ) from None
 
 
 def render_rgb(
@@ -36,7 +53,7 @@ def render_rgb(
     model.vis.global_.offheight = max(model.vis.global_.offheight, size)
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
-    renderer = mujoco.Renderer(model, size, size)
+    renderer = _renderer(model, size)
     try:
         option = mujoco.MjvOption()
         option.sitegroup[:] = 0  # the map and canopy boxes are bookkeeping, not scenery

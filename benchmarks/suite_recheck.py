@@ -1,0 +1,96 @@
+"""Recompute a built suite's scene statistics on this device and compare with its manifest.
+
+    python benchmarks/suite_recheck.py hard-v1 --per-stratum 2 --out results/suite-hard-v1-recheck-cpu
+
+The suite's statistics are float32 renders decided on whatever device built it; this
+re-runs ``suite.scene_statistics`` (initial view and ring oracle, no planner) for a
+few kept scenes, chosen by a fixed rule (the first ``--per-stratum`` of each stratum
+in manifest order), and reports where this device agrees: the initial view's
+pickable verdict, the oracle's reachable and pickable ring points, the pickable
+fraction and the stratum. It writes ``recheck.json`` and prints one line a scene.
+"""
+
+from __future__ import annotations
+
+import argparse
+import pathlib
+import time
+
+import jax
+
+from gsnbv_jax.sim import arm as arm_mod
+from gsnbv_jax.study import io
+from gsnbv_jax.study import suite as suite_mod
+
+
+def chosen(manifest: dict, per_stratum: int) -> list[dict]:
+    taken: dict[str, int] = {}
+    out = []
+    for entry in manifest["scenes"]:
+        if taken.get(entry["stratum"], 0) < per_stratum:
+            taken[entry["stratum"]] = taken.get(entry["stratum"], 0) + 1
+            out.append(entry)
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("name", help="a built suite (suites/<name>/)")
+    ap.add_argument("--per-stratum", type=int, default=2)
+    ap.add_argument("--out", type=pathlib.Path, required=True)
+    args = ap.parse_args()
+    if args.per_stratum < 1:
+        raise SystemExit(f"--per-stratum must be >= 1, got {args.per_stratum}")
+    _, manifest = suite_mod.read_manifest(args.name)
+    the_suite, _ = suite_mod.load(args.name)
+    out_dir = io.prepare_out_dir(args.out)
+    arm = arm_mod.load_arm()
+    rows = []
+    for entry in chosen(manifest, args.per_stratum):
+        t0 = time.perf_counter()
+        here = suite_mod.scene_statistics(the_suite, entry["seed"], arm)
+        fraction = here["oracle_pickable_fraction"]
+        stratum = suite_mod.stratum_of(fraction, the_suite)
+        row = {
+            "scene": entry["name"],
+            "seed": entry["seed"],
+            "built": {
+                "initial_pickable": entry["initial_view"]["pickable"],
+                "reachable": entry["oracle_reachable_views"],
+                "pickable": entry["oracle_pickable_views"],
+                "fraction": entry["oracle_pickable_fraction"],
+                "stratum": entry["stratum"],
+            },
+            "here": {
+                "initial_pickable": here["pickable"],
+                "reachable": here["oracle_reachable_views"],
+                "pickable": here["oracle_pickable_views"],
+                "fraction": fraction,
+                "stratum": None if stratum is None else stratum.name,
+            },
+            "seconds": round(time.perf_counter() - t0, 1),
+        }
+        row["same_stratum"] = row["here"]["stratum"] == row["built"]["stratum"]
+        rows.append(row)
+        b, h = row["built"], row["here"]
+        print(
+            f"{entry['name']} (seed {entry['seed']}): pickable ring points {b['pickable']}/"
+            f"{b['reachable']} built, {h['pickable']}/{h['reachable']} here; stratum "
+            f"{'same' if row['same_stratum'] else 'DIFFERENT'} ({row['seconds']} s)",
+            flush=True,
+        )
+    payload = io.manifest(
+        "python benchmarks/suite_recheck.py " + " ".join(f"{k}={v}" for k, v in vars(args).items()),
+        suite=args.name,
+        device_here=jax.devices()[0].device_kind,
+        built_on=[s.get("device") for s in manifest.get("sessions", [])],
+        scenes=rows,
+        same_stratum=sum(r["same_stratum"] for r in rows),
+        same_counts=sum(r["built"]["pickable"] == r["here"]["pickable"] for r in rows),
+    )
+    io.write_json(out_dir / "recheck.json", payload)
+    print(f"wrote {out_dir}/recheck.json")
+
+
+if __name__ == "__main__":
+    main()
