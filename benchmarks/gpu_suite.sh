@@ -11,6 +11,14 @@
 # Every command is resumable (progress.jsonl, parts/); each is stopped with SIGINT (the
 # CLI's clean stop) before SECONDS are up. OUT/state.tgz holds the suite and the results
 # folders; OUT/log-*.txt the logs. Unpack state.tgz into .devcarry/ here and carry it.
+#
+# The device has jax but not this package's other dependencies: carry wheels (.whl/, git-
+# ignored) of mujoco, mujoco-mjx, typer and its dependencies (click, rich, shellingham,
+# annotated-doc, markdown-it-py, mdurl, pygments; typer >= 0.29 also needs pydantic,
+# pydantic-core, annotated-types, typing-inspection, typing-extensions), tqdm, jaxtyping,
+# wadler-lindig, and install them first:
+#   pip install -q --no-index --no-deps --target /tmp/site .whl/*.whl
+#   export PYTHONPATH=/tmp/site:$PWD GSNBV_GIT_COMMIT=<the commit sent>
 set -u
 OUT=${1:?usage: gpu_suite.sh OUT [SECONDS]}
 LIMIT=${2:-560}
