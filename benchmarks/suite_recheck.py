@@ -1,6 +1,7 @@
 """Recompute a built suite's scene statistics on this device and compare with its manifest.
 
-    python benchmarks/suite_recheck.py hard-v1 --per-stratum 2 --out results/suite-hard-v1-recheck-cpu
+    python benchmarks/suite_recheck.py hard-v1 --per-stratum 2 \\
+        --out results/suite-hard-v1-recheck-cpu
 
 The suite's statistics are float32 renders decided on whatever device built it; this
 re-runs ``suite.scene_statistics`` (initial view and ring oracle, no planner) for a
