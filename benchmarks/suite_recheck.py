@@ -1,14 +1,14 @@
 """Recompute a built suite's scene statistics on this device and compare with its manifest.
 
-    python benchmarks/suite_recheck.py hard-v1 --per-stratum 2 \\
+    python benchmarks/suite_recheck.py hard-v1 --per-stratum 2 --last \\
         --out results/suite-hard-v1-recheck-cpu
 
 The suite's statistics are float32 renders decided on whatever device built it; this
 re-runs ``suite.scene_statistics`` (initial view and ring oracle, no planner) for a
 few kept scenes, chosen by a fixed rule (the first ``--per-stratum`` of each stratum
-in manifest order), and reports where this device agrees: the initial view's
-pickable verdict, the oracle's reachable and pickable ring points, the pickable
-fraction and the stratum. It writes ``recheck.json`` and prints one line a scene.
+in manifest order, or the last with ``--last``), and reports where this device agrees:
+the initial view's pickable verdict, the oracle's reachable and pickable ring points,
+the pickable fraction and the stratum. It writes ``recheck.json`` and prints one line a scene.
 """
 
 from __future__ import annotations
@@ -24,20 +24,28 @@ from gsnbv_jax.study import io
 from gsnbv_jax.study import suite as suite_mod
 
 
-def chosen(manifest: dict, per_stratum: int) -> list[dict]:
+def chosen(manifest: dict, per_stratum: int, last: bool) -> list[dict]:
+    """The first (or, with ``last``, the last) ``per_stratum`` scenes of each stratum in
+    manifest order."""
+    entries = manifest["scenes"][::-1] if last else manifest["scenes"]
     taken: dict[str, int] = {}
     out = []
-    for entry in manifest["scenes"]:
+    for entry in entries:
         if taken.get(entry["stratum"], 0) < per_stratum:
             taken[entry["stratum"]] = taken.get(entry["stratum"], 0) + 1
             out.append(entry)
-    return out
+    return out[::-1] if last else out
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("name", help="a built suite (suites/<name>/)")
     ap.add_argument("--per-stratum", type=int, default=2)
+    ap.add_argument(
+        "--last",
+        action="store_true",
+        help="the last scenes of each stratum (the latest-built: another device's, say)",
+    )
     ap.add_argument("--out", type=pathlib.Path, required=True)
     args = ap.parse_args()
     if args.per_stratum < 1:
@@ -47,7 +55,7 @@ def main() -> None:
     out_dir = io.prepare_out_dir(args.out)
     arm = arm_mod.load_arm()
     rows = []
-    for entry in chosen(manifest, args.per_stratum):
+    for entry in chosen(manifest, args.per_stratum, args.last):
         t0 = time.perf_counter()
         here = suite_mod.scene_statistics(the_suite, entry["seed"], arm)
         fraction = here["oracle_pickable_fraction"]
