@@ -194,8 +194,7 @@ def run(
         f"compiling {planner} for one trial on {loaded.name} ({preset} preset): {COMPILE_NOTE} ...",
         flush=True,
     )
-    row = single.write_run(loaded, path, cfg, seed, out_dir, command, preset)
-    took = io.read_json(out_dir / single.RUN_FILE)["timing"]
+    row, took = single.write_run(loaded, path, cfg, seed, out_dir, command, preset)
     print(
         f"compile {took['compile_s']:.1f} s, run {took['run_s']:.1f} s; drawing the views ...",
         flush=True,

@@ -23,10 +23,6 @@ from gsnbv_jax.study.spec import SweepSpec, value_label
 RATES_FILE = "rates.json"
 
 
-def rates_path() -> pathlib.Path:
-    return compile_cache.cache_dir()
-
-
 def device_kind() -> str:
     return jax.devices()[0].device_kind
 
@@ -36,7 +32,7 @@ def _key(device: str, preset: str, planner: str) -> str:
 
 
 def read_rates() -> dict:
-    path = rates_path() / RATES_FILE
+    path = compile_cache.cache_dir() / RATES_FILE
     if not path.is_file():
         return {}
     try:
@@ -61,7 +57,7 @@ def record(preset: str, groups: list[dict]) -> None:
             "run_s_per_trial": float(g["run_s"]) / int(g["trials"]),
             "trials": int(g["trials"]),
         }
-    path = rates_path()
+    path = compile_cache.cache_dir()
     path.mkdir(parents=True, exist_ok=True)
     io.write_json(path / RATES_FILE, rates)
 

@@ -131,9 +131,9 @@ def write_run(
     out_dir: pathlib.Path,
     command: str,
     preset: str,
-) -> dict:
-    """Run one trial and record it in ``out_dir``; returns the trial row (its run.json
-    holds the compile and run seconds under ``timing``)."""
+) -> tuple[dict, dict]:
+    """Run one trial and record it in ``out_dir``; returns the trial row and the compile
+    and run seconds (also in run.json under ``timing``)."""
     ctx, result, log, took = run_one(loaded, cfg, seed)
     static, params = cfg.static, cfg.params
     planner = static.planner
@@ -163,7 +163,7 @@ def write_run(
     io.atomic_write_text(out_dir / VIEWS_CSV, records.csv_text(views, records.VIEW_FIELDS))
     io.write_npz(out_dir / VIEWS_NPZ, arrays)
     io.write_json(out_dir / RUN_FILE, meta)
-    return row
+    return row, took
 
 
 def read_run(run_dir: pathlib.Path) -> RunRecord:

@@ -241,8 +241,7 @@ def unit_of(key: str) -> str:
 
 def with_unit(key: str) -> str:
     """A column header: the name and its unit in parentheses, where it has one."""
-    unit = unit_of(key)
-    unit = unit.strip()
+    unit = unit_of(key).strip()
     return f"{key} ({unit})" if unit else key
 
 

@@ -384,11 +384,12 @@ def build_suite(
         def stats_of(seed: int) -> dict:
             return scene_statistics(suite, seed, arm)
 
-    last = [t0]
+    last, drawn = t0, 0  # the previous record's time; seeds decided in this session
 
     def on_record(record: dict) -> None:
+        nonlocal last, drawn
         now = time.perf_counter()
-        took, last[0] = now - last[0], now
+        took, last = now - last, now
         if record["kept"]:
             name = scene_name(suite, record["index"])
             xml = scene_xml(suite, record["seed"], name)
@@ -407,22 +408,17 @@ def build_suite(
         )
         with progress_path.open("a") as f:
             f.write(json.dumps(record) + "\n")
+        drawn += 1  # once its record is on disk
 
     stop = None if budget_s is None else (lambda: time.perf_counter() - t0 > budget_s)
-    drawn = [0]  # seeds decided in this session, counted as they are
-
-    def on_record_counted(record: dict) -> None:
-        on_record(record)
-        drawn[0] += 1
-
     try:
-        records = select(suite, stats_of, done, on_record_counted, stop)
+        records = select(suite, stats_of, done, on_record, stop)
     finally:  # an interrupted session (Ctrl-C) is recorded too
         session = {
             "started": started,
             "ended": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
             "wall_s": round(time.perf_counter() - t0, 1),
-            "seeds_drawn": drawn[0],
+            "seeds_drawn": drawn,
             "command": command,
             **code_and_device,
         }

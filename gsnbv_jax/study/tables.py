@@ -185,10 +185,7 @@ def detection_table(views: list[dict], manifest: dict | None = None) -> str:
         "|---|---|---|---|---|---|",
     ]
     scenes = sorted({k[0] for k in groups if k[0] != "all"}) + ["all"]
-    known = list(metrics.PLANNER_TITLES)
-    planners = sorted(
-        {k[1] for k in groups}, key=lambda p: (known.index(p) if p in known else len(known), p)
-    )
+    planners = list(dict.fromkeys(v["planner"] for v in views))  # the study's order
     for scene in scenes:
         for planner in planners:
             rows = groups.get((scene, planner))
