@@ -19,6 +19,8 @@
 # wadler-lindig, and install them first:
 #   pip install -q --no-index --no-deps --target /tmp/site .whl/*.whl
 #   export PYTHONPATH=/tmp/site:$PWD GSNBV_GIT_COMMIT=<the commit sent>
+# SKIP_DENSE=1 leaves out B and gives A the GPU memory both would share (MEM_FRACTION,
+# default 0.45 with B and 0.9 without): larger chunks of the suite study.
 set -u
 OUT=${1:?usage: gpu_suite.sh OUT [SECONDS]}
 LIMIT=${2:-560}
@@ -28,7 +30,9 @@ left() { echo $((LIMIT - (SECONDS - T0))); }
 # call on this warm machine (.devstate/, git-ignored, kept between calls).
 if [ -f .devcarry/state.tgz ]; then tar xzf .devcarry/state.tgz
 elif [ -f .devstate/state.tgz ]; then tar xzf .devstate/state.tgz; fi
-export XLA_PYTHON_CLIENT_MEM_FRACTION=0.45 PYTHONUNBUFFERED=1 MUJOCO_GL=disable
+SKIP_DENSE=${SKIP_DENSE:-0}
+if [ "$SKIP_DENSE" = 1 ]; then MEM_FRACTION=${MEM_FRACTION:-0.9}; else MEM_FRACTION=${MEM_FRACTION:-0.45}; fi
+export XLA_PYTHON_CLIENT_MEM_FRACTION=$MEM_FRACTION PYTHONUNBUFFERED=1 MUJOCO_GL=disable
 export JAX_COMPILATION_CACHE_DIR=/tmp/jaxcache
 nvidia-smi --query-gpu=name,memory.total --format=csv,noheader >"$OUT/log-device.txt" 2>&1
 stop_in() { timeout --signal=INT --kill-after=30 "$@"; }
@@ -45,6 +49,7 @@ suite_work() {
 
 dense_work() {
     local sensor
+    [ "$SKIP_DENSE" = 1 ] && return
     for sensor in ideal realistic; do
         [ "$(left)" -gt 120 ] || return
         stop_in $(($(left) - 40)) python -m gsnbv_jax bench --sensor $sensor \
