@@ -59,12 +59,22 @@ dense_work() {
     done
 }
 
+# The state goes to OUT/state.tgz every minute as well, so a command killed at the
+# device's limit (a shorter one when little device time is left) still returns the
+# finished parts. tar's temporary file is renamed over, never left half-written.
+pack() {
+    tar czf "$OUT/.state.tgz" suites/hard-v1 results/suite-hard-v1-gpu results/paper-dense-*-gpu \
+        2>>"$OUT/log-device.txt" && mv "$OUT/.state.tgz" "$OUT/state.tgz"
+}
+(while sleep 60; do pack; done) &
+packer=$!
 suite_work >"$OUT/log-suite.txt" 2>&1 &
 a=$!
 dense_work >"$OUT/log-dense.txt" 2>&1 &
 b=$!
 wait $a $b
-tar czf "$OUT/state.tgz" suites/hard-v1 results/suite-hard-v1-gpu results/paper-dense-*-gpu \
-    2>>"$OUT/log-device.txt"
+kill $packer 2>/dev/null
+wait $packer 2>/dev/null
+pack
 mkdir -p .devstate && cp "$OUT/state.tgz" .devstate/state.tgz
 ls -la "$OUT"
