@@ -63,8 +63,10 @@ dense_work() {
 # device's limit (a shorter one when little device time is left) still returns the
 # finished parts. tar's temporary file is renamed over, never left half-written.
 pack() {
-    tar czf "$OUT/.state.tgz" suites/hard-v1 results/suite-hard-v1-gpu results/paper-dense-*-gpu \
-        2>>"$OUT/log-device.txt" && mv "$OUT/.state.tgz" "$OUT/state.tgz"
+    local tmp="$OUT/.state.$BASHPID.tgz"  # one per packer: the last pack may overlap one
+    # shellcheck disable=SC2046  # the folders that exist yet, by name
+    tar czf "$tmp" $(ls -d suites/hard-v1 results/suite-hard-v1-gpu results/paper-dense-*-gpu \
+        2>/dev/null) 2>>"$OUT/log-device.txt" && mv "$tmp" "$OUT/state.tgz"
 }
 (while sleep 60; do pack; done) &
 packer=$!
@@ -73,8 +75,9 @@ a=$!
 dense_work >"$OUT/log-dense.txt" 2>&1 &
 b=$!
 wait $a $b
-kill $packer 2>/dev/null
+pkill -P $packer 2>/dev/null; kill $packer 2>/dev/null  # its tar first, then the loop
 wait $packer 2>/dev/null
 pack
+rm -f "$OUT"/.state.*.tgz
 mkdir -p .devstate && cp "$OUT/state.tgz" .devstate/state.tgz
 ls -la "$OUT"
