@@ -83,6 +83,24 @@ def make_batched(ctx: trial.TrialContext) -> Callable:
     return jax.jit(jax.vmap(batched_trials))
 
 
+_GATHERS = iter(range(1 << 62))  # barrier names: one per gather, the same in every process
+
+
+def _wait_for_every_process(timeout_s: float = 6 * 3600) -> None:
+    """Block until every process has finished its share of the trials.
+
+    The all-gather's CPU (Gloo) context gives up after 30 s when one process is
+    still compiling or running, as on a loaded machine; the coordination service's
+    barrier waits as long as a share can take. JAX's own serialization code uses the
+    same client (there is no public barrier with a timeout).
+    """
+    from jax._src import distributed
+
+    client = distributed.global_state.client
+    if client is not None:
+        client.wait_at_barrier(f"gsnbv_gather_{next(_GATHERS)}", int(timeout_s * 1000))
+
+
 def init_distributed(coordinator: str, num_processes: int, process_id: int) -> None:
     """Join a multi-process run (one process a host; CPU collectives through gloo)."""
     if not 1 <= num_processes <= 65536:
@@ -125,6 +143,7 @@ def run_trials(
     per = -(-len(items) // count)
     mine += [mine[0]] * (per - len(mine))  # equal shapes for the all-gather
     result, log, timing = _run_local(ctx, scenes, params, mine, chunk_size, progress)
+    _wait_for_every_process()
     gathered = multihost_utils.process_allgather((result, log))  # (P, per, ...)
     order = [(i % count, i // count) for i in range(len(items))]
     result, log = jax.tree.map(

@@ -153,7 +153,7 @@ def test_four_host_devices_give_the_same_trials(setup):
 
 
 DIST_SCRIPT = textwrap.dedent("""
-    import json, sys
+    import json, sys, time
     from gsnbv_jax import runner
     runner.init_distributed(sys.argv[2], 2, int(sys.argv[3]))
     from gsnbv_jax import trial
@@ -166,6 +166,7 @@ DIST_SCRIPT = textwrap.dedent("""
     loaded = (scene.load_paper_scene(1), scene.load_paper_scene(2))
     ctx = trial.make_context(cfg.static, loaded[0].scene)
     items = [runner.BatchItem(seed=s, scene=g) for g in (0, 1) for s in (0, 1, 2)]
+    time.sleep(float(sys.argv[4]))
     result, log, timing = runner.run_trials(ctx, stacked_scenes(loaded),
                                             runner.stack([cfg.params]), items, chunk_size=1)
     rows = [records.trial_row(result, "gsnbv", loaded[it.scene].name, it.seed, index=i)
@@ -185,9 +186,20 @@ def test_two_processes_joined_by_jax_distributed_give_the_same_trials(setup):
         sock.bind(("127.0.0.1", 0))
         port = sock.getsockname()[1]
     env = dict(os.environ, JAX_PLATFORMS="cpu")
+    # Process 1 starts its share 40 s late, as on a loaded machine: the all-gather's
+    # CPU context alone would give up after 30 s (seen on 2 busy cores).
+    delay = {0: 0, 1: 40}
     procs = [
         subprocess.Popen(
-            [sys.executable, "-c", DIST_SCRIPT, json.dumps(SMALL), f"127.0.0.1:{port}", str(pid)],
+            [
+                sys.executable,
+                "-c",
+                DIST_SCRIPT,
+                json.dumps(SMALL),
+                f"127.0.0.1:{port}",
+                str(pid),
+                str(delay[pid]),
+            ],
             env=env,
             stdout=subprocess.PIPE,
             stderr=subprocess.PIPE,
