@@ -16,6 +16,7 @@ from typing import Any
 import jax
 import jax.numpy as jnp
 import numpy as np
+from jax._src import distributed as jax_distributed  # the barrier below; no public one
 from jax.experimental import multihost_utils
 from jax.sharding import Mesh, NamedSharding, PartitionSpec
 
@@ -94,9 +95,7 @@ def _wait_for_every_process(timeout_s: float = 6 * 3600) -> None:
     barrier waits as long as a share can take. JAX's own serialization code uses the
     same client (there is no public barrier with a timeout).
     """
-    from jax._src import distributed
-
-    client = distributed.global_state.client
+    client = jax_distributed.global_state.client
     if client is not None:
         client.wait_at_barrier(f"gsnbv_gather_{next(_GATHERS)}", int(timeout_s * 1000))
 

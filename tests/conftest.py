@@ -43,6 +43,13 @@ from gsnbv_jax.planners import base  # noqa: E402
 from gsnbv_jax.sim import render, scene  # noqa: E402
 
 
+def pytest_xdist_auto_num_workers(config):
+    """``-n auto`` (pyproject's addopts): one worker a core, at most 4. Each worker is a
+    JAX process with its own thread pool and a few GB of compiled programs, so more
+    would compete for cores and memory rather than finish sooner."""
+    return max(1, min(4, os.cpu_count() or 1))
+
+
 @pytest.fixture(scope="session")
 def paper_scenes():
     return {g: scene.load_paper_scene(g) for g in (1, 2)}
