@@ -9,6 +9,7 @@ its first item and the padding is dropped. Returns numpy arrays.
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import time
 from collections.abc import Callable, Sequence
 from typing import Any
@@ -84,7 +85,7 @@ def make_batched(ctx: trial.TrialContext) -> Callable:
     return jax.jit(jax.vmap(batched_trials))
 
 
-_GATHERS = iter(range(1 << 62))  # barrier names: one per gather, the same in every process
+_GATHERS = itertools.count()  # barrier names: one per gather, the same in every process
 
 
 def _wait_for_every_process(timeout_s: float = 6 * 3600) -> None:
