@@ -182,6 +182,58 @@ def test_mean_interval_and_plain_numbers():
     ]
 
 
+def test_paired_scene_difference_against_theory_and_by_hand():
+    shift = metrics.paired_scene_difference([0.5, 0.9, 0.3], [0.4, 0.8, 0.2])
+    assert shift["difference"] == pytest.approx(0.1)  # the same gap on every scene:
+    assert shift["lo"] == pytest.approx(0.1) and shift["hi"] == pytest.approx(0.1)  # no spread
+    mixed = metrics.paired_scene_difference([1.0, 0.0, 0.5, 0.2], [0.0, 1.0, 0.5, 0.1])
+    assert (mixed["better"], mixed["worse"], mixed["tied"], mixed["scenes"]) == (2, 1, 1, 4)
+    swapped = metrics.paired_scene_difference([0.0, 1.0, 0.5, 0.1], [1.0, 0.0, 0.5, 0.2])
+    assert swapped["difference"] == pytest.approx(-mixed["difference"])
+    # Many scenes: the bootstrap interval of a mean approaches mean ± 1.96 sd / sqrt(n).
+    rng = np.random.default_rng(3)
+    a, b = rng.uniform(0, 1, 400), rng.uniform(0, 1, 400)
+    d = metrics.paired_scene_difference(list(a), list(b))
+    half = 1.96 * np.std(a - b) / np.sqrt(400)
+    assert d["lo"] == pytest.approx((a - b).mean() - half, abs=0.15 * half)
+    assert d["hi"] == pytest.approx((a - b).mean() + half, abs=0.15 * half)
+    with pytest.raises(ValueError, match="equal, non-empty"):
+        metrics.paired_scene_difference([0.1, 0.2], [0.1])
+
+
+def test_suite_table_compares_planners_paired_by_scene():
+    def trial(planner, scene, stratum, success):
+        return {
+            "planner": planner,
+            "scene": scene,
+            "stratum": stratum,
+            "seed": "0",
+            "success": success,
+            "iterations": "1",
+            "pos_err_m": "0.01",
+            "axis_err_deg": "5",
+            "final_unoccluded": "1",
+            "regret_s_pick": "0",
+            "extra_iterations": "0",
+        }
+
+    rows = []
+    # Scene s0 (stratum lo): gsnbv 2/2, gnbv 0/2; scene s1 (hi): gsnbv 1/2, gnbv 1/2.
+    for planner, scene, stratum, wins in [
+        ("gsnbv", "s0", "lo", ["true", "true"]),
+        ("gnbv", "s0", "lo", ["false", "false"]),
+        ("gsnbv", "s1", "hi", ["true", "false"]),
+        ("gnbv", "s1", "hi", ["false", "true"]),
+    ]:
+        rows += [trial(planner, scene, stratum, w) for w in wins]
+    text = tables.suite_table(rows, ["lo", "hi"])
+    assert "| lo | GS-NBV − GNBV | +100.0 (+100.0 to +100.0) | 1 / 0 / 0 |" in text
+    assert "| hi | GS-NBV − GNBV | +0.0 (+0.0 to +0.0) | 0 / 0 / 1 |" in text
+    # Over both scenes the mean per-scene gap is (1.0 + 0.0) / 2.
+    assert "| all | GS-NBV − GNBV | +50.0 (" in text and " | 1 / 0 / 1 |" in text
+    assert "SC-NBVP" not in text  # only the planners the study ran
+
+
 def test_detection_table_counts_views_and_trials_with_s_dis_zero():
     def view(planner, seed, k, s_dis):
         return {"planner": planner, "scene": "a", "seed": str(seed), "view": str(k), "s_dis": s_dis}

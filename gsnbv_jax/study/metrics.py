@@ -59,6 +59,37 @@ def wilson_interval(successes: int, n: int, z: float = 1.959964) -> tuple[float,
     return (max(0.0, centre - half), min(1.0, centre + half))
 
 
+def paired_scene_difference(
+    rates_a: list[float], rates_b: list[float], resamples: int = 4000, seed: int = 0
+) -> dict:
+    """Planner a's success rate minus b's, paired by scene: the mean of the per-scene
+    differences with a 95 % percentile bootstrap interval that resamples scenes, and how
+    many scenes a does better, worse or the same on.
+
+    Trials of one scene share its geometry and succeed or fail together, so an interval
+    over trials (Wilson) is too narrow for a comparison; scenes are the independent units.
+    The generator is seeded, so a table rewritten from the same trials is the same."""
+    a = np.asarray(rates_a, float)
+    b = np.asarray(rates_b, float)
+    if a.shape != b.shape or a.ndim != 1 or a.size == 0:
+        raise ValueError(
+            f"need two equal, non-empty lists of per-scene rates, got {a.shape}, {b.shape}"
+        )
+    diff = a - b
+    picks = np.random.default_rng(seed).integers(0, diff.size, size=(resamples, diff.size))
+    means = diff[picks].mean(axis=1)
+    lo, hi = np.quantile(means, [0.025, 0.975])
+    return {
+        "difference": float(diff.mean()),
+        "lo": float(lo),
+        "hi": float(hi),
+        "better": int((diff > 0).sum()),
+        "worse": int((diff < 0).sum()),
+        "tied": int((diff == 0).sum()),
+        "scenes": int(diff.size),
+    }
+
+
 def summarise(rows: list[dict], keys: tuple[str, ...] = ("planner", "scene")) -> list[dict]:
     """Per group: n, success rate (+ Wilson 95 %), mean iterations and errors of successes."""
     groups: dict[tuple, list[dict]] = defaultdict(list)

@@ -146,7 +146,48 @@ def suite_table(rows: list[dict], strata_order: list[str] | None = None) -> str:
                 f"{_fmt(float(np.mean(regrets)) if regrets else None, 3)} | "
                 f"{_fmt(summary['pos_err_m'], 3)} | {_fmt(summary['axis_err_deg'], 1)} |"
             )
-    return "\n".join(lines) + "\n"
+    return "\n".join([*lines, "", *_paired_lines(rows, strata, planners)]) + "\n"
+
+
+def _paired_lines(rows: list[dict], strata: list[str], planners: list[str]) -> list[str]:
+    """The planners compared two at a time, paired by scene (metrics.paired_scene_difference)."""
+    if len(planners) < 2:
+        return []
+    lines = [
+        "## Planners compared, paired by scene",
+        "",
+        "Success of the first planner minus the second: the mean over scenes of the "
+        "per-scene difference in success rate, in percentage points, with a 95 % bootstrap "
+        "interval that resamples scenes (trials of one scene are not independent, so the "
+        "intervals above are too narrow to compare planners by). An interval that contains "
+        "0 does not tell the two apart.",
+        "",
+        "| stratum | first − second | difference (pp, 95 % CI) | scenes first better / "
+        "worse / tied |",
+        "|---|---|---|---|",
+    ]
+    rate: dict[tuple[str, str], list[bool]] = {}
+    for r in rows:
+        rate.setdefault((r["planner"], r["scene"]), []).append(metrics.truthy(r["success"]))
+    stratum_of = {r["scene"]: r["stratum"] for r in rows}
+    for stratum in [*strata, "all"]:
+        scenes = sorted(s for s, st in stratum_of.items() if stratum in ("all", st))
+        for i, first in enumerate(planners):
+            for second in planners[i + 1 :]:
+                both = [s for s in scenes if (first, s) in rate and (second, s) in rate]
+                if not both:
+                    continue
+                d = metrics.paired_scene_difference(
+                    [float(np.mean(rate[(first, s)])) for s in both],
+                    [float(np.mean(rate[(second, s)])) for s in both],
+                )
+                title = metrics.PLANNER_TITLES
+                lines.append(
+                    f"| {stratum} | {title.get(first, first)} − {title.get(second, second)} | "
+                    f"{100 * d['difference']:+.1f} ({100 * d['lo']:+.1f} to "
+                    f"{100 * d['hi']:+.1f}) | {d['better']} / {d['worse']} / {d['tied']} |"
+                )
+    return lines
 
 
 def write_tables(out_dir: pathlib.Path) -> None:
