@@ -166,10 +166,9 @@ def _paired_lines(rows: list[dict], strata: list[str], planners: list[str]) -> l
         "worse / tied |",
         "|---|---|---|---|",
     ]
-    rate: dict[tuple[str, str], list[bool]] = {}
-    for r in rows:
-        rate.setdefault((r["planner"], r["scene"]), []).append(metrics.truthy(r["success"]))
+    rate = {(s["planner"], s["scene"]): s["success_rate"] for s in metrics.summarise(rows)}
     stratum_of = {r["scene"]: r["stratum"] for r in rows}
+    title = metrics.PLANNER_TITLES
     for stratum in [*strata, "all"]:
         scenes = sorted(s for s, st in stratum_of.items() if stratum in ("all", st))
         for i, first in enumerate(planners):
@@ -178,10 +177,8 @@ def _paired_lines(rows: list[dict], strata: list[str], planners: list[str]) -> l
                 if not both:
                     continue
                 d = metrics.paired_scene_difference(
-                    [float(np.mean(rate[(first, s)])) for s in both],
-                    [float(np.mean(rate[(second, s)])) for s in both],
+                    [rate[(first, s)] for s in both], [rate[(second, s)] for s in both]
                 )
-                title = metrics.PLANNER_TITLES
                 lines.append(
                     f"| {stratum} | {title.get(first, first)} − {title.get(second, second)} | "
                     f"{100 * d['difference']:+.1f} ({100 * d['lo']:+.1f} to "
