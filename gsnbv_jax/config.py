@@ -170,6 +170,12 @@ class StaticConfig:
     # GS-NBV's rear arc hard-coded as gsnbv.rear_arc_fixed_deg in world azimuth (the
     # paper's [225, 315] deg) instead of centred on the direction from the arm base.
     rear_arc_fixed: bool = setting(False, planner="gsnbv")
+    # GS-NBV discards candidates with G_sem <= gsnbv.gain_min (the code's 10 bits; the
+    # paper queues every gain, a zero gain ranked below every positive one).
+    gsnbv_discard_low_gain: bool = setting(False, planner="gsnbv")
+    # GS-NBV's queue empty after re-sampling ends the trial ("no_candidate"; the paper:
+    # the camera stays, senses again and plans anew until max_iterations).
+    gsnbv_stop_on_empty_queue: bool = setting(False, planner="gsnbv")
     # GNBV's code counts a view with s_dis = 0 and s_occ = 1 (no fruit found) as pickable.
     gnbv_undiscovered_pickable: bool = setting(False, planner="gnbv")
     # draw SC-NBVP global azimuths from [225, 315] deg
@@ -377,6 +383,19 @@ class Params:
     false_positive_radius_px_640_peduncle: jax.Array = knob(4.0, 0.0, 200.0, unit="px")
     false_positive_confidence: jax.Array = knob(0.7, 0.0, 1.0)
     # Perception (SPEC §3).
+    # A pixel without stereo data (a D4xx reports depth 0: dropout, the band at depth
+    # jumps, closer than its minimum range) read through the paper's clip to [near, far]
+    # becomes `near`, so on R it counts as occluding (1). 0 = free, as a no-return ray
+    # (before 2026-12-21 every realistic dropout read as free). docs/scores.md.
+    invalid_depth_occludes: jax.Array = knob(1.0, 0.0, 1.0)
+    # The no-detection prior (SPEC §3, perception/prior.py): with no fruit in the first
+    # view, every planner is told the fruit lies along the initial camera's optical axis,
+    # turned by an angle drawn uniformly over a cone of prior_aim_error_deg, at a depth
+    # drawn uniformly in [prior_depth_min, prior_depth_max] (the canopy generator's
+    # camera distances). A suite file may set them ([prior]).
+    prior_aim_error_deg: jax.Array = knob(5.0, 0.0, 45.0, unit="deg")
+    prior_depth_min: jax.Array = knob(0.26, 0.03, 2.0, unit="m")
+    prior_depth_max: jax.Array = knob(0.40, 0.03, 2.0, unit="m")
     proximity_px_640: jax.Array = knob(5.0, 0.0, 100.0, unit="px")
     occlusion_offset: jax.Array = knob(0.06, 0.0, 0.5, unit="m")
     pick_threshold: jax.Array = knob(0.9, 0.0, 1.0)
@@ -493,6 +512,8 @@ def check_params(params: Params, static: StaticConfig | None = None) -> None:
         raise ValueError(f"near must be < far, got near={float(params.near)}")
     if float(params.confidence_low) > float(params.confidence_high):
         raise ValueError("confidence_low must be <= confidence_high")
+    if float(params.prior_depth_min) > float(params.prior_depth_max):
+        raise ValueError("prior_depth_min must be <= prior_depth_max")
     if float(params.edge_dropout) + float(params.edge_flying) > 1.0:
         raise ValueError("edge_dropout + edge_flying must be <= 1")
 
@@ -527,5 +548,7 @@ AUTHORS_CODE = {
     "proximity_rows_only": True,
     "roi_at_truth": True,
     "rear_arc_fixed": True,
+    "gsnbv_discard_low_gain": True,
+    "gsnbv_stop_on_empty_queue": True,
     "gnbv_undiscovered_pickable": True,
 }

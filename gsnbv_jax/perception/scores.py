@@ -5,8 +5,10 @@
 ``append_obstacles`` into the fixed-capacity ``ObstacleBuffer`` (P_occ).
 
 Depth conventions: a pixel's depth is *valid* iff it is finite and in [near, far].
-Anything else (+inf no return, NaN, beyond far, closer than near) is ignored as
-depth: free for s_occ, excluded from d_fmin, the fruit points and the obstacles.
+Anything else is excluded from d_fmin, the fruit points and the obstacles. For s_occ,
++inf (no return), NaN and beyond far are free; a finite depth below near (0: the
+sensor's "no data") is clipped to near as the paper clips depth to [near, far], so it
+occludes (``invalid_depth_occludes``; 0 reads it as free).
 Ring pixels that fall outside the image count as occluded.
 
 Defined results for the corner cases: with no fruit detected, or a fruit whose
@@ -231,7 +233,10 @@ def perceive(
     d_fmin = jnp.min(jnp.where(front_of & valid, depth, jnp.inf))
     fruit_visible = detections.fruit_detected & jnp.isfinite(d_fmin)
     ring_total = jnp.sum(ring, dtype=jnp.int32) + ring_outside
-    occluding = ring & valid & (safe_depth < d_fmin + params.occlusion_offset)
+    # A pixel without depth data (0, below near) is clipped to near by the paper's
+    # [near, far] clip, so it occludes; invalid_depth_occludes = 0 reads it as free.
+    no_data = jnp.isfinite(depth) & (depth < params.near) & (params.invalid_depth_occludes > 0.5)
+    occluding = ring & ((valid & (safe_depth < d_fmin + params.occlusion_offset)) | no_data)
     occluded = jnp.sum(occluding, dtype=jnp.int32) + ring_outside
     s_occ = occluded.astype(jnp.float32) / jnp.maximum(ring_total, 1).astype(jnp.float32)
     s_occ = jnp.where(fruit_visible & (ring_total > 0), s_occ, 1.0)

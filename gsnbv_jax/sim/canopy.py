@@ -108,6 +108,11 @@ class CanopyConfig:
     camera_distance: tuple[float, float] = (0.26, 0.40)
     camera_jitter: float = 0.15  # max lateral / vertical component of the view direction
     board_probability: float = 0.3
+    # The operator's aim (SPEC §3, "No detection yet"): the initial camera looks at a
+    # point off the fruit centre by an angle drawn uniformly over a cone of this half
+    # angle (deg). 0 = aimed exactly at the fruit (canopy-1's scenes). Drawn last, from
+    # the same stream, so every other draw of a seed is unchanged.
+    camera_aim_error_deg: float = 0.0
 
     @property
     def capacity(self) -> int:
@@ -402,7 +407,29 @@ def generate_canopy(seed: int | np.random.Generator, cfg: CanopyConfig = CanopyC
     """One canopy from a seed (int) or a Generator: fruit, camera, canopy, maybe a board."""
     rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
     fruit = _fruit_base(rng, cfg)
-    return canopy_around(rng, cfg, fruit, seed=seed if isinstance(seed, int) else None)
+    tree = canopy_around(rng, cfg, fruit, seed=seed if isinstance(seed, int) else None)
+    if cfg.camera_aim_error_deg > 0:
+        target = aimed_target(rng, tree.layout.camera, fruit.fruit_center, cfg.camera_aim_error_deg)
+        tree = dataclasses.replace(
+            tree, layout=dataclasses.replace(tree.layout, camera_target=target)
+        )
+    return tree
+
+
+def aimed_target(rng: np.random.Generator, camera, centre, max_error_deg: float):
+    """A look-at point as far from ``camera`` as ``centre``, off the true direction by an
+    angle uniform over the cone of half angle ``max_error_deg`` (area-uniform: the angle
+    is max * sqrt(u)), in a uniformly drawn direction around it."""
+    camera, centre = np.asarray(camera, float), np.asarray(centre, float)
+    offset = centre - camera
+    dist = float(np.linalg.norm(offset))
+    view = offset / dist
+    side = _perpendicular(rng, view)
+    up = np.cross(view, side)
+    angle = math.radians(max_error_deg) * math.sqrt(float(rng.uniform()))
+    turn = float(rng.uniform(0.0, 2.0 * math.pi))
+    aimed = math.cos(angle) * view + math.sin(angle) * (math.cos(turn) * side + math.sin(turn) * up)
+    return tuple(float(v) for v in camera + dist * aimed)
 
 
 def canopy_xml(seed: int, cfg: CanopyConfig = CanopyConfig()) -> str:

@@ -15,7 +15,10 @@
      (Intel's RMS depth error formula; the focal length is the 640 px sensor's, not
      the render width's, so every preset sees the same noise in metres);
   3. random dropout of a depth_dropout share of pixels;
-  4. no return below stereo_min_range or beyond far.
+  4. no depth below stereo_min_range.
+
+A pixel without stereo data (the band's drop-outs, 3 and 4) reads ``INVALID_DEPTH`` (0,
+as a D4xx writes it); a surface beyond far is no return (inf).
 
 With noise off (noise_on = 0) each random outcome is its most probable one and each
 random value its mean: no Gaussian noise; no random dropout (while its share is
@@ -39,6 +42,10 @@ from jaxtyping import Array, Float
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.sim import render
 from gsnbv_jax.types import BACKGROUND, NO_GEOM, Scene
+
+# A pixel the stereo matcher gave no depth (a D4xx writes 0). Perception reads it through
+# the paper's clip to [near, far] (perception.scores); the map update skips it.
+INVALID_DEPTH = 0.0
 
 
 def stereo_sigma(depth: Float[Array, "*shape"], params: Params) -> Float[Array, "*shape"]:
@@ -80,7 +87,8 @@ def edge_band(
 def stereo_depth(
     key: jax.Array, depth: Float[Array, "H W"], static: StaticConfig, params: Params
 ) -> Float[Array, "H W"]:
-    """The realistic model (module docstring) on noise-free z-depth (inf = no return)."""
+    """The realistic model (module docstring) on noise-free z-depth (inf = no return);
+    out: z-depth, inf beyond far, INVALID_DEPTH where the stereo matcher fails."""
     band_key, fly_key, noise_key, drop_key = jax.random.split(key, 4)
     noisy = params.noise_on > 0.5
     shape = depth.shape
@@ -97,20 +105,22 @@ def stereo_depth(
     band_fly = band & jnp.where(noisy, fly_drawn, fly_likeliest)
     t = jnp.where(noisy, jax.random.uniform(fly_key, shape), 0.5)
     z = jnp.where(band_fly, lo + t * (hi - lo), depth)
-    z = jnp.where(band_drop, jnp.inf, z)
     finite = jnp.isfinite(z)
     sigma = stereo_sigma(jnp.where(finite, z, 0.0), params)
     z = jnp.where(finite, z + jax.random.normal(noise_key, shape) * sigma * params.noise_on, z)
     drawn = jax.random.uniform(drop_key, shape) < params.depth_dropout
     dropped = jnp.where(noisy, drawn, params.depth_dropout > 0.5)
-    no_return = dropped | (z < params.stereo_min_range) | (z > params.far)
-    return jnp.where(no_return, jnp.inf, z)
+    # No stereo match reads 0 (INVALID_DEPTH), as a D4xx reports it; a surface beyond the
+    # range is no return (inf), free space up to far.
+    invalid = band_drop | dropped | (z < params.stereo_min_range)
+    return jnp.where(invalid, INVALID_DEPTH, jnp.where(z > params.far, jnp.inf, z))
 
 
 def measure(
     key: jax.Array, depth: Float[Array, "H W"], static: StaticConfig, params: Params
 ) -> Float[Array, "H W"]:
-    """One view's measured z-depth by ``static.sensor`` (inf = no return). (H, W)."""
+    """One view's measured z-depth by ``static.sensor`` (inf = no return, 0 = no stereo
+    data). (H, W)."""
     if static.sensor == "ideal":
         return render.add_depth_noise(key, depth, params)
     if static.sensor == "realistic":

@@ -182,21 +182,30 @@ def canopy_scene_stats(
     result = culled_ring_oracle(scene, arm, static, params, ring_radius, min_capacity)
     if result_out is not None:
         result_out.append(result)
+    stats.update(oracle_summary(result))
+    return stats
+
+
+def oracle_summary(result: oracle.OracleResult, with_pose: bool = False) -> dict:
+    """The ring oracle's statistics as scene records keep them (``oracle_*`` keys); with
+    ``with_pose`` the best view's achieved position and quaternion too."""
     theta = result.theta_deg
     reachable = int(result.reachable.sum())
     picks = int(result.pickable.sum())
     best = result.best
-    stats.update(
-        {
-            "oracle_reachable_views": reachable,
-            "oracle_pickable_views": picks,
-            "oracle_pickable_fraction": picks / reachable if reachable else 0.0,
-            "oracle_pickable_theta_deg": [round(float(t), 2) for t in theta[result.pickable]],
-            "oracle_best_theta_deg": round(float(theta[best]), 2) if best >= 0 else None,
-            "oracle_best_s_pick": float(result.s_pick[best]) if best >= 0 else None,
-        }
-    )
-    return stats
+    out = {
+        "oracle_reachable_views": reachable,
+        "oracle_pickable_views": picks,
+        "oracle_pickable_fraction": picks / reachable if reachable else 0.0,
+        "oracle_pickable_theta_deg": [round(float(t), 2) for t in theta[result.pickable]],
+        "oracle_best_theta_deg": round(float(theta[best]), 2) if best >= 0 else None,
+        "oracle_best_s_pick": float(result.s_pick[best]) if best >= 0 else None,
+    }
+    if with_pose and best >= 0:
+        out["oracle_best_position"] = [round(float(v), 6) for v in result.position[best]]
+        quat = np.asarray(geometry.mat_to_quat(result.rotation[best]))
+        out["oracle_best_quat"] = [round(float(v), 6) for v in quat]
+    return out
 
 
 # SPEC §1 targets of a paper-like scene, the brief's for the dense paper scenes.

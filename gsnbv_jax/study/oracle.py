@@ -18,8 +18,9 @@ import numpy as np
 from gsnbv_jax import geometry
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.perception import detector
-from gsnbv_jax.perception.sense import sense
+from gsnbv_jax.perception.sense import true_view
 from gsnbv_jax.sim import arm as arm_mod
+from gsnbv_jax.sim import render
 from gsnbv_jax.types import Pose, Scene
 
 # The true picking ring (SPEC §5, §8): GS-NBV's 0.21 m ring around the true fruit.
@@ -55,10 +56,11 @@ LABEL_DETECTOR = detector.get_detector("labels")
 
 
 def view_score(scene: Scene, pose: Pose, static: StaticConfig, params: Params):
-    """(s_pick, unoccluded rate, pickable) of one view, sensed as a trial senses it;
-    ``ring_oracle`` passes params with noise_on = 0."""
-    _, _, seen = sense(jax.random.key(0), static, LABEL_DETECTOR, scene, pose, params)
-    return seen.s_pick, seen.unoccluded, seen.pickable
+    """(s_pick, unoccluded rate, pickable) of one view, scored as a trial's views are
+    truly scored (``sense.true_view``: noise off, ideal labels, the paper's rules)."""
+    true_depth, labels = render.render(scene, pose, static, params)
+    truth = true_view(labels, true_depth, pose, static, params)
+    return truth.s_pick, truth.unoccluded, truth.pickable
 
 
 # Module-level jits with the scene as an argument: a family of one geom capacity

@@ -20,12 +20,10 @@ import pathlib
 import time
 import tomllib
 from collections.abc import Callable
-from typing import Any
+from typing import Any, NamedTuple
 
 import jax
-import numpy as np
 
-from gsnbv_jax import geometry
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import canopy
 from gsnbv_jax.sim.builder import layout_to_mjcf
@@ -35,7 +33,21 @@ from gsnbv_jax.study import canopy_stats, io
 SUITES_DIR = pathlib.Path("suites")
 PROGRESS_FILE = "progress.jsonl"  # one record per drawn seed, appended as it is decided
 MANIFEST_FILE = "manifest.json"
-TOP_KEYS = ("name", "version", "description", "generator", "seeds", "statistics", "rules", "strata")
+TOP_KEYS = (
+    "name",
+    "version",
+    "description",
+    "generator",
+    "seeds",
+    "statistics",
+    "rules",
+    "strata",
+    "tracks",
+    "prior",
+)
+# A suite's [prior] keys: the no-detection prior a study on it uses (perception/prior.py).
+PRIOR_KEYS = ("aim_error_deg", "depth_m")
+PRESETS = ("quick", "paper")
 
 
 class SuiteFileError(ValueError):
@@ -48,9 +60,32 @@ class Stratum:
     lo: float  # the oracle pickable fraction's interval [lo, hi)
     hi: float
     count: int
+    track: str = ""  # the track it belongs to ("": a suite without tracks)
 
     def holds(self, fraction: float) -> bool:
         return self.lo <= fraction < self.hi
+
+    @property
+    def key(self) -> tuple[str, str]:
+        return (self.track, self.name)
+
+
+@dataclasses.dataclass(frozen=True)
+class Track:
+    """Scenes of one kind of start, by their initial view at the study's preset (noise
+    off): a track with rules takes the scenes that meet them all; one without takes the
+    rest (the last track). A suite without tracks has one, named ""."""
+
+    name: str
+    min_s_dis: float | None
+    min_visible_fraction: float | None
+    strata: tuple[Stratum, ...]
+
+    def takes(self, initial: dict) -> bool:
+        if self.min_s_dis is not None and initial["s_dis"] < self.min_s_dis:
+            return False
+        vf = self.min_visible_fraction
+        return vf is None or initial["visible_fraction"] >= vf
 
 
 @dataclasses.dataclass(frozen=True)
@@ -68,16 +103,34 @@ class Suite:
     ring_radius: float
     initial_view_pickable: bool  # False: a scene whose initial view is pickable is skipped
     min_oracle_pickable: int
-    strata: tuple[Stratum, ...]
+    tracks: tuple[Track, ...]
     text_sha256: str
+    # The presets the initial view's rules are checked at (the strata's preset first).
+    initial_presets: tuple[str, ...] = ()
+    # The study's preset: tracks are decided there and, for kept scenes, the ring oracle
+    # is recomputed there (regret at the study's fidelity). None: ``preset``, no recompute.
+    study_preset: str | None = None
+    max_initial_s_pick: float | None = None  # noise off, at every initial preset
+    prior: tuple[tuple[str, float], ...] = ()  # shared knobs a study on the suite sets
 
     @property
     def canopy_config(self) -> canopy.CanopyConfig:
         return dataclasses.replace(canopy.CanopyConfig(), **self.canopy_overrides)
 
     @property
+    def strata(self) -> tuple[Stratum, ...]:
+        return tuple(s for t in self.tracks for s in t.strata)
+
+    @property
     def total(self) -> int:
         return sum(s.count for s in self.strata)
+
+    @property
+    def track_preset(self) -> str:
+        return self.study_preset or self.preset
+
+    def track_of(self, initial: dict) -> Track:
+        return next(t for t in self.tracks if t.takes(initial))
 
 
 def _fail(key: str, message: str) -> SuiteFileError:
@@ -142,33 +195,44 @@ def parse(text: str, source: str = "<suite>") -> Suite:
     seeds = _table(data, "seeds", ("first", "max"))
     first = _int(seeds, "first", "seeds", 0, 2**31 - 1)
     max_seeds = _int(seeds, "max", "seeds", 1, 10_000_000)
-    stats = _table(data, "statistics", ("preset", "ring_points", "ring_radius"))
-    preset = stats.get("preset")
-    if preset not in ("quick", "paper"):
-        raise _fail("statistics.preset", f"must be 'quick' or 'paper', got {preset!r}")
+    stats = _table(
+        data,
+        "statistics",
+        ("preset", "ring_points", "ring_radius", "initial_presets", "study_preset"),
+    )
+    preset = _preset(stats.get("preset"), "statistics.preset")
     ring_points = _int(stats, "ring_points", "statistics", 4, 100_000)
     ring_radius = _number(stats, "ring_radius", "statistics", 0.05, 1.0)
-    rules = _table(data, "rules", ("initial_view_pickable", "min_oracle_pickable"))
+    initial = stats.get("initial_presets", [preset])
+    if not isinstance(initial, list) or not initial:
+        raise _fail("statistics.initial_presets", f"must be a list of presets, got {initial!r}")
+    initial = tuple(_preset(p, "statistics.initial_presets") for p in initial)
+    if initial[0] != preset or len(set(initial)) != len(initial):
+        raise _fail(
+            "statistics.initial_presets",
+            f"must start with statistics.preset ({preset!r}) and name each preset once",
+        )
+    study_preset = stats.get("study_preset")
+    if study_preset is not None:
+        study_preset = _preset(study_preset, "statistics.study_preset")
+        if study_preset not in initial:
+            raise _fail("statistics.study_preset", "must be one of statistics.initial_presets")
+    rules = _table(
+        data, "rules", ("initial_view_pickable", "min_oracle_pickable", "max_initial_s_pick")
+    )
     pickable = rules.get("initial_view_pickable")
     if not isinstance(pickable, bool):
         raise _fail("rules.initial_view_pickable", f"must be true or false, got {pickable!r}")
     min_picks = _int(rules, "min_oracle_pickable", "rules", 1, 100_000)
-    body = data.get("strata")
-    if not isinstance(body, list) or not body:
-        raise _fail("strata", "must be a list of tables {name, lo, hi, count}")
-    strata = []
-    for i, s in enumerate(body):
-        where = f"strata[{i}]"
-        if not isinstance(s, dict) or set(s) != {"name", "lo", "hi", "count"}:
-            raise _fail(where, "must be a table with exactly name, lo, hi, count")
-        if not isinstance(s["name"], str):
-            raise _fail(f"{where}.name", f"must be a string, got {s['name']!r}")
-        lo, hi = _number(s, "lo", where, 0.0, 1.0), _number(s, "hi", where, 0.0, 1.0)
-        if not lo < hi:
-            raise _fail(f"{where}.hi", f"must be > lo ({lo}), got {hi}")
-        if strata and lo < strata[-1].hi:
-            raise _fail(f"{where}.lo", f"overlaps the previous stratum (ends at {strata[-1].hi})")
-        strata.append(Stratum(s["name"], lo, hi, _int(s, "count", where, 1, 100_000)))
+    margin = rules.get("max_initial_s_pick")
+    if margin is not None:
+        margin = _number(rules, "max_initial_s_pick", "rules", 0.0, 1.0)
+    if "tracks" in data and "strata" in data:
+        raise _fail("strata", "give either strata or tracks (each with its strata), not both")
+    if "tracks" in data:
+        tracks = _tracks(data["tracks"])
+    else:
+        tracks = (Track("", None, None, _strata(data.get("strata"), "strata", "")),)
     return Suite(
         name=name,
         version=version,
@@ -183,9 +247,86 @@ def parse(text: str, source: str = "<suite>") -> Suite:
         ring_radius=ring_radius,
         initial_view_pickable=pickable,
         min_oracle_pickable=min_picks,
-        strata=tuple(strata),
+        tracks=tracks,
         text_sha256=hashlib.sha256(text.encode()).hexdigest(),
+        initial_presets=initial,
+        study_preset=study_preset,
+        max_initial_s_pick=margin,
+        prior=_prior(data.get("prior")),
     )
+
+
+def _preset(value, key: str) -> str:
+    if value not in PRESETS:
+        raise _fail(key, f"must be 'quick' or 'paper', got {value!r}")
+    return value
+
+
+def _strata(body, where: str, track: str) -> tuple[Stratum, ...]:
+    if not isinstance(body, list) or not body:
+        raise _fail(where, "must be a list of tables {name, lo, hi, count}")
+    strata: list[Stratum] = []
+    for i, s in enumerate(body):
+        at = f"{where}[{i}]"
+        if not isinstance(s, dict) or set(s) != {"name", "lo", "hi", "count"}:
+            raise _fail(at, "must be a table with exactly name, lo, hi, count")
+        if not isinstance(s["name"], str):
+            raise _fail(f"{at}.name", f"must be a string, got {s['name']!r}")
+        lo, hi = _number(s, "lo", at, 0.0, 1.0), _number(s, "hi", at, 0.0, 1.0)
+        if not lo < hi:
+            raise _fail(f"{at}.hi", f"must be > lo ({lo}), got {hi}")
+        if strata and lo < strata[-1].hi:
+            raise _fail(f"{at}.lo", f"overlaps the previous stratum (ends at {strata[-1].hi})")
+        strata.append(Stratum(s["name"], lo, hi, _int(s, "count", at, 1, 100_000), track))
+    return tuple(strata)
+
+
+def _tracks(body) -> tuple[Track, ...]:
+    """[[tracks]]: name, optional rules (min_s_dis, min_visible_fraction), strata; the last
+    track, and only it, may have no rule (it takes the rest)."""
+    if not isinstance(body, list) or not body:
+        raise _fail("tracks", "must be a list of tables {name, [rules], strata}")
+    allowed = {"name", "min_s_dis", "min_visible_fraction", "strata"}
+    tracks = []
+    for i, t in enumerate(body):
+        at = f"tracks[{i}]"
+        if not isinstance(t, dict) or not set(t) <= allowed or "name" not in t:
+            raise _fail(at, f"must be a table with name, strata and optionally {allowed}")
+        name = t["name"]
+        if not isinstance(name, str) or not name.isidentifier():
+            raise _fail(f"{at}.name", f"must be an identifier, got {name!r}")
+        if name in {x.name for x in tracks}:
+            raise _fail(f"{at}.name", f"names track {name!r} twice")
+        rules = {
+            k: _number(t, k, at, 0.0, 1.0) if k in t else None
+            for k in ("min_s_dis", "min_visible_fraction")
+        }
+        if all(v is None for v in rules.values()) and i != len(body) - 1:
+            raise _fail(at, "only the last track may have no rule (it takes the rest)")
+        strata = _strata(t.get("strata"), f"{at}.strata", name)
+        tracks.append(Track(name, rules["min_s_dis"], rules["min_visible_fraction"], strata))
+    if tracks[-1].min_s_dis is not None or tracks[-1].min_visible_fraction is not None:
+        raise _fail("tracks", "the last track must have no rule, so that every scene has one")
+    return tuple(tracks)
+
+
+def _prior(body) -> tuple[tuple[str, float], ...]:
+    """[prior]: aim_error_deg and depth_m = [min, max], as the shared knobs they set."""
+    if body is None:
+        return ()
+    if not isinstance(body, dict) or not set(body) <= set(PRIOR_KEYS):
+        raise _fail("prior", f"must be a table of {', '.join(PRIOR_KEYS)}")
+    out = []
+    if "aim_error_deg" in body:
+        out.append(("prior_aim_error_deg", _number(body, "aim_error_deg", "prior", 0.0, 45.0)))
+    if "depth_m" in body:
+        depth = body["depth_m"]
+        ok = isinstance(depth, list) and len(depth) == 2
+        ok = ok and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in depth)
+        if not ok or not 0.03 <= depth[0] <= depth[1] <= 2.0:
+            raise _fail("prior.depth_m", f"must be [min, max] within [0.03, 2.0] m, got {depth!r}")
+        out += [("prior_depth_min", float(depth[0])), ("prior_depth_max", float(depth[1]))]
+    return tuple(out)
 
 
 def _as_like(value: Any, default: Any, key: str) -> Any:
@@ -221,32 +362,60 @@ def load(name_or_path: str | pathlib.Path, suites_dir: pathlib.Path = SUITES_DIR
 # ---------------------------------------------------------------- selection
 
 
+def initial_at(stats: dict, preset: str, suite: Suite) -> dict | None:
+    """The initial view's statistics at ``preset`` (the strata's preset: the flat keys)."""
+    return stats if preset == suite.preset else stats.get(f"initial_{preset}")
+
+
 def rule_failure(stats: dict, suite: Suite) -> str | None:
     """Why a scene fails the suite's rules (None: it passes)."""
     if not suite.initial_view_pickable and stats["pickable"]:
         return "initial view pickable"
+    margin = suite.max_initial_s_pick
+    for preset in suite.initial_presets if margin is not None else ():
+        initial = initial_at(stats, preset, suite)
+        if initial is not None and initial["s_pick"] > margin:
+            return f"initial s_pick {initial['s_pick']:.3f} > {margin} at {preset}"
     picks = stats.get("oracle_pickable_views")
     if picks is not None and picks < suite.min_oracle_pickable:
         return f"{picks} pickable reachable ring points (< {suite.min_oracle_pickable})"
     return None
 
 
-def stratum_of(fraction: float, suite: Suite) -> Stratum | None:
-    return next((s for s in suite.strata if s.holds(fraction)), None)
+def stratum_of(fraction: float, suite: Suite, track: str = "") -> Stratum | None:
+    return next((s for s in suite.strata if s.track == track and s.holds(fraction)), None)
 
 
-def decide(stats: dict, suite: Suite, counts: dict[str, int]) -> tuple[str | None, str | None]:
-    """(stratum name, None) for a kept scene, (None, reason) for a skipped one."""
+def track_full(track: str, suite: Suite, counts: dict) -> bool:
+    strata = [s for s in suite.strata if s.track == track]
+    return all(counts.get(s.key, 0) >= s.count for s in strata)
+
+
+def decide(stats: dict, suite: Suite, counts: dict) -> tuple[Stratum | None, str | None]:
+    """(stratum, None) for a kept scene, (None, reason) for a skipped one. ``counts`` holds
+    the kept scenes by (track, stratum name)."""
     reason = rule_failure(stats, suite)
     if reason is not None:
         return None, reason
+    track = stats.get("track", "")
+    if track_full(track, suite, counts):
+        return None, f"track {track} full"
     fraction = float(stats["oracle_pickable_fraction"])
-    stratum = stratum_of(fraction, suite)
+    stratum = stratum_of(fraction, suite, track)
     if stratum is None:
         return None, f"oracle pickable fraction {fraction:.3f} in no stratum"
-    if counts.get(stratum.name, 0) >= stratum.count:
+    if counts.get(stratum.key, 0) >= stratum.count:
         return None, f"stratum {stratum.name} full"
-    return stratum.name, None
+    return stratum, None
+
+
+def kept_counts(records: list[dict]) -> dict[tuple[str, str], int]:
+    counts: dict[tuple[str, str], int] = {}
+    for r in records:
+        if r["kept"]:
+            key = (r.get("track", ""), r["stratum"])
+            counts[key] = counts.get(key, 0) + 1
+    return counts
 
 
 def select(
@@ -255,16 +424,18 @@ def select(
     done: list[dict] | None = None,
     on_record: Callable[[dict], None] | None = None,
     should_stop: Callable[[], bool] | None = None,
+    counts: dict | None = None,
 ) -> list[dict]:
     """Draw seeds in order from ``suite.first_seed``; each goes to its stratum until that is
-    full. Returns one record per drawn seed ({seed, kept, stratum | reason, stats, index}),
-    ``done`` (earlier records, resumed) first. ``stats_of(seed)`` returns the scene's
-    statistics (``oracle_*`` absent where the initial view already failed)."""
+    full. Returns one record per drawn seed ({seed, kept, [track], stratum | reason,
+    stats, index}), ``done`` (earlier records, resumed) first. ``stats_of(seed)`` returns
+    the scene's statistics (``oracle_*`` absent where the initial view already failed or
+    the scene's track is full). ``counts`` (a dict, filled here) lets ``stats_of`` see
+    which tracks are full."""
     records = list(done or [])
-    counts: dict[str, int] = {}
-    for r in records:
-        if r["kept"]:
-            counts[r["stratum"]] = counts.get(r["stratum"], 0) + 1
+    counts = counts if counts is not None else {}
+    counts.clear()
+    counts.update(kept_counts(records))
     kept = sum(counts.values())
     next_seed = records[-1]["seed"] + 1 if records else suite.first_seed
     for seed in range(next_seed, suite.first_seed + suite.max_seeds):
@@ -274,8 +445,10 @@ def select(
         stratum, reason = decide(stats, suite, counts)
         record = {"seed": seed, "kept": stratum is not None, "stats": stats}
         if stratum is not None:
-            counts[stratum] = counts.get(stratum, 0) + 1
-            record.update(stratum=stratum, index=kept)
+            counts[stratum.key] = counts.get(stratum.key, 0) + 1
+            if stratum.track:
+                record["track"] = stratum.track
+            record.update(stratum=stratum.name, index=kept)
             kept += 1
         else:
             record["reason"] = reason
@@ -311,27 +484,45 @@ def culled_min_capacity(suite: Suite) -> int:
     return -(-suite.canopy_config.capacity // step) * step
 
 
-def scene_statistics(suite: Suite, seed: int, arm) -> dict:
-    """One candidate's statistics: the initial view first (cheap); the culled ring oracle
-    only where the initial view passes, with the best oracle view's pose."""
+def scene_statistics(suite: Suite, seed: int, arm, counts: dict | None = None) -> dict:
+    """One candidate's statistics: the initial view at each of the suite's initial presets
+    first (cheap), then its track; the culled ring oracle at the strata's preset only
+    where the initial view passes and its track still has room (``counts``: kept scenes
+    by (track, stratum)), with the best oracle view's pose."""
     loaded = load_scene_xml(scene_xml(suite, seed, f"seed{seed}"), f"seed{seed}")
-    static, params = canopy_stats.shared_preset(suite.preset, ring_points=suite.ring_points)
     pad = culled_min_capacity(suite)
-    initial = canopy_stats.initial_view_stats(loaded.scene, static, params, pad)
-    if rule_failure(initial, suite) is not None:
-        return {"preset": suite.preset, **initial}
-    results: list = []
-    stats = canopy_stats.canopy_scene_stats(
-        loaded, suite.preset, arm, suite.ring_points, suite.ring_radius, results, pad
+    stats: dict = {"preset": suite.preset}
+    for preset in suite.initial_presets or (suite.preset,):
+        static, params = canopy_stats.shared_preset(preset, ring_points=suite.ring_points)
+        initial = canopy_stats.initial_view_stats(loaded.scene, static, params, pad)
+        if preset == suite.preset:
+            stats.update(initial)
+        else:
+            stats[f"initial_{preset}"] = initial
+        if rule_failure(stats, suite) is not None:
+            return stats
+    if suite.tracks[0].name:
+        stats["track"] = suite.track_of(initial_at(stats, suite.track_preset, suite)).name
+    if counts is not None and track_full(stats.get("track", ""), suite, counts):
+        return stats
+    static, params = canopy_stats.shared_preset(suite.preset, ring_points=suite.ring_points)
+    result = canopy_stats.culled_ring_oracle(
+        loaded.scene, arm, static, params, suite.ring_radius, pad
     )
-    stats.pop("scene")
-    result = results[0]
-    best = result.best
-    if best >= 0:
-        stats["oracle_best_position"] = [round(float(v), 6) for v in result.position[best]]
-        quat = np.asarray(geometry.mat_to_quat(result.rotation[best]))
-        stats["oracle_best_quat"] = [round(float(v), 6) for v in quat]
+    stats.update(canopy_stats.oracle_summary(result, with_pose=True))
     return stats
+
+
+def study_oracle(suite: Suite, seed: int, arm) -> dict:
+    """A kept scene's ring oracle at the study's preset (``statistics.study_preset``): the
+    oracle that regret is measured against at the study's fidelity. Selection never
+    reads it."""
+    loaded = load_scene_xml(scene_xml(suite, seed, f"seed{seed}"), f"seed{seed}")
+    static, params = canopy_stats.shared_preset(suite.study_preset, ring_points=suite.ring_points)
+    result = canopy_stats.culled_ring_oracle(
+        loaded.scene, arm, static, params, suite.ring_radius, culled_min_capacity(suite)
+    )
+    return {"preset": suite.study_preset, **canopy_stats.oracle_summary(result, with_pose=True)}
 
 
 def _read_progress(path: pathlib.Path, suite: Suite) -> list[dict]:
@@ -354,6 +545,7 @@ def build_suite(
     log: Callable[[str], None] = print,
     budget_s: float | None = None,
     stats_of: Callable[[int], dict] | None = None,
+    oracle_of: Callable[[int], dict] | None = None,
 ) -> dict:
     """Generate and select ``suite`` into ``out_dir/<name>/``; resumable from progress.jsonl.
 
@@ -378,11 +570,17 @@ def build_suite(
     # The statistics are float32 renders: a resumed build names each session's device and
     # code (as they were when it started) so a scene decided elsewhere can be told apart.
     code_and_device = {"device": jax.devices()[0].device_kind, "git_commit": io.git_commit()}
+    counts: dict = {}  # kept scenes by (track, stratum), kept current by select
+    arm = arm_mod.load_arm()  # every canopy has its arm base at the origin
     if stats_of is None:
-        arm = arm_mod.load_arm()  # every canopy has its arm base at the origin
 
         def stats_of(seed: int) -> dict:
-            return scene_statistics(suite, seed, arm)
+            return scene_statistics(suite, seed, arm, counts)
+
+    if oracle_of is None and suite.study_preset not in (None, suite.preset):
+
+        def oracle_of(seed: int) -> dict:
+            return study_oracle(suite, seed, arm)
 
     last, drawn = t0, 0  # the previous record's time; seeds decided in this session
 
@@ -391,6 +589,8 @@ def build_suite(
         now = time.perf_counter()
         took, last = now - last, now
         if record["kept"]:
+            if oracle_of is not None:
+                record["stats"]["study_oracle"] = oracle_of(record["seed"])
             name = scene_name(suite, record["index"])
             xml = scene_xml(suite, record["seed"], name)
             io.atomic_write_text(folder / f"{name}.xml", xml)
@@ -412,7 +612,7 @@ def build_suite(
 
     stop = None if budget_s is None else (lambda: time.perf_counter() - t0 > budget_s)
     try:
-        records = select(suite, stats_of, done, on_record, stop)
+        records = select(suite, stats_of, done, on_record, stop, counts)
     finally:  # an interrupted session (Ctrl-C) is recorded too
         session = {
             "started": started,
@@ -443,28 +643,31 @@ def write_manifest(suite: Suite, folder: pathlib.Path, records, command: str, co
         if not r["kept"]:
             continue
         st = r["stats"]
-        scenes.append(
-            {
-                "file": r["file"],
-                "name": r["file"].removesuffix(".xml"),
-                "seed": r["seed"],
-                "sha256": r["sha256"],
-                "stratum": r["stratum"],
-                "initial_view": {
-                    k: st[k]
-                    for k in ("visible_fraction", "unoccluded_rate", "s_dis", "s_pick", "pickable")
-                },
-                "oracle_reachable_views": st["oracle_reachable_views"],
-                "oracle_pickable_views": st["oracle_pickable_views"],
-                "oracle_pickable_fraction": st["oracle_pickable_fraction"],
-                "oracle_best": {
-                    "theta_deg": st["oracle_best_theta_deg"],
-                    "s_pick": st["oracle_best_s_pick"],
-                    "position": st.get("oracle_best_position"),
-                    "quat": st.get("oracle_best_quat"),
-                },
+        entry = {
+            "file": r["file"],
+            "name": r["file"].removesuffix(".xml"),
+            "seed": r["seed"],
+            "sha256": r["sha256"],
+            **({"track": r["track"]} if "track" in r else {}),
+            "stratum": r["stratum"],
+            "initial_view": _initial_entry(st),
+            "oracle_reachable_views": st["oracle_reachable_views"],
+            "oracle_pickable_views": st["oracle_pickable_views"],
+            "oracle_pickable_fraction": st["oracle_pickable_fraction"],
+            "oracle_best": _best_entry(st),
+        }
+        for preset in suite.initial_presets[1:]:
+            entry[f"initial_view_{preset}"] = _initial_entry(st[f"initial_{preset}"])
+        if "study_oracle" in st:
+            so = st["study_oracle"]
+            entry["study_oracle"] = {
+                "preset": so["preset"],
+                "oracle_reachable_views": so["oracle_reachable_views"],
+                "oracle_pickable_views": so["oracle_pickable_views"],
+                "oracle_pickable_fraction": so["oracle_pickable_fraction"],
+                "oracle_best": _best_entry(so),
             }
-        )
+        scenes.append(entry)
     skipped = [{"seed": r["seed"], "reason": r["reason"]} for r in records if not r["kept"]]
     manifest = io.manifest(
         command,
@@ -479,7 +682,23 @@ def write_manifest(suite: Suite, folder: pathlib.Path, records, command: str, co
         ring_points=suite.ring_points,
         ring_radius=suite.ring_radius,
         complete=complete,
-        strata={s.name: {"lo": s.lo, "hi": s.hi, "count": s.count} for s in suite.strata},
+        strata={s.name: {"lo": s.lo, "hi": s.hi, "count": s.count} for s in suite.strata}
+        if not suite.tracks[0].name
+        else None,
+        tracks={
+            t.name: {
+                "min_s_dis": t.min_s_dis,
+                "min_visible_fraction": t.min_visible_fraction,
+                "strata": {s.name: {"lo": s.lo, "hi": s.hi, "count": s.count} for s in t.strata},
+            }
+            for t in suite.tracks
+        }
+        if suite.tracks[0].name
+        else None,
+        initial_presets=list(suite.initial_presets),
+        study_preset=suite.study_preset,
+        max_initial_s_pick=suite.max_initial_s_pick,
+        prior=dict(suite.prior),
         scenes=scenes,
         skipped=skipped,
         seeds_drawn=len(records),
@@ -488,6 +707,20 @@ def write_manifest(suite: Suite, folder: pathlib.Path, records, command: str, co
     )
     io.write_json(folder / MANIFEST_FILE, manifest)
     return manifest
+
+
+def _initial_entry(st: dict) -> dict:
+    keys = ("visible_fraction", "unoccluded_rate", "s_dis", "s_pick", "pickable")
+    return {k: st[k] for k in keys}
+
+
+def _best_entry(st: dict) -> dict:
+    return {
+        "theta_deg": st["oracle_best_theta_deg"],
+        "s_pick": st["oracle_best_s_pick"],
+        "position": st.get("oracle_best_position"),
+        "quat": st.get("oracle_best_quat"),
+    }
 
 
 def read_manifest(name: str, suites_dir: pathlib.Path = SUITES_DIR) -> tuple[pathlib.Path, dict]:
@@ -511,10 +744,30 @@ def read_manifest(name: str, suites_dir: pathlib.Path = SUITES_DIR) -> tuple[pat
     return folder, manifest
 
 
-def study_scenes(name: str, n_scenes: int | None = None, suites_dir: pathlib.Path = SUITES_DIR):
-    """What a study on a built suite runs: (files, oracle s_pick, strata, strata order) of
-    the first ``n_scenes`` scenes in manifest order (all of them for None); checked first
-    (``read_manifest``), so a bad name or a missing file is one line before any compile."""
+class SuiteStudy(NamedTuple):
+    """What a study on a built suite runs, aligned with ``files``."""
+
+    files: tuple[str, ...]
+    oracle_s_pick: tuple[float | None, ...]  # the best oracle view's, at ``oracle_preset``
+    strata: tuple[str, ...]
+    strata_order: tuple[str, ...]  # the suite's strata, in file order, names once each
+    tracks: tuple[str, ...]  # each scene's track ("" for a suite without tracks)
+    track_order: tuple[str, ...]
+    params: dict[str, float]  # the shared knobs the suite sets ([prior])
+    oracle_preset: str  # the preset the oracle s_pick was computed at
+
+
+def suite_study(
+    name: str,
+    n_scenes: int | None = None,
+    suites_dir: pathlib.Path = SUITES_DIR,
+    preset: str | None = None,
+    track: str | None = None,
+) -> SuiteStudy:
+    """The first ``n_scenes`` scenes of a built suite in manifest order (all for None),
+    of one ``track`` if given, with the oracle at ``preset`` where the suite stores one
+    there (``statistics.study_preset``); checked first (``read_manifest``), so a bad name
+    or a missing file is one line before any compile."""
     folder, manifest = read_manifest(name, suites_dir)
     suite_obj, _ = load(name, suites_dir)
     if manifest.get("suite_sha256") != suite_obj.text_sha256:
@@ -523,14 +776,38 @@ def study_scenes(name: str, n_scenes: int | None = None, suites_dir: pathlib.Pat
             "(a changed suite is a new version)"
         )
     entries = manifest["scenes"]
+    names = [t.name for t in suite_obj.tracks]
+    if track is not None:
+        if track not in names or not track:
+            raise SuiteFileError(f"--track must be one of {', '.join(names)}, got {track!r}")
+        entries = [e for e in entries if e.get("track") == track]
     if n_scenes is not None:
         if not 1 <= n_scenes <= len(entries):
             raise SuiteFileError(f"--scenes must be in [1, {len(entries)}], got {n_scenes}")
         entries = entries[:n_scenes]
-    files = tuple(str(folder / e["file"]) for e in entries)
-    best = tuple(_none_or_float(e["oracle_best"]["s_pick"]) for e in entries)
+    studied = [e.get("study_oracle") for e in entries]
+    at_study = preset is not None and all(o and o["preset"] == preset for o in studied)
+    best = [
+        o["oracle_best"] if at_study else e["oracle_best"]
+        for e, o in zip(entries, studied, strict=True)
+    ]
     strata = tuple(e["stratum"] for e in entries)
-    return files, best, strata, tuple(s.name for s in suite_obj.strata)
+    return SuiteStudy(
+        files=tuple(str(folder / e["file"]) for e in entries),
+        oracle_s_pick=tuple(_none_or_float(b["s_pick"]) for b in best),
+        strata=strata,
+        strata_order=tuple(dict.fromkeys(s.name for s in suite_obj.strata)),
+        tracks=tuple(e.get("track", "") for e in entries),
+        track_order=tuple(n for n in names if track is None or n == track),
+        params=dict(suite_obj.prior),
+        oracle_preset=preset if at_study else manifest.get("preset", suite_obj.preset),
+    )
+
+
+def study_scenes(name: str, n_scenes: int | None = None, suites_dir: pathlib.Path = SUITES_DIR):
+    """(files, oracle s_pick, strata, strata order) of ``suite_study``."""
+    study = suite_study(name, n_scenes, suites_dir)
+    return study.files, study.oracle_s_pick, study.strata, study.strata_order
 
 
 def _none_or_float(value) -> float | None:
