@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# hard-v2's GPU work (issue 27), resumable across device commands of at most 10 minutes.
+#
+#   bash benchmarks/gpu_hard_v2.sh OUT [SECONDS]
+#
+# Run from a clean copy of the commit being measured (.devtree/, made here with
+#   rm -rf .devtree && mkdir .devtree && git archive HEAD | tar x -C .devtree
+# so that files being edited in the checkout do not travel into the run), with the
+# device's missing packages unpacked from .devcarry/devsite.tar.xz (mujoco, mujoco-mjx,
+# typer and its dependencies, tqdm, jaxtyping: pruned site-packages, see docs/suites.md)
+# and the state of an earlier call from .devcarry/state.tgz. The command:
+#   mkdir -p /tmp/site && tar xJf .devcarry/devsite.tar.xz -C /tmp/site && cd .devtree &&
+#   PYTHONPATH=/tmp/site:$PWD GSNBV_GIT_COMMIT=$(cat ../.devcommit) \
+#   STEPS="build ..." bash benchmarks/gpu_hard_v2.sh $OUT 560
+#
+# STEPS, in order, each skipped once its folder is complete:
+#   build             gsnbv build-suite hard-v2 (into suites/hard-v2/)
+#   v2-realistic      bench --suite hard-v2, realistic sensing, the three planners
+#   v2-authors        bench --suite hard-v2 --planners gsnbv --variant authors-gsnbv, realistic
+#   v2-ideal          bench --suite hard-v2, ideal sensing
+#   v1-realistic      bench --suite hard-v1, realistic sensing (the fixes on unchanged scenes)
+#   detector          gsnbv sweep sweeps/detector.toml (the discoverable track)
+# TRIALS (default 10) seeds a scene; CHUNK trials a compiled call (default automatic).
+# OUT/state.tgz holds suites/hard-v2 and every results folder made here, packed every
+# minute and at the end; OUT/log-*.txt the logs.
+set -u
+OUT=${1:?usage: gpu_hard_v2.sh OUT [SECONDS]}
+LIMIT=${2:-560}
+T0=$SECONDS
+left() { echo $((LIMIT - (SECONDS - T0))); }
+if [ -f ../.devcarry/state.tgz ]; then tar xzf ../.devcarry/state.tgz
+elif [ -f /tmp/gsnbv-state.tgz ]; then tar xzf /tmp/gsnbv-state.tgz; fi
+export XLA_PYTHON_CLIENT_MEM_FRACTION=${MEM_FRACTION:-0.9} PYTHONUNBUFFERED=1 MUJOCO_GL=disable
+export JAX_COMPILATION_CACHE_DIR=/tmp/jaxcache XDG_CACHE_HOME=/tmp/xdgcache
+nvidia-smi --query-gpu=name,memory.total --format=csv,noheader >"$OUT/log-device.txt" 2>&1
+stop_in() { timeout --signal=INT --kill-after=30 "$@"; }
+TRIALS=${TRIALS:-10}
+chunk=${CHUNK:+--chunk $CHUNK}
+
+bench() {  # bench FOLDER ARGS...: one study, resumed where an earlier call stopped
+    local folder=$1
+    shift
+    [ -f "$folder/manifest.json" ] && [ ! -d "$folder/parts" ] && return 0
+    [ "$(left)" -gt 120 ] || return 1
+    # shellcheck disable=SC2086
+    stop_in $(($(left) - 40)) python -m gsnbv_jax bench "$@" --trials "$TRIALS" $chunk \
+        --out "$folder" --no-figures
+}
+
+step() {
+    case $1 in
+    build)
+        [ -f suites/hard-v2/manifest.json ] && return 0
+        stop_in $(($(left) - 20)) python -m gsnbv_jax build-suite hard-v2 --budget $(($(left) - 60)) ;;
+    v2-realistic) bench results/suite-hard-v2-realistic-gpu --suite hard-v2 --sensor realistic ;;
+    v2-authors)
+        bench results/suite-hard-v2-realistic-authors-gpu --suite hard-v2 --sensor realistic \
+            --planners gsnbv --variant authors-gsnbv ;;
+    v2-ideal) bench results/suite-hard-v2-ideal-gpu --suite hard-v2 --sensor ideal ;;
+    v1-realistic) bench results/suite-hard-v1-realistic-gpu --suite hard-v1 --sensor realistic ;;
+    detector)
+        [ -f results/sweeps/detector-gpu/manifest.json ] && return 0
+        stop_in $(($(left) - 40)) python -m gsnbv_jax sweep sweeps/detector.toml \
+            --out results/sweeps/detector-gpu ;;
+    *) echo "unknown step $1" ;;
+    esac
+}
+
+pack() {
+    local tmp="$OUT/.state.$BASHPID.tgz"
+    # shellcheck disable=SC2046  # the folders that exist yet, by name
+    tar czf "$tmp" $(ls -d suites/hard-v2 results/suite-hard-v*-gpu results/sweeps/detector-gpu \
+        2>/dev/null) 2>>"$OUT/log-device.txt" && mv "$tmp" "$OUT/state.tgz"
+}
+(while sleep 60; do pack; done) &
+packer=$!
+for s in ${STEPS:-build}; do
+    [ "$(left)" -gt 60 ] || break
+    echo "== $s ($(left) s left)"
+    step "$s" 2>&1 | tee -a "$OUT/log-$s.txt" | tail -n 3
+done
+pkill -P $packer 2>/dev/null; kill $packer 2>/dev/null
+wait $packer 2>/dev/null
+pack
+rm -f "$OUT"/.state.*.tgz
+cp "$OUT/state.tgz" /tmp/gsnbv-state.tgz
+ls -la "$OUT"
