@@ -177,8 +177,7 @@ def run(
         raise UserError(
             f"--planner must be one of {', '.join(base.planner_names())}, got {planner!r}"
         )
-    if seed < 0:
-        raise UserError(f"--seed must be >= 0, got {seed}")
+    spec.check_seed(seed, "--seed")
     if group is None and scene_file is None:
         group = 1
     loaded, path = _scene_arg(group, scene_file)
@@ -221,6 +220,9 @@ def _csv_list(value: str, name: str, allowed=None) -> tuple[str, ...]:
         for item in items:
             if item not in allowed:
                 raise UserError(f"{name}: {item!r} is not one of {', '.join(allowed)}")
+    for i, item in enumerate(items):
+        if item in items[:i]:
+            raise UserError(f"{name}: {item!r} is given twice ({value}); name each once")
     return items
 
 
@@ -533,8 +535,7 @@ def family(
     out: Annotated[pathlib.Path | None, typer.Option(help="output folder")] = None,
 ) -> None:
     """Generate a seeded scene family; keep the trees with an oracle view (docs/scenes.md)."""
-    if seed < 0:
-        raise UserError(f"--seed must be >= 0, got {seed}")
+    spec.check_seed(seed, "--seed")
     if not 1 <= count <= 100_000:
         raise UserError(f"--count must be in [1, 100000], got {count}")
     out_dir = io.prepare_out_dir(out or pathlib.Path("runs") / f"family{seed}")

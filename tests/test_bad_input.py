@@ -173,3 +173,98 @@ def test_ctrl_c_during_a_sweep_exits_130_keeps_parts_and_resumes(tmp_path):
     done = subprocess.run(cmd, cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr[-2000:]
     assert (out / "trials.csv").read_text().count("\n") == 1 + 12
+
+
+# Limits, checked before any compile or write (issue 25).
+
+
+@pytest.mark.parametrize(
+    "argv, key",
+    [
+        (["run", "--quick", "--seed", str(2**32)], "--seed: must be an integer in [0, 2**32)"),
+        (["run", "--quick", "--seed", str(10**20)], "--seed: must be an integer in [0, 2**32)"),
+        (["family", "--quick", "--seed", str(2**32)], "--seed: must be an integer in [0, 2**32)"),
+    ],
+)
+def test_seeds_outside_32_bits_are_refused_before_any_write(argv, key, tmp_path, capsys):
+    # 2**32 would alias seed 0 and 10**20 overflowed after the folder was made.
+    out = tmp_path / "out"
+    code, lines = _cli([*argv, "--out", str(out)], capsys)
+    assert code == 2 and len(lines) == 1 and key in lines[0], lines
+    assert not out.exists()
+
+
+@pytest.mark.parametrize(
+    "top, key",
+    [
+        (
+            "first_seed = 4294967295\ntrials = 2",
+            "first_seed: must be an integer in [0, 4294967294]",
+        ),
+        ("first_seed = -1\ntrials = 1", "first_seed: must be an integer in [0, 2**32)"),
+    ],
+)
+def test_sweep_seeds_must_keep_every_trial_below_2_to_the_32(top, key, tmp_path, capsys):
+    path = tmp_path / "s.toml"
+    text = SWEEP.format(axis="gsnbv.ring_radius = { values = [0.2] }").replace("trials = 1", "")
+    path.write_text(top + "\n" + text)
+    code, lines = _cli(["sweep", str(path), "--dry-run"], capsys)
+    assert code == 2 and len(lines) == 1 and key in lines[0], lines
+
+
+@pytest.mark.parametrize(
+    "text, key",
+    [
+        (  # a knob of a planner the sweep does not run: three identical points
+            SWEEP.format(axis="gnbv.learning_rate = { values = [0.01, 0.1, 1.0] }"),
+            "params.gnbv.learning_rate: is a knob of gnbv, which this sweep does not run "
+            "(planners: gsnbv)",
+        ),
+        (
+            SWEEP.format(axis="gsnbv.ring_radius = { values = [0.2] }\nscnbvp.rrt_step = 0.2"),
+            "params.scnbvp.rrt_step: is a knob of scnbvp",
+        ),
+        (
+            SWEEP.format(
+                axis="gsnbv.ring_radius = { range = { start = 0.2, stop = 0.2, num = 3 } }"
+            ),
+            "params.gsnbv.ring_radius.range: start = stop = 0.2 gives 3 identical points",
+        ),
+        (
+            SWEEP.format(axis="gsnbv.ring_radius = { values = [0.2, 0.25, 0.2] }"),
+            "params.gsnbv.ring_radius.values: gives 0.2 twice (entries 0 and 2)",
+        ),
+        (  # integers rounded from a range: 1, 1.5 -> 2, 2
+            SWEEP.format(axis="gsnbv.ring_radius = 0.2").replace(
+                "max_iterations = 1",
+                "max_iterations = { range = { start = 1, stop = 2, num = 3 } }",
+            ),
+            "static.max_iterations.range: gives 2 twice (entries 1 and 2)",
+        ),
+        (
+            SWEEP.format(axis="gsnbv.ring_radius = { values = [0.2] }").replace(
+                "groups = [1]", "groups = [1, 1]"
+            ),
+            "scenes.groups: lists a group twice",
+        ),
+    ],
+)
+def test_sweeps_that_would_run_identical_points_are_refused(text, key, tmp_path, capsys):
+    path = tmp_path / "s.toml"
+    path.write_text(text)
+    code, lines = _cli(["sweep", str(path), "--dry-run"], capsys)
+    assert code == 2 and len(lines) == 1 and key in lines[0], lines
+
+
+@pytest.mark.parametrize(
+    "flag, value, key",
+    [
+        ("--groups", "1,1", "--groups: '1' is given twice (1,1)"),
+        ("--planners", "gsnbv,gnbv,gsnbv", "--planners: 'gsnbv' is given twice"),
+    ],
+)
+def test_a_repeated_group_or_planner_is_refused_as_a_duplicate(flag, value, key, tmp_path, capsys):
+    out = tmp_path / "o"
+    code, lines = _cli(["bench", flag, value, "--trials", "1", "--out", str(out)], capsys)
+    assert code == 2 and len(lines) == 1 and key in lines[0], lines
+    assert not out.exists()

@@ -138,7 +138,8 @@ def test_grid_random_and_static_grouping():
     assert spec.static_for(spec.points[0]).image_size == 320  # --quick overrode the preset
     assert float(spec.params_for(spec.points[1]).semantic_kappa) == 1.0  # GNBV's own default
 
-    text = (
+    text = (  # GNBV's knob in a run with GNBV (a sweep may vary only its planners' knobs)
+        "planners = ['gsnbv', 'gnbv']\n"
         "[search]\nkind = 'random'\ncount = 50\nseed = 3\n[params]\n"
         "gnbv.learning_rate = { log_uniform = [0.001, 0.1] }\n"
         "occlusion_offset = { uniform = [0.02, 0.1] }\n"

@@ -57,6 +57,9 @@ STATIC_FIELDS = tuple(f.name for f in dataclasses.fields(config.StaticConfig))
 # Static fields a sweep may not set: they name the planner or come from the preset name.
 STATIC_RESERVED = ("planner",)
 MAX_POINTS = 100_000
+# Trial keys take a uint32 seed (runner, jax.random.key): a larger one would alias a
+# smaller one, or overflow, so every seed a run uses lies in [0, 2**32).
+SEED_LIMIT = 2**32
 
 
 class SweepFileError(ValueError):
@@ -165,8 +168,7 @@ def study_spec(
         raise _fail("--planners", f"lists a planner twice: {', '.join(planners)}")
     if not 1 <= trials <= 100_000:
         raise _fail("--trials", f"must be in [1, 100000], got {trials}")
-    if first_seed < 0:
-        raise _fail("--first-seed", f"must be >= 0, got {first_seed}")
+    check_seed(first_seed, "--first-seed", trials)
     if preset not in ("paper", "quick"):
         raise _fail("preset", f"must be 'paper' or 'quick', got {preset!r}")
     if not scenes.groups and not scenes.files:
@@ -223,6 +225,19 @@ def _fail(key: str, message: str) -> SweepFileError:
     return SweepFileError(f"{key}: {message}")
 
 
+def check_seed(value: Any, key: str, count: int = 1) -> int:
+    """A seed, or the first of ``count`` consecutive trial seeds: each in [0, 2**32)."""
+    top = SEED_LIMIT - count
+    if not isinstance(value, int) or isinstance(value, bool) or not 0 <= value <= top:
+        span = (
+            f"[0, 2**32) = [0, {top}]"
+            if count == 1
+            else f"[0, {top}] (its {count} trial seeds must lie in [0, 2**32))"
+        )
+        raise _fail(key, f"must be an integer in {span}, got {value!r}")
+    return value
+
+
 def owner_of(key: str) -> str | None:
     """The planner whose knob ``key`` is: its dotted prefix (``gsnbv.ring_radius``) or a
     static field's declared owner; None for a knob every planner reads."""
@@ -257,6 +272,29 @@ def _renamed() -> dict[str, str]:
         if "." in name and "was" in field.metadata:
             out.setdefault(field.metadata["was"], []).append(name)
     return {old: " or ".join(new) for old, new in out.items()}
+
+
+def _check_owner(name: str, section: str, planners: list[str]) -> None:
+    """A planner's knob in a run without that planner would change nothing: its points
+    would be identical runs."""
+    owner = owner_of(name)
+    if owner is not None and owner not in planners:
+        raise _fail(
+            f"{section}.{name}",
+            f"is a knob of {owner}, which this sweep does not run (planners: "
+            f"{', '.join(planners)}); add {owner} to planners or drop the knob",
+        )
+
+
+def _refuse_repeats(values: list, key: str) -> None:
+    """Equal values of one axis would run identical points: refused, naming the value."""
+    for i, value in enumerate(values):
+        if value in values[:i]:
+            raise _fail(
+                key,
+                f"gives {_short(value)} twice (entries {values.index(value)} and {i}); "
+                "each value would run the same points again",
+            )
 
 
 def _is_number(value: Any) -> bool:
@@ -376,9 +414,10 @@ def _parse_axis(name: str, body: dict, static: bool, search: str) -> Axis:
     if kind in ("values", "choice"):
         if not isinstance(spec, list) or not spec:
             raise _fail(f"{key}.{kind}", "must be a non-empty list of values")
-        return Axis(
-            name, static, kind, [check(name, v, f"{key}.{kind}[{i}]") for i, v in enumerate(spec)]
-        )
+        values = [check(name, v, f"{key}.{kind}[{i}]") for i, v in enumerate(spec)]
+        if kind == "values":  # a repeated choice weights the random draw: kept
+            _refuse_repeats(values, f"{key}.values")
+        return Axis(name, static, kind, values)
     if kind == "range":
         if not isinstance(spec, dict) or set(spec) != {"start", "stop", "num"}:
             raise _fail(f"{key}.range", "must be a table {start, stop, num}")
@@ -392,7 +431,15 @@ def _parse_axis(name: str, body: dict, static: bool, search: str) -> Axis:
         if static:
             ints = isinstance(getattr(config.StaticConfig(), name), int)
             values = [int(round(v)) for v in values] if ints else values
-        return Axis(name, static, "values", [check(name, v, f"{key}.range") for v in values])
+        values = [check(name, v, f"{key}.range") for v in values]
+        if num > 1 and spec["start"] == spec["stop"]:
+            raise _fail(
+                f"{key}.range",
+                f"start = stop = {spec['start']} gives {num} identical points; "
+                f"use values = [{spec['start']}]",
+            )
+        _refuse_repeats(values, f"{key}.range")  # e.g. integers rounded to one value
+        return Axis(name, static, "values", values)
     # uniform / log_uniform: (lo, hi)
     if static:
         raise _fail(
@@ -417,6 +464,8 @@ def _parse_scenes(body: Any, here: pathlib.Path) -> SceneSpec:
     groups = body.get("groups", [])
     if not isinstance(groups, list) or any(g not in (1, 2) or isinstance(g, bool) for g in groups):
         raise _fail("scenes.groups", f"must be a list of paper groups 1 and/or 2, got {groups!r}")
+    if len(set(groups)) != len(groups):
+        raise _fail("scenes.groups", f"lists a group twice: {groups!r}")
     files = body.get("files", [])
     if not isinstance(files, list) or not all(isinstance(f, str) for f in files):
         raise _fail("scenes.files", f"must be a list of MJCF paths, got {files!r}")
@@ -430,8 +479,7 @@ def _parse_scenes(body: Any, here: pathlib.Path) -> SceneSpec:
             family = FamilySpec(seed=-1, count=0, directory=str(here / fam["dir"]))
         else:
             seed, count = fam.get("seed", 0), fam.get("count")
-            if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
-                raise _fail("scenes.family.seed", f"must be an integer >= 0, got {seed!r}")
+            check_seed(seed, "scenes.family.seed")
             if not isinstance(count, int) or isinstance(count, bool) or not 1 <= count <= 10_000:
                 raise _fail(
                     "scenes.family.count", f"must be an integer in [1, 10000], got {count!r}"
@@ -483,9 +531,7 @@ def parse(text: str, source: str = "<sweep>", preset_override: str | None = None
     trials = data.get("trials", 10)
     if not isinstance(trials, int) or isinstance(trials, bool) or not 1 <= trials <= 100_000:
         raise _fail("trials", f"must be an integer in [1, 100000], got {trials!r}")
-    first_seed = data.get("first_seed", 0)
-    if not isinstance(first_seed, int) or isinstance(first_seed, bool) or first_seed < 0:
-        raise _fail("first_seed", f"must be an integer >= 0, got {first_seed!r}")
+    first_seed = check_seed(data.get("first_seed", 0), "first_seed", trials)
     # Scene files are named relative to the sweep file's folder.
     here = pathlib.Path(source).parent if source != "<sweep>" else pathlib.Path(".")
     scenes = _parse_scenes(data.get("scenes", {"groups": [1, 2]}), here)
@@ -508,6 +554,7 @@ def parse(text: str, source: str = "<sweep>", preset_override: str | None = None
             raise _fail(section, "must be a table of parameter = value or axis")
         for pname, value in _dotted_items(body):
             static = _classify(pname, section)
+            _check_owner(pname, section, planners)
             if isinstance(value, dict):
                 axes.append(_parse_axis(pname, value, static, search))
             elif static:
@@ -530,8 +577,7 @@ def parse(text: str, source: str = "<sweep>", preset_override: str | None = None
         seed = search_body.get("seed", 0)
         if not isinstance(count, int) or isinstance(count, bool) or not 1 <= count <= MAX_POINTS:
             raise _fail("search.count", f"must be an integer in [1, {MAX_POINTS}], got {count!r}")
-        if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
-            raise _fail("search.seed", f"must be an integer >= 0, got {seed!r}")
+        check_seed(seed, "search.seed")
         rng = np.random.default_rng(seed)
         combos = [tuple(_draw(a, rng) for a in axes) for _ in range(count)]
     if len(combos) * len(planners) > MAX_POINTS:
