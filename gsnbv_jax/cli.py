@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import json
 import os
 import pathlib
@@ -60,7 +61,13 @@ app = typer.Typer(
 
 
 # `gsnbv bench --variant`: the paper's text, or every flag of the authors' code.
-VARIANTS = {"paper": {}, "authors": config.AUTHORS_CODE}
+# authors-gsnbv: GS-NBV's two authors'-code flags alone (the 10-bit discard and the stop
+# on an empty queue), to measure what the paper's queue rule changes.
+VARIANTS = {
+    "paper": {},
+    "authors": config.AUTHORS_CODE,
+    "authors-gsnbv": {"gsnbv_discard_low_gain": True, "gsnbv_stop_on_empty_queue": True},
+}
 
 
 class UserError(Exception):
@@ -126,19 +133,33 @@ def _stamped(stem: str) -> pathlib.Path:
     return pathlib.Path("runs") / f"{time.strftime('%Y%m%d-%H%M%S')}-{stem}"
 
 
+def _claim(out, kind: str, name: str, preset: str, force: bool, scene_file, **what):
+    """``out`` claimed for one scene or run command (bench's and sweep's check): the same
+    command's folder is rewritten; any other result is refused unless --force."""
+    definition = {"scene_sha256": io.sha256_file(scene_file), "preset": preset, **what}
+    text = json.dumps(definition, sort_keys=True)
+    state = {"kind": kind, "name": name, "hash": hashlib.sha256(text.encode()).hexdigest()}
+    return folder.claim_folder(out, {**state, "preset": preset}, force)
+
+
 @app.command()
 def scene(
     group: Annotated[int | None, typer.Option(help="paper scene group: 1 or 2")] = None,
     scene_file: Annotated[pathlib.Path | None, typer.Option("--scene", help="an MJCF file")] = None,
-    out: Annotated[pathlib.Path | None, typer.Option(help="output folder")] = None,
+    out: Annotated[
+        pathlib.Path | None,
+        typer.Option(help="output folder (default runs/scene-<name>[-quick])"),
+    ] = None,
     quick: Annotated[bool, typer.Option(help="the quick preset (320 px)")] = False,
+    force: Annotated[bool, typer.Option(help="discard other results in --out")] = False,
 ) -> None:
     """Render a scene's initial view; write stats.json, its arrays and depth/label/RGB PNGs."""
     if group is None and scene_file is None:
         group = 1
     loaded, path = _scene_arg(group, scene_file)
-    out_dir = io.prepare_out_dir(out or pathlib.Path("runs") / f"scene-{loaded.name}")
     preset = "quick" if quick else "paper"
+    stem = f"scene-{loaded.name}{'-quick' if quick else ''}"
+    out_dir = _claim(out or pathlib.Path("runs") / stem, "scene", loaded.name, preset, force, path)
     print(
         f"compiling the renderer, the perception and the ring oracle for {loaded.name} "
         f"({preset} preset): {COMPILE_NOTE} ...",
@@ -170,6 +191,7 @@ def run(
     noise: Annotated[bool, typer.Option(help="sensor noise on (docs/scores.md)")] = True,
     sensor: Annotated[str, typer.Option(help=SENSOR_HELP)] = "ideal",
     out: Annotated[pathlib.Path | None, typer.Option(help="output folder")] = None,
+    force: Annotated[bool, typer.Option(help="discard other results in --out")] = False,
 ) -> None:
     """Run one trial; record it (trial.json, views.csv, run.json, views.npz), then draw
     every view and a top-down map from those files (`gsnbv report DIR` redraws them)."""
@@ -187,7 +209,9 @@ def run(
     cfg = base.preset(preset, planner=planner, sensor=sensor, detector=sensor)
     if not noise:
         cfg = dataclasses.replace(cfg, params=cfg.params.replace(noise_on=0.0))
-    out_dir = io.prepare_out_dir(out or _stamped(f"{planner}-{loaded.name}-seed{seed}"))
+    name = f"{planner}-{loaded.name}-seed{seed}"
+    what = {"planner": planner, "seed": seed, "noise": noise, "sensor": sensor}
+    out_dir = _claim(out or _stamped(name), "run", name, preset, force, path, **what)
     command = " ".join(["gsnbv", *sys.argv[1:]])
     print(
         f"compiling {planner} for one trial on {loaded.name} ({preset} preset): {COMPILE_NOTE} ...",
@@ -323,6 +347,10 @@ def bench(
         int | None,
         typer.Option("--scenes", help="with --suite: its first N scenes (manifest order)"),
     ] = None,
+    track: Annotated[
+        str | None,
+        typer.Option(help="with --suite: only the scenes of this track (docs/suites.md)"),
+    ] = None,
     suites_dir: Annotated[
         pathlib.Path, typer.Option(help="where suite files and built suites live")
     ] = suite_mod.SUITES_DIR,
@@ -336,8 +364,8 @@ def bench(
     variant: Annotated[
         str,
         typer.Option(
-            help="paper: the paper's text; authors: every flag of the authors' code on "
-            "(docs/planners.md)"
+            help="paper: the paper's text; authors: every flag of the authors' code on; "
+            "authors-gsnbv: GS-NBV's two of them (docs/planners.md)"
         ),
     ] = "paper",
     sensor: Annotated[str, typer.Option(help=SENSOR_HELP)] = "ideal",
@@ -366,11 +394,24 @@ def bench(
         raise UserError("--scenes needs --suite")
     if suite is not None and scene_file:
         raise UserError("give either --suite or --scene, not both")
+    if track is not None and suite is None:
+        raise UserError("--track needs --suite")
+    suite_params: dict[str, float] = {}
     if suite is not None:
-        files, best, strata, order = suite_mod.study_scenes(suite, n_scenes, suites_dir)
-        scenes = spec.SceneSpec(
-            files=files, oracle_s_pick=best, strata=strata, suite=suite, strata_order=order
+        on = suite_mod.suite_study(
+            suite, n_scenes, suites_dir, "quick" if quick else "paper", track
         )
+        scenes = spec.SceneSpec(
+            files=on.files,
+            oracle_s_pick=on.oracle_s_pick,
+            strata=on.strata,
+            suite=suite,
+            strata_order=on.strata_order,
+            tracks=on.tracks if any(on.tracks) else (),
+            track_order=on.track_order if any(on.tracks) else (),
+            oracle_preset=on.oracle_preset,
+        )
+        suite_params = on.params
     elif scene_file:
         scenes = spec.SceneSpec(files=tuple(str(f) for f in _scene_files(scene_file)))
     else:
@@ -381,7 +422,14 @@ def bench(
     if variant not in VARIANTS:
         raise UserError(f"--variant must be one of {', '.join(VARIANTS)}, got {variant!r}")
     study, text = spec.study_spec(
-        names, scenes, trials, preset, noise, static=VARIANTS[variant], sensor=sensor
+        names,
+        scenes,
+        trials,
+        preset,
+        noise,
+        static=VARIANTS[variant],
+        sensor=sensor,
+        params=suite_params,
     )
     stem = f"suite-{suite}" if suite is not None else "paper"
     out_dir = out or _stamped(f"{stem}-{'quick-' if quick else ''}{_device()}")

@@ -3,6 +3,7 @@ nothing written and nothing already written lost. Ctrl-C: exit 130, parts kept."
 
 from __future__ import annotations
 
+import json
 import os
 import pathlib
 import signal
@@ -268,3 +269,61 @@ def test_a_repeated_group_or_planner_is_refused_as_a_duplicate(flag, value, key,
     code, lines = _cli(["bench", flag, value, "--trials", "1", "--out", str(out)], capsys)
     assert code == 2 and len(lines) == 1 and key in lines[0], lines
     assert not out.exists()
+
+
+# Output folders: run and scene claim theirs like bench and sweep (folder.claim_folder).
+
+
+def _result_folder(root: pathlib.Path, kind: str) -> pathlib.Path:
+    """A folder as each command leaves it (its marker files and state.json)."""
+    out = root / kind
+    out.mkdir()
+    files = {
+        "study": ["manifest.json", "study.json", "trials.csv"],
+        "sweep": ["manifest.json", "sweep.toml", "trials.csv"],
+        "run": ["trial.json", "run.json", "views.csv"],
+        "legacy": ["manifest.json", "trials.csv"],  # written before folders were claimed
+    }[kind]
+    for name in files:
+        (out / name).write_text(f"{kind} {name}\n")
+    if kind != "legacy":
+        state = {"kind": kind, "name": f"my-{kind}", "hash": "0" * 64, "preset": "quick"}
+        (out / folder.STATE_FILE).write_text(json.dumps(state))
+    return out
+
+
+def _snapshot(path: pathlib.Path) -> dict[str, bytes]:
+    return {p.name: p.read_bytes() for p in sorted(path.iterdir())}
+
+
+@pytest.mark.parametrize(
+    "command, kind, said",
+    [
+        (["run", "--quick"], "study", "holds a study (my-study, preset quick), not a `gsnbv run`"),
+        (["run", "--quick"], "sweep", "holds a sweep (my-sweep, preset quick)"),
+        (["run", "--quick"], "run", "holds a run of a different run definition (my-run"),
+        (["scene", "--quick"], "study", "holds a study (my-study, preset quick), not a `gsnbv"),
+        (["scene", "--quick"], "run", "holds a `gsnbv run` trial (my-run, preset quick)"),
+        (["scene", "--quick"], "legacy", "not empty: holds a study or a sweep (manifest.json)"),
+        (["bench", "--quick", "--trials", "1"], "run", "holds a `gsnbv run` trial (my-run"),
+    ],
+)
+def test_run_and_scene_refuse_another_results_folder_saying_what_is_there(
+    command, kind, said, tmp_path, capsys
+):
+    out = _result_folder(tmp_path, kind)
+    before = _snapshot(out)
+    code, lines = _cli([*command, "--out", str(out)], capsys)
+    assert code == 2 and len(lines) == 1 and said in lines[0], lines
+    assert "--force" in lines[0] and _snapshot(out) == before  # nothing lost
+
+
+def test_force_clears_another_results_folder_and_the_same_run_keeps_its_own(tmp_path):
+    state = {"kind": "run", "name": "r", "hash": "1" * 64, "preset": "quick"}
+    out = _result_folder(tmp_path, "study")
+    (out / "notes.txt").write_text("mine")
+    folder.claim_folder(out, state, force=True)
+    assert sorted(p.name for p in out.iterdir()) == ["notes.txt", folder.STATE_FILE]
+    (out / "trial.json").write_text("{}")  # the run's own file, then the same run again
+    folder.claim_folder(out, state, force=False)
+    assert (out / "trial.json").is_file()

@@ -31,9 +31,10 @@ def state_of(spec) -> dict:
 
 
 def read_state(out_dir: pathlib.Path) -> dict | None:
-    for name in (STATE_FILE, LEGACY_STATE_FILE):
-        if (out_dir / name).is_file():
-            return json.loads((out_dir / name).read_text())
+    if (out_dir / STATE_FILE).is_file():
+        return json.loads((out_dir / STATE_FILE).read_text())
+    if (out_dir / LEGACY_STATE_FILE).is_file():  # only sweeps wrote it, with no kind
+        return {"kind": "sweep", **json.loads((out_dir / LEGACY_STATE_FILE).read_text())}
     return None
 
 
@@ -42,31 +43,68 @@ def prepare_folder(spec, text: str, spec_file: str, out_dir: pathlib.Path, force
 
     Call it only once every input is checked: a refused run must leave no claim.
     """
-    out_dir = io.prepare_out_dir(out_dir)
-    state = state_of(spec)
-    old = read_state(out_dir)
-    if old is not None:
-        same = all(old.get(k) == state[k] for k in ("name", "hash", "preset"))
-        if not same and not force:
-            what = "preset" if old.get("hash") == state["hash"] else f"{spec.kind} definition"
-            raise FolderStateError(
-                f"--out {out_dir}: holds a run of a different {what} ({old.get('name')}, "
-                f"preset {old.get('preset')}); use --force to discard it, or another --out"
-            )
-        if not same:
-            clear_folder(out_dir)
-    else:
-        leftovers = [p.name for p in out_dir.iterdir() if not p.name.startswith(".")]
-        if leftovers and not force:
-            raise FolderStateError(
-                f"--out {out_dir}: not empty and not a run folder ({leftovers[0]}, ...); "
-                "use --force or another --out"
-            )
-        if leftovers:
-            clear_folder(out_dir)
+    out_dir = claim_folder(out_dir, state_of(spec), force)
     io.atomic_write_text(out_dir / spec_file, text)
+
+
+# What a folder of no state.json holds, by the file each command writes.
+MARKERS = (
+    ("trial.json", "a `gsnbv run` trial"),
+    ("scene.json", "a `gsnbv scene` record"),
+    ("sweep.toml", "a sweep"),
+    ("study.json", "a study"),
+    ("manifest.json", "a study or a sweep"),
+    ("family.json", "a scene family"),
+)
+KIND_NAMES = {
+    "study": "a study",
+    "sweep": "a sweep",
+    "run": "a `gsnbv run` trial",
+    "scene": "a `gsnbv scene` record",
+}
+
+
+def holds(out_dir: pathlib.Path, old: dict | None) -> str:
+    """What a folder holds, in words, for a refusal."""
+    if old is not None:
+        kind, name = old.get("kind"), old.get("name")
+        what = KIND_NAMES.get(kind, f"a {kind} run")
+        return f"{what} ({'' if name == kind else f'{name}, '}preset {old.get('preset')})"
+    names = sorted(p.name for p in out_dir.iterdir() if not p.name.startswith("."))
+    found = [(f, what) for f, what in MARKERS if f in names]
+    return f"{found[0][1]} ({found[0][0]})" if found else f"{names[0]}, ..."
+
+
+def claim_folder(out_dir: pathlib.Path, state: dict, force: bool) -> pathlib.Path:
+    """Make ``out_dir`` the folder of the run ``state`` names (kind, name, hash, preset).
+
+    The same run's folder is kept (it resumes); any other non-empty folder is refused,
+    saying what it holds, unless ``force``, which clears what runs wrote there. Every
+    command that writes a results folder claims it here.
+    """
+    out_dir = io.prepare_out_dir(out_dir)
+    old = read_state(out_dir)
+    same = old is not None and all(old.get(k) == v for k, v in state.items())
+    busy = old is not None or any(not p.name.startswith(".") for p in out_dir.iterdir())
+    if busy and not same:
+        if not force:
+            raise FolderStateError(f"--out {out_dir}: {_refusal(out_dir, old, state)}")
+        clear_folder(out_dir)
     io.write_json(out_dir / STATE_FILE, state)
     (out_dir / LEGACY_STATE_FILE).unlink(missing_ok=True)
+    return out_dir
+
+
+def _refusal(out_dir: pathlib.Path, old: dict | None, state: dict) -> str:
+    fix = "use --force to discard it, or another --out"
+    if old is None:
+        return f"not empty: holds {holds(out_dir, None)}; {fix}"
+    if old.get("kind") != state["kind"]:
+        return f"holds {holds(out_dir, old)}, not {KIND_NAMES[state['kind']]}; {fix}"
+    what = "preset" if old.get("hash") == state["hash"] else f"{state['kind']} definition"
+    return (
+        f"holds a run of a different {what} ({old.get('name')}, preset {old.get('preset')}); {fix}"
+    )
 
 
 def clear_folder(out_dir: pathlib.Path) -> None:
@@ -81,6 +119,19 @@ def clear_folder(out_dir: pathlib.Path) -> None:
         SESSIONS_FILE,
         STATE_FILE,
         LEGACY_STATE_FILE,
+        "study.json",
+        "sweep.toml",
+        "family.json",
+        # gsnbv run's and gsnbv scene's files, and the report page
+        "trial.json",
+        "run.json",
+        "views.npz",
+        "scene.json",
+        "scene.npz",
+        "stats.json",
+        "path.xml",
+        "replay.gif",
+        "index.html",
     ):
         for path in out_dir.glob(pattern):
             path.unlink()
