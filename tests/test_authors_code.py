@@ -22,6 +22,9 @@ def test_every_flag_is_off_by_default_and_the_variant_turns_them_on():
     assert set(config.AUTHORS_CODE) <= {f.name for f in dataclasses.fields(defaults)}
     assert not any(getattr(defaults, name) for name in config.AUTHORS_CODE)
     assert all(config.AUTHORS_CODE.values())
+    # GS-NBV's two (measured apart: each is its own flag), owned by the planner.
+    for name in ("rear_arc_fixed", "gsnbv_discard_low_gain", "gsnbv_stop_on_empty_queue"):
+        assert name in config.AUTHORS_CODE and config.static_owner(name) == "gsnbv"
 
 
 def test_dfmin_over_the_contour_only():

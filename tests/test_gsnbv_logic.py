@@ -5,12 +5,15 @@ The ring (``gsnbv.ring_samples``: geometry, filters, IK) and the gain
 stubs, so a plan call sees a known ring of candidate points and a known gain per
 point, and every expectation below is computed independently in numpy or by hand:
 the utility U = G exp(-λ d) and its arg-max (with the sign of λ), the queue's
-refresh of the motion factor from the new camera (gains kept), the g_min filter,
-the resampling offsets ½, ¼, ¾, ⅛ of a spacing and the no-candidate outcome.
+refresh of the motion factor from the new camera (gains kept), zero-gain candidates
+queued and ranked below every positive one, the resampling offsets ½, ¼, ¾, ⅛ of a
+spacing, the camera staying when nothing is left to choose, and the authors' code's
+two flags (the g_min filter, the trial ending on an empty queue).
 """
 
 from __future__ import annotations
 
+import dataclasses
 from fractions import Fraction
 
 import jax
@@ -26,6 +29,15 @@ from gsnbv_jax.types import Pose
 
 N_SAMPLES = 4  # SPEC's n
 STATIC = config.StaticConfig(samples_per_iteration=N_SAMPLES, resample_tries=4)
+
+
+def flagged(discard: bool = False, stop: bool = False) -> config.StaticConfig:
+    """STATIC with the authors' code's GS-NBV flags (both, with g_min 0: the old default)."""
+    return dataclasses.replace(
+        STATIC, gsnbv_discard_low_gain=discard, gsnbv_stop_on_empty_queue=stop
+    )
+
+
 EYE = np.eye(3, dtype=np.float32)
 
 
@@ -59,14 +71,15 @@ def stub_ring(points: np.ndarray) -> gsnbv.RingSamples:
 class Stubbed:
     """A GS-NBV planner whose ring and per-point gains are given (monkeypatched)."""
 
-    def __init__(self, monkeypatch, points: np.ndarray, gains: np.ndarray):
+    def __init__(self, monkeypatch, points, gains, static=STATIC, ring=None):
         self.points = np.asarray(points, np.float32)
+        self.static = static
         self.set_gains(monkeypatch, gains)
-        ring = stub_ring(self.points)
+        ring = stub_ring(self.points) if ring is None else ring
         monkeypatch.setattr(gsnbv, "ring_samples", lambda ctx, obs, params: ring)
         monkeypatch.setattr(line_of_sight, "semantic_targets", lambda *a: None)
         monkeypatch.setattr(voxel_map, "occupied", lambda *a: None)
-        planner = gsnbv.make(base.PlanContext(static=STATIC, grid=None, arm=None))
+        planner = gsnbv.make(base.PlanContext(static=static, grid=None, arm=None))
         self.init = planner.init
         self.capacity = planner.candidate_capacity
 
@@ -79,13 +92,20 @@ class Stubbed:
             return table[jnp.argmin(jnp.linalg.norm(pts - pose.position[None], axis=1))]
 
         monkeypatch.setattr(line_of_sight, "semantic_gain", gain)
-        planner = gsnbv.make(base.PlanContext(static=STATIC, grid=None, arm=None))
+        planner = gsnbv.make(base.PlanContext(static=self.static, grid=None, arm=None))
         self.plan = jax.jit(planner.plan)  # a fresh trace sees the new table
 
     def index_of(self, position) -> int:
         d = np.linalg.norm(self.points - np.asarray(position), axis=1)
         assert d.min() < 1e-6, "not a ring point"
         return int(np.argmin(d))
+
+    def first_plan(self, camera, params):
+        """(PlanResult, state) of the first plan call from ``camera``, as numpy."""
+        obs = observation(camera)
+        state = self.init(jax.random.key(0), obs, params)
+        result, state = self.plan(jax.random.key(0), state, obs, None, params)
+        return jax.tree.map(np.asarray, result), state
 
 
 def observation(camera) -> base.Observation:
@@ -172,7 +192,100 @@ def test_queue_refreshes_motion_from_the_new_camera_and_keeps_gains(monkeypatch)
     np.testing.assert_allclose(np.sort(np.asarray(state2.queue.gain)[remaining]), [0.5, 0.9])
 
 
-# ----------------------------------------------------------------------------- g_min
+# ----------------------------------------------------------------------------- zero gain
+
+
+def queue_of(gains, positions, valid) -> gsnbv.Queue:
+    n = len(gains)
+    return gsnbv.Queue(
+        position=jnp.asarray(positions, jnp.float32),
+        rotation=jnp.tile(jnp.asarray(EYE), (n, 1, 1)),
+        q=jnp.zeros((n, 6)),
+        gain=jnp.asarray(gains, jnp.float32),
+        valid=jnp.asarray(valid, bool),
+    )
+
+
+# Slots 0-5 on +x at 0.1..0.6 m from the camera at the origin (λ = -1: farther is better).
+SLOTS = np.array([[0.1 * (k + 1), 0.0, 0.0] for k in range(6)], np.float32)
+
+
+@pytest.mark.parametrize(
+    "gains, valid, lam, best",
+    [
+        # U = G e^d: 0.5 e^0.1 = 0.55 < 0.45 e^0.3 = 0.61; the invalid slot 5 is ignored.
+        ([0.5, 0.0, 0.45, 0.0, 0.0, 99.0], [1, 1, 1, 1, 1, 0], -1.0, 2),
+        # 0.1 e^0.2 = 0.12 outranks the zero gains, whose motion factors are e^0.1..e^0.6.
+        ([0.0, 0.1, 0.0, 0.0, 0.0, 0.0], [1, 1, 1, 1, 1, 1], -1.0, 1),
+        # No positive gain: the largest motion factor, e^0.5 (slot 4; slot 5 is invalid) ...
+        ([0.0] * 6, [1, 1, 1, 1, 1, 0], -1.0, 4),
+        # ... or e^-0.2 with λ = +1 (slot 1; slot 0 is invalid) ...
+        ([0.0] * 6, [0, 1, 1, 1, 1, 1], 1.0, 1),
+        # ... and with λ = 0 every factor is 1: the lowest valid slot.
+        ([0.0] * 6, [0, 0, 1, 1, 1, 1], 0.0, 2),
+        # Equal utilities: the lowest slot.
+        ([0.0, 0.3, 0.0, 0.3, 0.0, 0.0], [1, 1, 1, 1, 1, 1], 0.0, 1),
+    ],
+)
+def test_select_best_ranks_positive_gains_first(gains, valid, lam, best):
+    params = base.default_params().replace_dotted({"gsnbv.motion_lambda": lam})
+    index, found = gsnbv.select_best(queue_of(gains, SLOTS, valid), jnp.zeros(3), params)
+    assert bool(found) and int(index) == best
+
+
+def test_select_best_on_an_empty_queue_finds_nothing():
+    queue = queue_of([1.0] * 6, SLOTS, [0] * 6)
+    _, found = gsnbv.select_best(queue, jnp.zeros(3), base.default_params())
+    assert not bool(found)
+
+
+@pytest.mark.parametrize("lam, expected", [(-1.0, 3), (1.0, 0), (0.0, 0)])
+def test_zero_gain_candidates_are_queued_and_the_farthest_is_chosen(monkeypatch, lam, expected):
+    # Four zero-gain samples at 0.2..0.8 m: all join the queue; with no positive gain the
+    # largest motion factor e^(-λ d) wins (λ = 0: all 1, the lowest slot, ring index 0).
+    points = line_ring(4, origin=(0.2, 0.0, 0.5))
+    planner = Stubbed(monkeypatch, points, np.zeros(4))
+    params = base.default_params().replace_dotted({"gsnbv.motion_lambda": lam})
+    result, state = planner.first_plan([0.0, 0.0, 0.5], params)
+    status = result.info.status[:N_SAMPLES]
+    assert status[expected] == base.CAND_CHOSEN
+    assert np.all(np.delete(status, expected) == base.CAND_QUEUED)
+    assert np.all(result.info.status[N_SAMPLES:] == base.CAND_EMPTY)  # no re-sampling
+    assert bool(result.moved) and int(result.failure) == base.OK
+    assert planner.index_of(result.pose.position) == expected
+    assert int(result.q[0]) == expected
+    assert int(np.asarray(state.queue.valid).sum()) == 3
+
+
+def test_a_positive_gain_outranks_zero_gains_that_move_farther(monkeypatch):
+    # Only the nearest sample (0.2 m) sees anything: U = 0.1 e^0.2 = 0.12, below the motion
+    # factors e^0.4..e^0.8 of the zero-gain samples, which still rank below it.
+    points = line_ring(4, origin=(0.2, 0.0, 0.5))
+    planner = Stubbed(monkeypatch, points, np.array([0.1, 0.0, 0.0, 0.0]))
+    params = base.default_params()
+    result, state = planner.first_plan([0.0, 0.0, 0.5], params)
+    assert planner.index_of(result.pose.position) == 0
+    np.testing.assert_array_equal(
+        result.info.status[:N_SAMPLES], [base.CAND_CHOSEN] + [base.CAND_QUEUED] * 3
+    )
+    # Next iteration nothing new joins (every sample was sampled before): the zero-gain
+    # item farthest from the new camera (0.2, 0, 0.5), ring index 3 at 0.6 m, is chosen.
+    obs = observation(result.pose.position)
+    second, _ = planner.plan(jax.random.key(1), state, obs, None, params)
+    assert np.all(np.asarray(second.info.status)[:N_SAMPLES] == base.CAND_SIMILAR)
+    assert planner.index_of(second.pose.position) == 3 and int(second.failure) == base.OK
+
+
+# ----------------------------------------------------------------------------- g_min (flag)
+
+
+def test_g_min_is_the_authors_10_bits_and_read_only_under_the_flag(monkeypatch):
+    assert float(base.default_params().gsnbv.gain_min) == 10.0
+    points = line_ring(4, origin=(0.2, 0.0, 0.5))
+    planner = Stubbed(monkeypatch, points, np.array([12.0, 9.0, 10.0, 0.0]))
+    result, _ = planner.first_plan([0.0, 0.0, 0.5], base.default_params())
+    status = result.info.status[:N_SAMPLES]
+    assert np.all((status == base.CAND_QUEUED) | (status == base.CAND_CHOSEN))
 
 
 @pytest.mark.parametrize(
@@ -180,17 +293,15 @@ def test_queue_refreshes_motion_from_the_new_camera_and_keeps_gains(monkeypatch)
     [
         (0.0, [0.0, 0.3, 0.0, 0.2], [1, 3]),  # G = 0 (nothing visible) is dropped at g_min = 0
         (0.5, [1.0, 0.5, 0.51, 0.2], [0, 2]),  # G = g_min is dropped: strictly greater stays
-        (10.0, [12.0, 9.0, 10.0, 11.0], [0, 3]),  # the implementation's 10 bits
+        (10.0, [12.0, 9.0, 10.0, 11.0], [0, 3]),  # the authors' 10 bits
     ],
 )
 def test_g_min_discards_candidates_at_or_below_it(monkeypatch, g_min, gains, queued):
     points = line_ring(4, origin=(0.2, 0.0, 0.5))
-    planner = Stubbed(monkeypatch, points, np.asarray(gains))
+    planner = Stubbed(monkeypatch, points, np.asarray(gains), static=flagged(discard=True))
     params = base.default_params().replace_dotted({"gsnbv.gain_min": g_min})
-    obs = observation([0.0, 0.0, 0.5])
-    state = planner.init(jax.random.key(0), obs, params)
-    result, state = planner.plan(jax.random.key(0), state, obs, None, params)
-    status = np.asarray(result.info.status)[:N_SAMPLES]
+    result, state = planner.first_plan([0.0, 0.0, 0.5], params)
+    status = result.info.status[:N_SAMPLES]
     kept = np.nonzero((status == base.CAND_QUEUED) | (status == base.CAND_CHOSEN))[0]
     np.testing.assert_array_equal(kept, queued)
     low = np.setdiff1d(np.arange(4), queued)
@@ -245,8 +356,9 @@ def test_empty_queue_resamples_at_each_offset_in_turn(monkeypatch):
     assert all(8 not in idx for idx in per_try[:4])
     gains = np.zeros(count)
     gains[8] = 1.0
-    planner = Stubbed(monkeypatch, points, gains)
-    params = base.default_params()
+    # Re-sampling needs an empty queue: zero gains are discarded only under the flag.
+    planner = Stubbed(monkeypatch, points, gains, static=flagged(discard=True))
+    params = base.default_params().replace_dotted({"gsnbv.gain_min": 0.0})
     obs = observation([0.0, 5.0, 0.5])  # far from every ring point
     state = planner.init(jax.random.key(0), obs, params)
     result, _ = planner.plan(jax.random.key(0), state, obs, None, params)
@@ -269,19 +381,53 @@ def test_empty_queue_resamples_at_each_offset_in_turn(monkeypatch):
     assert bool(result.moved) and int(result.failure) == base.OK
 
 
-def test_no_gain_anywhere_is_no_candidate(monkeypatch):
+def test_no_gain_anywhere_is_no_candidate_under_both_flags(monkeypatch):
+    # The old default: zero gains discarded (g_min 0), the empty queue ends the trial.
     count = 23
     points = line_ring(count)
-    planner = Stubbed(monkeypatch, points, np.zeros(count))
-    params = base.default_params()
+    planner = Stubbed(monkeypatch, points, np.zeros(count), static=flagged(True, True))
+    params = base.default_params().replace_dotted({"gsnbv.gain_min": 0.0})
     camera = np.array([0.0, 5.0, 0.5], np.float32)
-    obs = observation(camera)
-    state = planner.init(jax.random.key(0), obs, params)
-    result, state = planner.plan(jax.random.key(0), state, obs, None, params)
-    status = np.asarray(result.info.status)
+    result, state = planner.first_plan(camera, params)
+    status = result.info.status
     assert not np.any((status == base.CAND_QUEUED) | (status == base.CAND_CHOSEN))
     assert np.all(status != base.CAND_EMPTY)  # all five samplings ran
     assert int(result.failure) == base.NO_CANDIDATE and not bool(result.moved)
-    np.testing.assert_array_equal(np.asarray(result.pose.position), camera)
-    np.testing.assert_array_equal(np.asarray(result.q), np.full(6, -1.0))
+    np.testing.assert_array_equal(result.pose.position, camera)
+    np.testing.assert_array_equal(result.q, np.full(6, -1.0))
+    assert not np.asarray(state.queue.valid).any()
+
+
+def crowded_ring() -> np.ndarray:
+    """Nine ring points 1 cm apart, every one within 0.1 m of CROWD_CAMERA."""
+    return line_ring(9, spacing=0.01, origin=(0.0, 0.0, 0.5))
+
+
+CROWD_CAMERA = np.array([0.04, 0.0, 0.52], np.float32)
+
+
+def no_usable_point(points) -> gsnbv.RingSamples:
+    ring = stub_ring(points)
+    return ring._replace(usable=jnp.zeros(len(points), bool), count=jnp.asarray(0, jnp.int32))
+
+
+@pytest.mark.parametrize(
+    "stop, failure", [(False, base.STAYED), (True, base.NO_CANDIDATE)], ids=["paper", "stop_flag"]
+)
+@pytest.mark.parametrize("why", ["similar", "unusable"])
+def test_empty_queue_after_every_try_stays_or_ends(monkeypatch, stop, failure, why):
+    # Every sample is within the dissimilarity radius of the camera (or the ring has no
+    # usable point), though each would see plenty: the queue stays empty after all five
+    # samplings. The paper keeps the camera (it senses again and plans anew); the
+    # authors' code ends the trial.
+    points = crowded_ring()
+    ring = no_usable_point(points) if why == "unusable" else None
+    planner = Stubbed(monkeypatch, points, np.full(9, 50.0), static=flagged(stop=stop), ring=ring)
+    result, state = planner.first_plan(CROWD_CAMERA, base.default_params())
+    dropped = base.CAND_SIMILAR if why == "similar" else base.CAND_UNREACHABLE
+    assert np.all(result.info.status == dropped)  # all five samplings ran
+    assert int(result.failure) == failure and not bool(result.moved)
+    np.testing.assert_array_equal(result.pose.position, CROWD_CAMERA)
+    np.testing.assert_array_equal(result.pose.rotation, EYE)
+    np.testing.assert_array_equal(result.q, np.full(6, -1.0))
     assert not np.asarray(state.queue.valid).any()

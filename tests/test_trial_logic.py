@@ -1,11 +1,12 @@
 """The trial loop's bookkeeping (Alg. 1, SPEC §5 and §8) on scripted observations.
 
 A stub planner moves the camera 1 m along +x per call (so a pose tells which view it
-is) and can answer "no candidate" or "IK failed" at a chosen call; a stub sense
+is) and can answer "no candidate", "IK failed" or "stayed" at a chosen call; a stub sense
 returns a perception whose s_pick follows a script per view; rendering, the map
 update and the arm are stubbed out. Then: success = a pickable view (s_pick > 0.9)
 within max_iterations; iterations = planner calls before the pickable view (0 when
-the initial view is pickable); a trial ends without a new view on "no candidate".
+the initial view is pickable); a trial ends without a new view on "no candidate"; on
+"stayed" it senses again where it stands and goes on.
 """
 
 from __future__ import annotations
@@ -192,3 +193,20 @@ def test_failed_ik_keeps_the_camera_and_counts_the_iteration(scripted):
     # ... but an earlier failed IK does not.
     result, _, _ = scripted([0.1] * 4, max_iterations=3, failure_at={1: base.IK_FAILED})
     assert int(result.failure) == base.MAX_ITERATIONS
+
+
+def test_a_stay_keeps_the_pose_takes_a_new_view_and_the_trial_goes_on(scripted):
+    # GS-NBV's empty queue (SPEC §5): calls 2 and 4 choose nothing. The camera stays,
+    # senses again at the same pose, and the trial runs to its budget; a stay at the last
+    # call is not an IK failure.
+    script = [0.1, 0.2, 0.3, 0.99]
+    stays = {2: base.STAYED, 4: base.STAYED}
+    result, log, calls = scripted(script, max_iterations=4, failure_at=stays)
+    assert calls == 4 and log.taken.all()
+    np.testing.assert_array_equal(log.moved, [False, True, False, True, False])
+    np.testing.assert_allclose(log.position[2], log.position[1])
+    np.testing.assert_allclose(log.position[4], log.position[3])
+    np.testing.assert_allclose(log.position[4] - log.position[0], 2 * STEP, atol=1e-6)
+    np.testing.assert_allclose(log.s_pick, [0.1, 0.2, 0.2, 0.3, 0.3], rtol=1e-6)
+    assert not bool(result.success) and int(result.iterations) == 4
+    assert base.FAILURE_NAMES[int(result.failure)] == "max_iterations"

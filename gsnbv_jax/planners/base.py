@@ -36,6 +36,10 @@ from gsnbv_jax.types import Pose, Scene
 # Why a trial or a candidate ended (trial failure reasons of DESIGN.md's schema).
 OK, MAX_ITERATIONS, NO_CANDIDATE, IK_FAILED = 0, 1, 2, 3
 FAILURE_NAMES = ("", "max_iterations", "no_candidate", "ik")
+# A plan's outcome only, never a trial's (so not in FAILURE_NAMES): nothing chosen, the
+# camera stays, senses again and plans anew next iteration; the trial goes on to
+# max_iterations (GS-NBV's empty queue, SPEC §5).
+STAYED = 4
 
 # Candidate status codes in the per-iteration log (why each was kept or dropped).
 CAND_EMPTY, CAND_QUEUED, CAND_CHOSEN, CAND_UNREACHABLE, CAND_SIMILAR, CAND_LOW_GAIN = range(6)
@@ -78,7 +82,8 @@ class PlanResult(NamedTuple):
     pose: Pose
     q: Float[Array, " 6"]
     moved: Bool[Array, ""]  # False: the camera stays (IK failed or nothing chosen)
-    failure: Int[Array, ""]  # OK, NO_CANDIDATE (the trial ends) or IK_FAILED (it goes on)
+    # OK, NO_CANDIDATE (the trial ends), IK_FAILED or STAYED (the camera stays, it goes on)
+    failure: Int[Array, ""]
     info: PlanInfo
 
 

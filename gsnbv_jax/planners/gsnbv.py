@@ -3,8 +3,10 @@
 Every iteration the ring is rebuilt around the current fruit estimate; the rear
 arc and the arcs between each view's obstacle points are excluded; the rest is
 filtered by reach and batched IK; n points are sampled at equal arc spacing,
-dissimilar ones are scored by G_sem and queued, and the queue's best utility
-(motion factor refreshed, gain not re-evaluated) is the next view.
+dissimilar ones are scored by G_sem and queued (zero gains too), and the queue's best
+(``select_best``: motion factor refreshed, gain not re-evaluated) is the next view.
+An empty queue after re-sampling keeps the camera (``base.STAYED``). Two flags give
+the authors' code: ``gsnbv_discard_low_gain`` and ``gsnbv_stop_on_empty_queue``.
 """
 
 from __future__ import annotations
@@ -33,7 +35,8 @@ class GsnbvParams:
     ring_radius: jax.Array = knob(0.21, 0.05, 0.6, was="ring_radius", unit="m")
     rear_arc_deg: jax.Array = knob(90.0, 0.0, 359.0, was="rear_arc_deg", unit="deg")
     motion_lambda: jax.Array = knob(-1.0, -20.0, 20.0, was="motion_lambda", unit="1/m")
-    gain_min: jax.Array = knob(0.0, 0.0, 1e9, was="gain_min", unit="bits")
+    # Read only under StaticConfig.gsnbv_discard_low_gain: the authors' code's 10 bits.
+    gain_min: jax.Array = knob(10.0, 0.0, 1e9, was="gain_min", unit="bits")
     dissimilarity_radius: jax.Array = knob(0.1, 0.0, 1.0, was="dissimilarity_radius", unit="m")
     # n as a traced count under StaticConfig.samples_per_iteration (0 = all of it), so a
     # sweep over n shares one compile.
@@ -167,6 +170,47 @@ def _push(queue: Queue, items: Queue) -> Queue:
     return Queue(*(pick(o, n) for o, n in zip(queue, items, strict=True)))
 
 
+def select_best(
+    queue: Queue, current: Float[Array, " 3"], params: Params
+) -> tuple[Int[Array, ""], Bool[Array, ""]]:
+    """(slot, found): the next best view among the queue's valid items (SPEC §5).
+
+    Every positive gain ranks above every zero gain: among positive gains the arg-max of
+    U = G_sem exp(-λ d); with none, the largest motion factor exp(-λ d). Ties go to the
+    lowest slot (items are queued in arc order).
+    """
+    motion = base.motion_factor(queue.position, current, params.gsnbv.motion_lambda)
+    positive = queue.valid & (queue.gain > 0)
+    # Scores compare within one tier only: the tier is picked first, so U and the bare
+    # motion factor never compete.
+    score = jnp.where(
+        jnp.any(positive),
+        jnp.where(positive, queue.gain * motion, -jnp.inf),
+        jnp.where(queue.valid, motion, -jnp.inf),
+    )
+    return jnp.argmax(score), jnp.any(queue.valid)
+
+
+def candidate_status(
+    exists: Bool[Array, " n"], dissimilar: Bool[Array, " n"], low_gain: Bool[Array, " n"]
+) -> Int[Array, " n"]:
+    """Why each sample was kept or dropped (base.CAND_*), first reason first."""
+    return jnp.where(
+        ~exists,
+        base.CAND_UNREACHABLE,
+        jnp.where(
+            ~dissimilar,
+            base.CAND_SIMILAR,
+            jnp.where(low_gain, base.CAND_LOW_GAIN, base.CAND_QUEUED),
+        ),
+    ).astype(jnp.int32)
+
+
+def empty_queue_failure(static: StaticConfig) -> int:
+    """Nothing to choose: the paper stays and plans anew; the authors' code ends the trial."""
+    return base.NO_CANDIDATE if static.gsnbv_stop_on_empty_queue else base.STAYED
+
+
 def make(ctx: base.PlanContext) -> base.Planner:
     static = ctx.static
     n = static.samples_per_iteration
@@ -231,24 +275,23 @@ def make(ctx: base.PlanContext) -> base.Planner:
                     targets, blocking, ctx.grid, Pose(p, r), static, params
                 )
             )(positions, rotations)
-            keep = similar_ok & (gains > params.gsnbv.gain_min)
-            utilities = gains * base.motion_factor(positions, current, params.gsnbv.motion_lambda)
-            status = jnp.where(
-                ~exists,
-                base.CAND_UNREACHABLE,
-                jnp.where(
-                    ~similar_ok,
-                    base.CAND_SIMILAR,
-                    jnp.where(keep, base.CAND_QUEUED, base.CAND_LOW_GAIN),
-                ),
+            # The paper discards nothing for its gain; the authors' code keeps G > g_min
+            # only (written as the old code's test, so a NaN gain is dropped as before).
+            low_gain = (
+                ~(gains > params.gsnbv.gain_min)
+                if static.gsnbv_discard_low_gain
+                else jnp.zeros(n, bool)
             )
+            keep = similar_ok & ~low_gain
+            utilities = gains * base.motion_factor(positions, current, params.gsnbv.motion_lambda)
+            status = candidate_status(exists, similar_ok, low_gain)
             queue = _push(queue, Queue(positions, rotations, ring.ik.q[idx], gains, keep))
             sl = t * n
             info = base.PlanInfo(
                 positions=jax.lax.dynamic_update_slice(info.positions, positions, (sl, 0)),
                 gains=jax.lax.dynamic_update_slice(info.gains, gains, (sl,)),
                 utilities=jax.lax.dynamic_update_slice(info.utilities, utilities, (sl,)),
-                status=jax.lax.dynamic_update_slice(info.status, status.astype(jnp.int32), (sl,)),
+                status=jax.lax.dynamic_update_slice(info.status, status, (sl,)),
             )
             return t + 1, queue, history, history_valid, info
 
@@ -260,11 +303,7 @@ def make(ctx: base.PlanContext) -> base.Planner:
         carry = try_once(carry)  # the first sampling always runs
         _, queue, history, history_valid, info = jax.lax.while_loop(need_more, try_once, carry)
 
-        utility = queue.gain * base.motion_factor(
-            queue.position, current, params.gsnbv.motion_lambda
-        )
-        best = jnp.argmax(jnp.where(queue.valid, utility, -jnp.inf))
-        found = jnp.any(queue.valid)
+        best, found = select_best(queue, current, params)
         chosen = found & jnp.all(info.positions == queue.position[best][None], axis=1)
         info = info._replace(
             status=jnp.where(
@@ -279,7 +318,7 @@ def make(ctx: base.PlanContext) -> base.Planner:
             ),
             q=jnp.where(found, queue.q[best], obs.q),
             moved=found,
-            failure=jnp.where(found, base.OK, base.NO_CANDIDATE).astype(jnp.int32),
+            failure=jnp.where(found, base.OK, empty_queue_failure(static)).astype(jnp.int32),
             info=info,
         )
         return result, GSNBVState(queue, history, history_valid)

@@ -18,7 +18,7 @@ import optax
 from gsnbv_jax import geometry
 from gsnbv_jax.mapping import line_of_sight as visibility
 from gsnbv_jax.mapping import march, voxel_map
-from gsnbv_jax.planners import base, gnbv, gsnbv, scnbvp
+from gsnbv_jax.planners import gnbv, gsnbv, scnbvp
 from gsnbv_jax.trial import TrialContext, observation, reset
 from gsnbv_jax.types import Pose
 
@@ -75,16 +75,12 @@ def _gsnbv_stages(ctx, obs, state, params):
 
     one = Pose(poses.position[:1], poses.rotation[:1])
 
-    def select(queue_gain, queue_pos, current, params):
-        u = queue_gain * base.motion_factor(queue_pos, current, params.gsnbv.motion_lambda)
-        return jnp.argmax(u)
-
-    q = state.planner_state.queue
+    # The planner's own selection (positive gains first), on the queue after the initial view.
     return {
         "sampling": (sampling, (obs, params)),
         "one_evaluation": (evaluate, (state.vmap, one, params)),
         "all_evaluations": (evaluate, (state.vmap, poses, params)),
-        "selection": (select, (q.gain, q.position, obs.pose.position, params)),
+        "selection": (gsnbv.select_best, (state.planner_state.queue, obs.pose.position, params)),
     }
 
 
