@@ -213,6 +213,35 @@ def test_sweep_seeds_must_keep_every_trial_below_2_to_the_32(top, key, tmp_path,
     assert code == 2 and len(lines) == 1 and key in lines[0], lines
 
 
+def _two_fruit_scene(tmp_path: pathlib.Path) -> pathlib.Path:
+    second = (
+        '<body name="avocado2" pos="0.08 -0.36 0.559">\n'
+        '  <geom name="avocado_b" type="ellipsoid" size="0.02 0.02 0.032" material="green"/>\n'
+        "</body>\n"
+        '<site name="map_box"'
+    )
+    path = tmp_path / "two_fruit.xml"
+    path.write_text(MINIMAL.replace('<site name="map_box"', second, 1))
+    return path
+
+
+def test_a_scene_with_a_second_fruit_body_is_refused_by_the_loader(tmp_path):
+    path = _two_fruit_scene(tmp_path)
+    with pytest.raises(scene.SceneError) as err:
+        scene.load_scene(path)
+    message = str(err.value)
+    assert str(path) in message and "avocado_b" in message and "avocado2" in message
+    assert "exactly one fruit body" in message
+
+
+def test_a_second_fruit_body_is_one_line_from_the_cli_with_nothing_written(tmp_path, capsys):
+    out = tmp_path / "o"
+    path = _two_fruit_scene(tmp_path)
+    code, lines = _cli(["scene", "--quick", "--scene", str(path), "--out", str(out)], capsys)
+    assert code == 2 and len(lines) == 1 and "exactly one fruit body" in lines[0], lines
+    assert not out.exists()
+
+
 @pytest.mark.parametrize(
     "text, key",
     [

@@ -92,6 +92,27 @@ def _site_box(model: mujoco.MjModel, data: mujoco.MjData, name: str, path: str):
     return centre - half, centre + half
 
 
+def _in_body(model: mujoco.MjModel, body: int, root: int) -> bool:
+    while body != root and body != 0:  # 0: the world body
+        body = int(model.body_parentid[body])
+    return body == root
+
+
+def _check_one_fruit(model, names, classes, fruit_body: int, path: str) -> None:
+    """Every fruit geom must hang from body 'avocado': one fruit body. A second one
+    would count as fruit too (merged into one mask and contour) while the truth, the
+    axis and the errors come from body 'avocado' alone."""
+    for i in np.flatnonzero(classes == AVOCADO):
+        body = int(model.geom_bodyid[i])
+        if not _in_body(model, body, fruit_body):
+            owner = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, body) or f"body{body}"
+            raise SceneError(
+                f"{path}: geom '{names[i]}' (in body '{owner}') is a second fruit: a scene "
+                "has exactly one fruit body, 'avocado', and only its geoms may be named "
+                "'avocado...' (rename the others)"
+            )
+
+
 def load_model(model: mujoco.MjModel, path: str = "<model>", capacity: int = 0) -> LoadedScene:
     """Check a compiled scene model against SPEC §1 and build its ``Scene`` arrays."""
     data = mujoco.MjData(model)
@@ -119,6 +140,7 @@ def load_model(model: mujoco.MjModel, path: str = "<model>", capacity: int = 0) 
     fruit_body = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "avocado")
     if fruit_body < 0:
         raise SceneError(f"{path}: no body named 'avocado' (its frame is the fruit truth)")
+    _check_one_fruit(model, names, classes, fruit_body, path)
     cam = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, "initial")
     if cam < 0:
         raise SceneError(f"{path}: no camera named 'initial'")
