@@ -483,16 +483,22 @@ def _report(out_dir: pathlib.Path, seed: int | None = None) -> None:
             f"{out_dir}: no trial.json, scene.json or manifest.json "
             "(not a run, scene, study or sweep folder)"
         )
-    manifest = run_mod.report(out_dir)
-    kind = manifest.get("kind", "sweep" if (out_dir / "sweep.toml").is_file() else "study")
-    if kind == "study":
-        scenes = {name: _scene_of(name, manifest) for name in manifest.get("scenes", [])}
-        drawn = _draw_figures("study", out_dir, None, scenes, seed)
-        made = ("table3.md", "table2.md", "detection.md", "suite_table.md")
-        tables = ", ".join(n for n in made if (out_dir / n).is_file())
-    else:
-        drawn = _draw_figures("sweep", out_dir, run_mod.sweep_spec_of(out_dir, manifest), {})
-        tables = "points.csv, summary.md"
+    # A folder written before the knobs moved into planner groups names them the old way:
+    # read through the alias table (spec.aliases), its files left as they are.
+    with spec.old_names_read() as mapped:
+        manifest = run_mod.report(out_dir)
+        kind = manifest.get("kind", "sweep" if (out_dir / "sweep.toml").is_file() else "study")
+        if kind == "study":
+            scenes = {name: _scene_of(name, manifest) for name in manifest.get("scenes", [])}
+            drawn = _draw_figures("study", out_dir, None, scenes, seed)
+            made = ("table3.md", "table2.md", "detection.md", "suite_table.md")
+            tables = ", ".join(n for n in made if (out_dir / n).is_file())
+        else:
+            drawn = _draw_figures("sweep", out_dir, run_mod.sweep_spec_of(out_dir, manifest), {})
+            tables = "points.csv, summary.md"
+    if mapped:
+        names = ", ".join(f"{old} as {new}" for old, new in mapped)
+        print(f"note: {out_dir} names knobs by their old flat names; read {names}")
     print(f"wrote {out_dir}/{tables}" + "".join(f", {f}" for f in drawn))
 
 

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import csv
 import hashlib
 import importlib.metadata
@@ -14,6 +16,7 @@ import platform
 import subprocess
 import sys
 import tempfile
+from collections.abc import Iterator
 from typing import Any
 
 import cv2
@@ -187,6 +190,27 @@ def csv_text(rows: list[dict], fields: tuple[str, ...]) -> str:
     return buf.getvalue()
 
 
+# Column renames read_csv applies inside ``renamed_columns``; none outside it.
+_RENAMED: contextvars.ContextVar[dict[str, str] | None] = contextvars.ContextVar(
+    "gsnbv_renamed_columns", default=None
+)
+
+
+@contextlib.contextmanager
+def renamed_columns(mapping: dict[str, str]) -> Iterator[None]:
+    """Within it, ``read_csv`` reads a column named ``old`` as ``mapping[old]``: files
+    written before a rename are read under today's names (the files are not changed)."""
+    token = _RENAMED.set(dict(mapping))
+    try:
+        yield
+    finally:
+        _RENAMED.reset(token)
+
+
 def read_csv(path: pathlib.Path) -> list[dict]:
     with open(path, newline="") as handle:
-        return list(csv.DictReader(handle))
+        rows = list(csv.DictReader(handle))
+    rename = _RENAMED.get()
+    if not rename:
+        return rows
+    return [{rename.get(k, k): v for k, v in row.items()} for row in rows]

@@ -26,6 +26,8 @@ names. Names and ranges come from the fields' metadata and the planner registry.
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import dataclasses
 import hashlib
 import itertools
@@ -33,12 +35,14 @@ import json
 import math
 import pathlib
 import tomllib
+from collections.abc import Iterator
 from typing import Any
 
 import numpy as np
 
 from gsnbv_jax import config
 from gsnbv_jax.planners import base
+from gsnbv_jax.study import io
 
 TOP_KEYS = {
     "name",
@@ -265,13 +269,75 @@ def _knobs() -> dict[str, tuple[dataclasses.Field, Any]]:
     return {name: (field, value) for name, field, value in config.knobs(base.default_params())}
 
 
-def _renamed() -> dict[str, str]:
-    """The flat names planner knobs had before their groups, to their dotted names."""
+def _old_names() -> dict[str, list[str]]:
+    """The flat names planner knobs had before their groups (each knob's ``was=``
+    metadata), to their dotted names."""
     out: dict[str, list[str]] = {}
     for name, (field, _) in _knobs().items():
         if "." in name and "was" in field.metadata:
             out.setdefault(field.metadata["was"], []).append(name)
-    return {old: " or ".join(new) for old, new in out.items()}
+    return out
+
+
+def _renamed() -> dict[str, str]:
+    return {old: " or ".join(new) for old, new in _old_names().items()}
+
+
+def aliases() -> dict[str, str]:
+    """The alias table for stored results: old flat knob name -> its one dotted name.
+
+    It is the knobs' ``was=`` metadata (config.knob), nothing else; an old name shared
+    by two knobs maps to neither. Only ``old_names_read`` applies it: a new sweep file
+    with an old name is refused ("renamed; use ...").
+    """
+    return {old: new[0] for old, new in _old_names().items() if len(new) == 1}
+
+
+# The (old, new) names mapped while reading stored files (old_names_read); None outside.
+_MAPPED: contextvars.ContextVar[list[tuple[str, str]] | None] = contextvars.ContextVar(
+    "gsnbv_old_names_mapped", default=None
+)
+
+
+@contextlib.contextmanager
+def old_names_read() -> Iterator[list[tuple[str, str]]]:
+    """Within it, ``parse`` reads old flat knob names by the alias table and
+    ``io.read_csv`` renames such columns, so a folder written before the knobs moved
+    into planner groups is redrawn from its files; the files' old names are not written
+    back. Yields the (old, new) pairs mapped, each once."""
+    mapped: list[tuple[str, str]] = []
+    token = _MAPPED.set(mapped)
+    try:
+        with io.renamed_columns(aliases()):
+            yield mapped
+    finally:
+        _MAPPED.reset(token)
+
+
+def old_names(text: str) -> list[tuple[str, str]]:
+    """The (old, new) knob names of the alias table that a sweep file's text uses."""
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError:
+        return []
+    table = aliases()
+    found = []
+    for section in ("params", "static"):
+        body = data.get(section, {})
+        names = [name for name, _ in _dotted_items(body)] if isinstance(body, dict) else []
+        found += [(name, table[name]) for name in names if name in table]
+    return found
+
+
+def _read_name(name: str) -> str:
+    """A section's key as parsed: its dotted name where ``old_names_read`` maps it."""
+    mapped = _MAPPED.get()
+    new = aliases().get(name) if mapped is not None else None
+    if new is None:
+        return name
+    if (name, new) not in mapped:
+        mapped.append((name, new))
+    return new
 
 
 def _check_owner(name: str, section: str, planners: list[str]) -> None:
@@ -552,7 +618,8 @@ def parse(text: str, source: str = "<sweep>", preset_override: str | None = None
         body = data.get(section, {})
         if not isinstance(body, dict):
             raise _fail(section, "must be a table of parameter = value or axis")
-        for pname, value in _dotted_items(body):
+        for key, value in _dotted_items(body):
+            pname = _read_name(key)
             static = _classify(pname, section)
             _check_owner(pname, section, planners)
             if isinstance(value, dict):

@@ -15,7 +15,7 @@ import os
 import pathlib
 from collections.abc import Iterable
 
-from gsnbv_jax.study import io, scene_stats, single
+from gsnbv_jax.study import io, scene_stats, single, spec
 
 INDEX_FILE = "index.html"
 COMPARE_FILE = "index.html"
@@ -242,7 +242,7 @@ def study_page(folder: pathlib.Path, manifest: dict) -> str:
             for name in ("table3.md", "suite_table.md", "detection.md", "table2.md")
         ]
     else:
-        body.append(_md_section(folder, "summary.md"))
+        body += [_old_names_note(folder), _md_section(folder, "summary.md")]
         if (folder / "points.csv").is_file():
             body += ["<h2>Points (points.csv)</h2>", csv_table(folder / "points.csv", limit=500)]
     figures = _pngs(folder, manifest.get("figures", []))
@@ -270,6 +270,20 @@ def study_page(folder: pathlib.Path, manifest: dict) -> str:
     )
     name = manifest.get("name") or folder.resolve().name
     return page(f"{'Study' if kind == 'study' else 'Sweep'} {name}", body)
+
+
+def _old_names_note(folder: pathlib.Path) -> str:
+    """Says which old flat knob names a stored sweep file uses and how they were read."""
+    path = folder / "sweep.toml"
+    mapped = spec.old_names(path.read_text()) if path.is_file() else []
+    if not mapped:
+        return ""
+    names = ", ".join(f"{old} as {new}" for old, new in mapped)
+    return (
+        "<p class='note'>sweep.toml names knobs by their old flat names, read through the "
+        f"alias table (each knob's former name): {esc(names)}; the file is kept as it "
+        "was.</p>"
+    )
 
 
 def run_page(folder: pathlib.Path) -> str:

@@ -1,0 +1,62 @@
+"""Committed results stay readable: ``gsnbv report`` redraws every folder under
+results/sweeps/ from its files. Folders written before the planners' knobs moved into
+groups name them the old flat way; those are read through the alias table (the knobs'
+``was=`` metadata, spec.aliases), their sweep.toml left as it is, and the report says so."""
+
+from __future__ import annotations
+
+import pathlib
+import shutil
+
+import pytest
+
+from gsnbv_jax import cli
+from gsnbv_jax.study import io
+from gsnbv_jax.study import spec as sweep_spec
+
+SWEEPS = pathlib.Path(__file__).resolve().parent.parent / "results" / "sweeps"
+FOLDERS = sorted(p.name for p in SWEEPS.iterdir() if (p / "manifest.json").is_file())
+# What a redraw must reproduce of each points.csv row (other columns may grow).
+KEPT = ("point", "planner", "scene", "trials", "success_rate")
+
+
+def test_the_old_names_are_the_knobs_was_metadata():
+    table = sweep_spec.aliases()
+    assert table["ring_radius"] == "gsnbv.ring_radius"
+    assert table["gnbv_learning_rate"] == "gnbv.learning_rate"
+    assert table["scnbvp_lambda"] == "scnbvp.motion_lambda"
+    assert all("." in new and "." not in old for old, new in table.items())
+
+
+@pytest.mark.parametrize("name", FOLDERS)
+def test_report_redraws_each_committed_sweep_folder(name, tmp_path, capsys):
+    given, out = SWEEPS / name, tmp_path / name
+    shutil.copytree(given, out)
+    cli.main(["report", str(out)])  # returns: no SystemExit, no refusal
+    printed = capsys.readouterr().out
+    assert (out / "sweep.toml").read_bytes() == (given / "sweep.toml").read_bytes()
+    mapped = dict(sweep_spec.old_names((given / "sweep.toml").read_text()))
+    swept = [mapped.get(k, k) for k in io.read_csv(given / "points.csv")[0] if k not in KEPT]
+    swept = [k for k in swept if k in io.read_csv(out / "points.csv")[0]]
+    assert swept, "the swept columns are in the redrawn points.csv"
+    before = [
+        {mapped.get(k, k): v for k, v in r.items()} for r in io.read_csv(given / "points.csv")
+    ]
+    after = io.read_csv(out / "points.csv")
+    assert [[r[k] for k in (*KEPT, *swept)] for r in after] == [
+        [r[k] for k in (*KEPT, *swept)] for r in before
+    ]
+    assert (out / "summary.md").stat().st_size > 0
+    for new in mapped.values():  # each trial keeps its swept value, under today's name
+        assert all(row[new] != "" for row in io.read_csv(out / "trials.csv"))
+    noted = "old flat names" in printed, "old flat names" in (out / "index.html").read_text()
+    assert noted == (bool(mapped), bool(mapped))
+
+
+def test_a_new_sweep_file_with_an_old_name_is_still_refused(tmp_path, capsys):
+    path = tmp_path / "old.toml"
+    path.write_text("[scenes]\ngroups = [1]\n[params]\nring_radius = { values = [0.2, 0.3] }\n")
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["sweep", str(path), "--dry-run"])
+    err = capsys.readouterr().err
+    assert exc.value.code == 2 and "params.ring_radius: renamed; use gsnbv.ring_radius" in err
