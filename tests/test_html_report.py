@@ -261,3 +261,72 @@ def test_markdown_tables_read_our_tables():
     header, rows = tables[0]
     assert header[:3] == ["scene", "planner", "trials"] and len(rows) == 2
     assert json.dumps(rows[1][3]) == '"x"'
+
+
+def test_a_study_page_is_titled_by_its_folder_not_its_spec_name(tmp_path):
+    # Every study's spec is named "study": the page read "Study study".
+    folder = make_study(tmp_path / "paper-quick-cpu")
+    io.write_json(folder / "manifest.json", _manifest(kind="study", name="study"))
+    html.write_index(folder)
+    assert "<title>Study paper-quick-cpu</title>" in (folder / "index.html").read_text()
+    suite = {"name": "hard-v1", "strata": []}
+    io.write_json(folder / "manifest.json", _manifest(kind="study", name="study", suite=suite))
+    html.write_index(folder)
+    assert "<h1>Study paper-quick-cpu (suite hard-v1)</h1>" in (folder / "index.html").read_text()
+
+
+WIDTH_PROBE = """<script>
+window.addEventListener("load", () => {
+  const page = document.documentElement, box = document.querySelector("div.wide");
+  document.body.setAttribute("data-page", page.scrollWidth + " " + page.clientWidth);
+  document.body.setAttribute("data-box", box.scrollWidth + " " + box.clientWidth);
+});
+</script>"""
+
+
+def _widths_at_1280(page: pathlib.Path, tmp_path: pathlib.Path) -> dict[str, list[int]]:
+    """(scroll width, client width) of the page and of its first table's wrapper."""
+    probe = page.with_name(f".width-{page.name}")
+    probe.write_text(page.read_text().replace("<head>", "<head>" + WIDTH_PROBE, 1))
+    try:
+        dom = subprocess.run(
+            [
+                CHROMIUM,
+                "--headless",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--no-first-run",
+                f"--user-data-dir={tmp_path / 'chromium-width'}",
+                "--window-size=1280,900",
+                "--virtual-time-budget=3000",
+                "--dump-dom",
+                probe.resolve().as_uri(),
+            ],
+            capture_output=True,
+            text=True,
+            timeout=120,
+        ).stdout
+    finally:
+        probe.unlink()
+    found = {k: re.search(rf'data-{k}="(\d+) (\d+)"', dom) for k in ("page", "box")}
+    return {k: [int(g) for g in m.groups()] for k, m in found.items() if m}
+
+
+@needs_chromium
+def test_a_wide_table_scrolls_inside_the_page_at_1280_px(tmp_path):
+    folder = make_sweep(tmp_path / "sweep")
+    columns = [f"gsnbv.knob_number_{i}" for i in range(40)]
+    (folder / "summary.md").write_text(
+        "| "
+        + " | ".join(columns)
+        + " |\n|"
+        + "---|" * 40
+        + "\n| "
+        + " | ".join(["0.5"] * 40)
+        + " |\n"
+    )
+    html.write_index(folder)
+    widths = _widths_at_1280(folder / "index.html", tmp_path)
+    page, box = widths["page"], widths["box"]
+    assert page[0] <= page[1], f"the page scrolls sideways: {page}"
+    assert box[0] > box[1], f"the wide table does not scroll in its box: {box}"

@@ -268,8 +268,15 @@ def study_page(folder: pathlib.Path, manifest: dict) -> str:
             ),
         )
     )
-    name = manifest.get("name") or folder.resolve().name
-    return page(f"{'Study' if kind == 'study' else 'Sweep'} {name}", body)
+    return page(_study_title(folder, manifest, kind), body)
+
+
+def _study_title(folder: pathlib.Path, manifest: dict, kind: str) -> str:
+    # Every study's spec is named "study": its folder names it (and its suite, if any).
+    if kind != "study":
+        return f"Sweep {manifest.get('name') or folder.resolve().name}"
+    suite = (manifest.get("suite") or {}).get("name")
+    return f"Study {folder.resolve().name}" + (f" (suite {suite})" if suite else "")
 
 
 def _old_names_note(folder: pathlib.Path) -> str:
