@@ -8,6 +8,8 @@ import os
 import pathlib
 import subprocess
 import sys
+import tomllib
+from importlib.metadata import version
 
 PACKAGE = pathlib.Path(__file__).resolve().parent.parent / "gsnbv_jax"
 # Imported inside functions on purpose: optional and heavy (a bare GPU machine lacks
@@ -60,3 +62,18 @@ def test_the_shipped_scenes_are_package_data():
 
     assert scene.SCENES_DIR.parent == PACKAGE
     assert ARM_XML.is_file() and scene.paper_scene_path(1).is_file()
+
+
+def test_version_answers_without_loading_jax_or_mujoco():
+    # The gsnbv command's --version took 5 s: the CLI module imports JAX and MuJoCo.
+    out = subprocess.run(
+        [sys.executable, "-X", "importtime", "-m", "gsnbv_jax", "--version"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert out.returncode == 0 and out.stdout == f"gsnbv_jax {version('gsnbv_jax')}\n"
+    imported = {line.rsplit("|", 1)[-1].strip() for line in out.stderr.splitlines()}
+    assert not imported & {"jax", "mujoco", "numpy", "typer", "gsnbv_jax.cli"}
+    scripts = tomllib.loads((PACKAGE.parent / "pyproject.toml").read_text())["project"]["scripts"]
+    assert scripts["gsnbv"] == "gsnbv_jax.__main__:main"  # the command goes the same way
