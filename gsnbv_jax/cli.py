@@ -130,7 +130,7 @@ def _stamped(stem: str) -> pathlib.Path:
 def _claim(out, kind: str, name: str, preset: str, force: bool, scene_file, **what):
     """``out`` claimed for one scene or run command (bench's and sweep's check): the same
     command's folder is rewritten; any other result is refused unless --force."""
-    definition = {"scene_sha256": io.sha256_file(scene_file), "preset": preset, **what}
+    definition = {"scene_sha256": io.sha256_file(scene_file), **what}  # preset: its own key
     text = json.dumps(definition, sort_keys=True)
     state = {"kind": kind, "name": name, "hash": hashlib.sha256(text.encode()).hexdigest()}
     return folder.claim_folder(out, {**state, "preset": preset}, force)
