@@ -61,7 +61,13 @@ app = typer.Typer(
 
 
 # `gsnbv bench --variant`: the paper's text, or every flag of the authors' code.
-VARIANTS = {"paper": {}, "authors": config.AUTHORS_CODE}
+# authors-gsnbv: GS-NBV's two authors'-code flags alone (the 10-bit discard and the stop
+# on an empty queue), to measure what the paper's queue rule changes.
+VARIANTS = {
+    "paper": {},
+    "authors": config.AUTHORS_CODE,
+    "authors-gsnbv": {"gsnbv_discard_low_gain": True, "gsnbv_stop_on_empty_queue": True},
+}
 
 
 class UserError(Exception):
@@ -341,6 +347,10 @@ def bench(
         int | None,
         typer.Option("--scenes", help="with --suite: its first N scenes (manifest order)"),
     ] = None,
+    track: Annotated[
+        str | None,
+        typer.Option(help="with --suite: only the scenes of this track (docs/suites.md)"),
+    ] = None,
     suites_dir: Annotated[
         pathlib.Path, typer.Option(help="where suite files and built suites live")
     ] = suite_mod.SUITES_DIR,
@@ -354,8 +364,8 @@ def bench(
     variant: Annotated[
         str,
         typer.Option(
-            help="paper: the paper's text; authors: every flag of the authors' code on "
-            "(docs/planners.md)"
+            help="paper: the paper's text; authors: every flag of the authors' code on; "
+            "authors-gsnbv: GS-NBV's two of them (docs/planners.md)"
         ),
     ] = "paper",
     sensor: Annotated[str, typer.Option(help=SENSOR_HELP)] = "ideal",
@@ -384,11 +394,24 @@ def bench(
         raise UserError("--scenes needs --suite")
     if suite is not None and scene_file:
         raise UserError("give either --suite or --scene, not both")
+    if track is not None and suite is None:
+        raise UserError("--track needs --suite")
+    suite_params: dict[str, float] = {}
     if suite is not None:
-        files, best, strata, order = suite_mod.study_scenes(suite, n_scenes, suites_dir)
-        scenes = spec.SceneSpec(
-            files=files, oracle_s_pick=best, strata=strata, suite=suite, strata_order=order
+        on = suite_mod.suite_study(
+            suite, n_scenes, suites_dir, "quick" if quick else "paper", track
         )
+        scenes = spec.SceneSpec(
+            files=on.files,
+            oracle_s_pick=on.oracle_s_pick,
+            strata=on.strata,
+            suite=suite,
+            strata_order=on.strata_order,
+            tracks=on.tracks if any(on.tracks) else (),
+            track_order=on.track_order if any(on.tracks) else (),
+            oracle_preset=on.oracle_preset,
+        )
+        suite_params = on.params
     elif scene_file:
         scenes = spec.SceneSpec(files=tuple(str(f) for f in _scene_files(scene_file)))
     else:
@@ -399,7 +422,14 @@ def bench(
     if variant not in VARIANTS:
         raise UserError(f"--variant must be one of {', '.join(VARIANTS)}, got {variant!r}")
     study, text = spec.study_spec(
-        names, scenes, trials, preset, noise, static=VARIANTS[variant], sensor=sensor
+        names,
+        scenes,
+        trials,
+        preset,
+        noise,
+        static=VARIANTS[variant],
+        sensor=sensor,
+        params=suite_params,
     )
     stem = f"suite-{suite}" if suite is not None else "paper"
     out_dir = out or _stamped(f"{stem}-{'quick-' if quick else ''}{_device()}")

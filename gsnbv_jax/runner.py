@@ -32,6 +32,7 @@ class BatchItem:
     seed: int
     scene: int  # index into the stacked scenes
     point: int = 0  # index into the stacked params
+    stream: int = 0  # the scene's random stream (LoadedScene.stream): key = trial_key(seed, it)
 
 
 ChunkHook = Callable[[np.ndarray, trial.TrialResult, trial.ViewLog], None]
@@ -174,7 +175,8 @@ def _chunk_args(
     """Keys, scenes and params of items ``idx``, padded to ``chunk`` and sharded."""
     pad = np.concatenate([idx, np.full(chunk - len(idx), idx[0])])
     seeds = np.array([items[i].seed for i in pad], np.uint32)
-    keys = jax.vmap(jax.random.key)(jnp.asarray(seeds))
+    streams = np.array([items[i].stream for i in pad], np.uint32)
+    keys = jax.vmap(trial.trial_key)(jnp.asarray(seeds), jnp.asarray(streams))
     args = (
         keys,
         _pick(scenes, np.array([items[i].scene for i in pad], np.int64)),

@@ -21,13 +21,20 @@ from gsnbv_jax.mapping import voxel_map
 from gsnbv_jax.mapping.traversal import grid_spec
 from gsnbv_jax.perception import detector as detector_mod
 from gsnbv_jax.perception import scores as perception
-from gsnbv_jax.perception.sense import sense
+from gsnbv_jax.perception.prior import no_detection_prior
+from gsnbv_jax.perception.sense import sense_view
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import arm as arm_mod
-from gsnbv_jax.sim import sensor
-from gsnbv_jax.types import Pose, Scene
+from gsnbv_jax.sim import render, sensor
+from gsnbv_jax.types import AVOCADO, Pose, Scene
 
-ROI_FALLBACK_DEPTH = 0.26  # m along the optical axis when the first view detects no fruit
+# A trial's outcome beyond the planners' codes (planners.base): it stopped on a view it
+# believed pickable that is not truly pickable (docs/scores.md).
+FALSE_PICKABLE = base.FALSE_PICKABLE
+# What a trial's first view showed (docs/scores.md): the fruit detected; visible (some
+# of its silhouette unoccluded) but not detected; not visible at all.
+VIEW0_DETECTED, VIEW0_VISIBLE_UNDETECTED, VIEW0_NOT_VISIBLE = 0, 1, 2
+VIEW0_STATES = ("detected", "visible_undetected", "not_visible")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -48,13 +55,13 @@ def make_context(static: StaticConfig, scene: Scene, detector: str | None = None
     detector named by ``detector`` (default: ``static.detector``)."""
     name = static.detector if detector is None else detector
     detector_mod.check_detector(name)
-    if detector_mod.get_detector(name).needs_unoccluded:
-        count = sensor.fruit_geom_count(scene)
-        if count > static.silhouette_geoms:
-            raise ValueError(
-                f"silhouette_geoms must be >= {count} (the scene's fruit and peduncle "
-                f"geoms) for the {name} detector, got {static.silhouette_geoms}"
-            )
+    # Every trial renders the fruit's silhouette once (view 0's visible fraction).
+    count = sensor.fruit_geom_count(scene)
+    if count > static.silhouette_geoms:
+        raise ValueError(
+            f"silhouette_geoms must be >= {count} (the scene's fruit and peduncle geoms), "
+            f"got {static.silhouette_geoms}"
+        )
     grid = grid_spec(np.asarray(scene.map_min), np.asarray(scene.map_max), static.voxel_size)
     arm = arm_mod.load_arm(base=tuple(float(v) for v in np.asarray(scene.arm_base)))
     plan_ctx = base.PlanContext(static=static, grid=grid, arm=arm)
@@ -78,17 +85,25 @@ class ViewLog(NamedTuple):
     fruit_position: Float[Array, "V 3"]
     fruit_axis: Float[Array, "V 3"]
     moved: Bool[Array, " V"]  # did the plan before this view move the camera
+    true_s_pick: Float[Array, " V"]  # the view scored truly (sense.true_view)
     q: Float[Array, "V 6"]  # the arm's joint configuration at the view (IK's answer)
     candidates: base.PlanInfo  # leading axis V: the plan that led to view k (row 0 empty)
 
 
 class TrialResult(NamedTuple):
-    success: Bool[Array, ""]
-    iterations: Int[Array, ""]  # planner calls before the pickable view
+    success: Bool[Array, ""]  # true success: stopped on a view that is truly pickable
+    iterations: Int[Array, ""]  # planner calls before the view it stopped on
     position_error: Float[Array, ""]  # m, |f_pos - truth|
     axis_error_deg: Float[Array, ""]
     final_unoccluded: Float[Array, ""]
-    failure: Int[Array, ""]  # base.OK / MAX_ITERATIONS / NO_CANDIDATE / IK_FAILED
+    failure: Int[Array, ""]  # OK / MAX_ITERATIONS / NO_CANDIDATE / IK_FAILED / FALSE_PICKABLE
+    believed_success: Bool[Array, ""]  # the planner's own verdict: its s_pick passed
+    best_true_s_pick: Float[Array, ""]  # the highest true s_pick of the views taken
+    first_true_pickable: Int[Array, ""]  # the first truly pickable view (-1: none)
+    view0_state: Int[Array, ""]  # VIEW0_STATES
+    view0_visible_fraction: Float[Array, ""]  # visible share of the fruit's silhouette
+    view0_true_s_dis: Float[Array, ""]  # s_dis of view 0 scored truly
+    prior_error_m: Float[Array, ""]  # |no-detection prior - truth| (the prior is drawn always)
 
 
 class TrialKeys(NamedTuple):
@@ -97,11 +112,24 @@ class TrialKeys(NamedTuple):
     sense: jax.Array  # (V,) one per view
     plan: jax.Array  # (V,) one per planning iteration
     init: jax.Array
+    prior: jax.Array  # the no-detection prior's draws
 
 
 def trial_keys(key: jax.Array, views: int) -> TrialKeys:
-    keys = jax.random.split(key, 2 * views + 1)
-    return TrialKeys(sense=keys[:views], plan=keys[views : 2 * views], init=keys[2 * views])
+    keys = jax.random.split(key, 2 * views + 2)
+    return TrialKeys(
+        sense=keys[:views],
+        plan=keys[views : 2 * views],
+        init=keys[2 * views],
+        prior=keys[2 * views + 1],
+    )
+
+
+def trial_key(seed, scene_stream) -> jax.Array:
+    """The key of trial ``seed`` on a scene: ``scene_stream`` (uint32, the scene's own
+    number: ``sim.scene.scene_stream``) folded into ``key(seed)``, so every planner
+    sees the same draws on a scene and the scenes' draws are independent."""
+    return jax.random.fold_in(jax.random.key(seed), scene_stream)
 
 
 class TrialState(NamedTuple):
@@ -114,6 +142,9 @@ class TrialState(NamedTuple):
     first_fruit: perception.FruitEstimate
     obstacles: perception.ObstacleBuffer
     last: perception.Perception
+    prior: Float[Array, " 3"]  # the no-detection prior (used where view 0 found no fruit)
+    view0_visible_fraction: Float[Array, ""]
+    view0_true_s_dis: Float[Array, ""]
     planner_state: Any
     done: Bool[Array, ""]
     failure: Int[Array, ""]
@@ -121,7 +152,9 @@ class TrialState(NamedTuple):
     log: ViewLog
 
 
-def _log_view(log: ViewLog, k, pose: Pose, q, seen: perception.Perception, fruit, moved, info):
+def _log_view(log: ViewLog, k, pose: Pose, q, view, fruit, moved, info):
+    seen = view.seen
+
     def put(arr, value):
         return arr.at[k].set(value)
 
@@ -136,6 +169,7 @@ def _log_view(log: ViewLog, k, pose: Pose, q, seen: perception.Perception, fruit
         fruit_position=put(log.fruit_position, fruit.position),
         fruit_axis=put(log.fruit_axis, fruit.axis),
         moved=put(log.moved, moved),
+        true_s_pick=put(log.true_s_pick, view.truth.s_pick),
         q=put(log.q, q),
         candidates=jax.tree.map(put, log.candidates, info),
     )
@@ -155,6 +189,7 @@ def _empty_log(views: int, capacity: int) -> ViewLog:
         z((views, 3)),
         z((views, 3)),
         z(views, bool),
+        z(views),
         z((views, 6)),
         info,
     )
@@ -187,17 +222,20 @@ def reset(key, ctx: TrialContext, scene: Scene, params: Params) -> TrialState:
     q0 = arm_mod.solve_ik(
         ctx.plan.arm, pose.position, pose.rotation[:, 2], ctx.plan.arm.home, ctx.static, params
     ).q
-    depth, detections, seen = sense(keys.sense[0], ctx.static, ctx.detector, scene, pose, params)
+    view = sense_view(keys.sense[0], ctx.static, ctx.detector, scene, pose, params)
+    seen = view.seen
     fruit = perception.update_fruit(perception.init_fruit_estimate(), seen, params)
-    fallback = pose.position + ROI_FALLBACK_DEPTH * pose.rotation[:, 2]
-    roi_center = jnp.where(fruit.valid, fruit.position, fallback)
+    # No fruit found: every planner is told the same prior, drawn from the camera pose
+    # and a stated error model, never from the truth (perception/prior.py).
+    prior = no_detection_prior(keys.prior, pose, params)
+    roi_center = jnp.where(fruit.valid, fruit.position, prior)
     fruit = dataclasses.replace(fruit, position=roi_center)
-    if ctx.static.roi_at_truth:  # the authors' code: a small ROI at the true fruit
+    if ctx.static.roi_at_truth:  # the authors' code (its one read of the truth): ROI at it
         roi_params = params.replace(roi_size=params.roi_size_truth)
         vmap_ = voxel_map.init_map(ctx.plan.grid, scene.fruit_position, roi_params)
     else:
         vmap_ = voxel_map.init_map(ctx.plan.grid, roi_center, params)
-    vmap_ = _map_update(ctx, vmap_, depth, detections, pose, params)
+    vmap_ = _map_update(ctx, vmap_, view.depth, view.detections, pose, params)
     obstacles = perception.append_obstacles(perception.init_obstacles(ctx.static), seen)
     log = _empty_log(ctx.static.views, ctx.planner.candidate_capacity)
     log = _log_view(
@@ -205,7 +243,7 @@ def reset(key, ctx: TrialContext, scene: Scene, params: Params) -> TrialState:
         0,
         pose,
         q0,
-        seen,
+        view,
         fruit,
         jnp.asarray(False),
         base.empty_info(ctx.planner.candidate_capacity),
@@ -220,6 +258,9 @@ def reset(key, ctx: TrialContext, scene: Scene, params: Params) -> TrialState:
         first_fruit=fruit,
         obstacles=obstacles,
         last=seen,
+        prior=prior,
+        view0_visible_fraction=visible_fraction(ctx, scene, pose, params, view.labels),
+        view0_true_s_dis=view.truth.s_dis,
         planner_state=None,
         done=seen.pickable | (ctx.static.max_iterations == 0),
         failure=jnp.where(seen.pickable, base.OK, base.MAX_ITERATIONS).astype(jnp.int32),
@@ -238,17 +279,16 @@ def step(ctx: TrialContext, scene: Scene, params: Params, state: TrialState) -> 
     )
     no_candidate = result.failure == base.NO_CANDIDATE
     pose, q = result.pose, result.q
-    depth, detections, seen = sense(
-        state.keys.sense[view], ctx.static, ctx.detector, scene, pose, params
-    )
+    sensed = sense_view(state.keys.sense[view], ctx.static, ctx.detector, scene, pose, params)
+    seen = sensed.seen
     fruit = perception.update_fruit(state.fruit, seen, params)
     if ctx.static.freeze_fruit_on_discovery:  # the authors' code: no update once s_dis = 1
         discovered = jnp.any(state.log.taken & (state.log.s_dis > 0.5))
         fruit = jax.tree.map(lambda old, new: jnp.where(discovered, old, new), state.fruit, fruit)
-    vmap_ = _map_update(ctx, state.vmap, depth, detections, pose, params)
+    vmap_ = _map_update(ctx, state.vmap, sensed.depth, sensed.detections, pose, params)
     obstacles = perception.append_obstacles(state.obstacles, seen)
-    log = _log_view(state.log, view, pose, q, seen, fruit, result.moved, result.info)
-    new = TrialState(
+    log = _log_view(state.log, view, pose, q, sensed, fruit, result.moved, result.info)
+    new = state._replace(
         keys=state.keys,
         view=view,
         pose=pose,
@@ -271,18 +311,44 @@ def step(ctx: TrialContext, scene: Scene, params: Params, state: TrialState) -> 
     return jax.tree.map(lambda a, b: jnp.where(no_candidate, a, b), ended, new)
 
 
-def result_of(state: TrialState, scene: Scene) -> TrialResult:
-    success = state.failure == base.OK
+def visible_fraction(ctx: TrialContext, scene: Scene, pose: Pose, params: Params, labels):
+    """Visible fruit pixels over the fruit's pixels with every occluder removed."""
+    _, clear = render.render(sensor.silhouette_scene(scene, ctx.static), pose, ctx.static, params)
+    return jnp.sum(labels == AVOCADO) / jnp.maximum(jnp.sum(clear == AVOCADO), 1)
+
+
+def view0_state(first_fruit_valid, visible) -> Int[Array, ""]:
+    """VIEW0_STATES of a first view: the fruit detected, visible but not, or hidden."""
+    hidden = jnp.where(visible > 0, VIEW0_VISIBLE_UNDETECTED, VIEW0_NOT_VISIBLE)
+    return jnp.where(first_fruit_valid, VIEW0_DETECTED, hidden).astype(jnp.int32)
+
+
+def result_of(state: TrialState, scene: Scene, params: Params) -> TrialResult:
+    """The trial's outcome; the truth (scene.fruit_*) is read here, by the metrics only."""
+    log = state.log
+    believed = state.failure == base.OK
+    truly = log.true_s_pick[state.view] > params.pick_threshold
     failure = jnp.where(
         (state.failure == base.MAX_ITERATIONS) & state.last_ik_failed, base.IK_FAILED, state.failure
     )
+    failure = jnp.where(believed & ~truly, FALSE_PICKABLE, failure)
+    true_pickable = log.taken & (log.true_s_pick > params.pick_threshold)
     return TrialResult(
-        success=success,
+        success=believed & truly,
         iterations=state.view,
         position_error=jnp.linalg.norm(state.fruit.position - scene.fruit_position),
         axis_error_deg=jnp.rad2deg(geometry.angle_between(state.fruit.axis, scene.fruit_axis)),
         final_unoccluded=state.last.unoccluded,
         failure=failure.astype(jnp.int32),
+        believed_success=believed,
+        best_true_s_pick=jnp.max(jnp.where(log.taken, log.true_s_pick, 0.0)),
+        first_true_pickable=jnp.where(jnp.any(true_pickable), jnp.argmax(true_pickable), -1).astype(
+            jnp.int32
+        ),
+        view0_state=view0_state(state.first_fruit.valid, state.view0_visible_fraction),
+        view0_visible_fraction=state.view0_visible_fraction,
+        view0_true_s_dis=state.view0_true_s_dis,
+        prior_error_m=jnp.linalg.norm(state.prior - scene.fruit_position),
     )
 
 
@@ -290,4 +356,4 @@ def run_trial(key, ctx: TrialContext, scene: Scene, params: Params):
     """One whole trial: (TrialResult, ViewLog). Pure; jit/vmap it at the edge."""
     state = reset(key, ctx, scene, params)
     state = jax.lax.while_loop(lambda s: ~s.done, lambda s: step(ctx, scene, params, s), state)
-    return result_of(state, scene), state.log
+    return result_of(state, scene, params), state.log

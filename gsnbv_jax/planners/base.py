@@ -35,11 +35,14 @@ from gsnbv_jax.types import Pose, Scene
 
 # Why a trial or a candidate ended (trial failure reasons of DESIGN.md's schema).
 OK, MAX_ITERATIONS, NO_CANDIDATE, IK_FAILED = 0, 1, 2, 3
-FAILURE_NAMES = ("", "max_iterations", "no_candidate", "ik")
-# A plan's outcome only, never a trial's (so not in FAILURE_NAMES): nothing chosen, the
-# camera stays, senses again and plans anew next iteration; the trial goes on to
-# max_iterations (GS-NBV's empty queue, SPEC §5).
+# A plan's outcome only, never a trial's: nothing chosen, the camera stays, senses again
+# and plans anew next iteration; the trial goes on to max_iterations (GS-NBV's empty
+# queue, SPEC §5).
 STAYED = 4
+# A trial's outcome only (trial.result_of): it stopped on a view its planner believed
+# pickable that is not truly pickable (docs/scores.md, "True and believed success").
+FALSE_PICKABLE = 5
+FAILURE_NAMES = ("", "max_iterations", "no_candidate", "ik", "stayed", "false_pickable")
 
 # Candidate status codes in the per-iteration log (why each was kept or dropped).
 CAND_EMPTY, CAND_QUEUED, CAND_CHOSEN, CAND_UNREACHABLE, CAND_SIMILAR, CAND_LOW_GAIN = range(6)

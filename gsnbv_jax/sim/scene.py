@@ -7,6 +7,7 @@ naming what is missing, so the CLI can print it without a traceback.
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import importlib.resources
 import pathlib
 
@@ -60,6 +61,13 @@ class LoadedScene:
     model: mujoco.MjModel
     scene: Scene
     geom_names: tuple[str, ...]
+    stream: int = 0  # the scene's own random stream (``scene_stream`` of its file's bytes)
+
+
+def scene_stream(source: bytes) -> int:
+    """A scene's number for its trials' keys (``trial.trial_key``): the first 4 bytes of
+    its file's sha256, so a scene draws the same in any batch, subset or order."""
+    return int.from_bytes(hashlib.sha256(source).digest()[:4], "little")
 
 
 def _geom_class(name: str) -> int:
@@ -205,7 +213,8 @@ def load_scene(path: str | pathlib.Path, capacity: int = 0) -> LoadedScene:
         model = mujoco.MjModel.from_xml_path(str(path))
     except ValueError as err:  # MuJoCo's XML errors: the reason, then where (line, column)
         raise SceneError(f"{path}: not a valid MJCF file: {_one_line(err)}") from None
-    return load_model(model, str(path), capacity)
+    loaded = load_model(model, str(path), capacity)
+    return dataclasses.replace(loaded, stream=scene_stream(path.read_bytes()))
 
 
 def load_scene_xml(xml: str, name: str, capacity: int = 0) -> LoadedScene:
@@ -215,7 +224,7 @@ def load_scene_xml(xml: str, name: str, capacity: int = 0) -> LoadedScene:
     except ValueError as err:
         raise SceneError(f"{name}: not a valid MJCF text: {_one_line(err)}") from None
     loaded = load_model(model, name, capacity)
-    return dataclasses.replace(loaded, name=name)
+    return dataclasses.replace(loaded, name=name, stream=scene_stream(xml.encode()))
 
 
 def paper_scene_path(group: int) -> pathlib.Path:

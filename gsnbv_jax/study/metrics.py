@@ -158,16 +158,26 @@ def mean_interval(values: np.ndarray, z: float = 1.96) -> tuple[np.ndarray, np.n
 
 
 def derive_regret(row: dict) -> dict:
-    """The columns computed from the measured ones (regret against the oracle view).
+    """The columns computed from the measured ones (docs/scores.md, "Regret").
 
-    The oracle needs one move, none where the first view was already pickable
-    (iterations 0); a failed trial used every iteration.
+    regret_s_pick = the oracle view's s_pick minus the best true s_pick the trial reached
+    (negative: the trial found a better view than the oracle's ring; kept, not clipped).
+    extra_iterations = moves to the first truly pickable view beyond the oracle's one
+    (empty where none was reached). Rows written before true scoring existed (no
+    best_true_s_pick) keep the old definition: the oracle's s_pick minus the final one.
     """
     if row.get("oracle_s_pick") in (None, ""):
         return {**row, "regret_s_pick": "", "extra_iterations": ""}
-    iterations = int(row["iterations"])
+    oracle = float(row["oracle_s_pick"])
+    if row.get("best_true_s_pick") in (None, ""):
+        return {
+            **row,
+            "regret_s_pick": oracle - float(row["final_s_pick"]),
+            "extra_iterations": max(int(row["iterations"]) - 1, 0),
+        }
+    first = int(row["first_true_pickable_view"])
     return {
         **row,
-        "regret_s_pick": float(row["oracle_s_pick"]) - float(row["final_s_pick"]),
-        "extra_iterations": max(iterations - 1, 0),
+        "regret_s_pick": oracle - float(row["best_true_s_pick"]),
+        "extra_iterations": max(first - 1, 0) if first >= 0 else "",
     }

@@ -7,6 +7,7 @@ import numpy as np
 from gsnbv_jax.planners.base import FAILURE_NAMES
 from gsnbv_jax.study.io import csv_text as csv_text  # re-exported: records.csv_text
 from gsnbv_jax.study.io import read_csv as read_csv
+from gsnbv_jax.trial import VIEW0_STATES
 
 TRIAL_FIELDS = (
     "planner",
@@ -18,6 +19,14 @@ TRIAL_FIELDS = (
     "axis_err_deg",
     "final_unoccluded",
     "failure_reason",
+    # Beyond DESIGN.md's first schema (docs/scores.md, "True and believed success").
+    "believed_success",
+    "best_true_s_pick",
+    "first_true_pickable_view",
+    "view0_state",
+    "view0_visible_fraction",
+    "view0_true_s_dis",
+    "prior_error_m",
 )
 VIEW_FIELDS = (
     "planner",
@@ -28,6 +37,7 @@ VIEW_FIELDS = (
     "s_occ",
     "unoccluded_rate",
     "s_pick",
+    "true_s_pick",
     "cam_x",
     "cam_y",
     "cam_z",
@@ -53,6 +63,13 @@ def trial_row(result, planner: str, scene: str, seed: int, index=()) -> dict:
         "axis_err_deg": float(pick(result.axis_error_deg)),
         "final_unoccluded": float(pick(result.final_unoccluded)),
         "failure_reason": FAILURE_NAMES[int(pick(result.failure))] if not success else "",
+        "believed_success": bool(pick(result.believed_success)),
+        "best_true_s_pick": float(pick(result.best_true_s_pick)),
+        "first_true_pickable_view": int(pick(result.first_true_pickable)),
+        "view0_state": VIEW0_STATES[int(pick(result.view0_state))],
+        "view0_visible_fraction": float(pick(result.view0_visible_fraction)),
+        "view0_true_s_dis": float(pick(result.view0_true_s_dis)),
+        "prior_error_m": float(pick(result.prior_error_m)),
     }
 
 
@@ -73,6 +90,7 @@ def view_rows(log, planner: str, scene: str, seed: int, index=()) -> list[dict]:
                 "s_occ": float(pick(log.s_occ)[k]),
                 "unoccluded_rate": float(pick(log.unoccluded)[k]),
                 "s_pick": float(pick(log.s_pick)[k]),
+                "true_s_pick": float(pick(log.true_s_pick)[k]),
                 "cam_x": float(pos[0]),
                 "cam_y": float(pos[1]),
                 "cam_z": float(pos[2]),

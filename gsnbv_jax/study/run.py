@@ -45,6 +45,7 @@ Progress = Callable[[int, int, str], None]  # (trials just finished, total, grou
 
 RESULT_FIELDS = (
     "success",
+    "believed_success",
     "iterations",
     "pos_err_m",
     "axis_err_deg",
@@ -52,6 +53,12 @@ RESULT_FIELDS = (
     "final_unoccluded",
     "final_s_pick",
     "failure_reason",
+    "best_true_s_pick",
+    "first_true_pickable_view",
+    "view0_state",
+    "view0_visible_fraction",
+    "view0_true_s_dis",
+    "prior_error_m",
     "oracle_s_pick",
     "regret_s_pick",
     "extra_iterations",
@@ -64,6 +71,7 @@ class RunScene:
     path: pathlib.Path | None  # the MJCF file it was loaded from (None: generated in memory)
     oracle_s_pick: float | None  # the best oracle view's s_pick, where one is stored
     stratum: str | None = None  # a suite scene's difficulty stratum
+    track: str | None = None  # a suite scene's track, where the suite has tracks
 
 
 @dataclasses.dataclass(frozen=True)
@@ -86,7 +94,14 @@ def items_of(spec: SweepSpec, n_scenes: int) -> list[Item]:
 
 
 # A suite study's trials.csv adds these to DESIGN.md's schema.
-SUITE_FIELDS = ("stratum", "final_s_pick", "oracle_s_pick", "regret_s_pick", "extra_iterations")
+SUITE_FIELDS = (
+    "track",
+    "stratum",
+    "final_s_pick",
+    "oracle_s_pick",
+    "regret_s_pick",
+    "extra_iterations",
+)
 
 
 def part_fields(spec: SweepSpec) -> tuple[str, ...]:
@@ -97,7 +112,7 @@ def part_fields(spec: SweepSpec) -> tuple[str, ...]:
         "planner",
         "scene",
         "seed",
-        *(("stratum",) if spec.scenes.suite else ()),
+        *(("track", "stratum") if spec.scenes.suite else ()),
         *(a.name for a in spec.axes),
         *RESULT_FIELDS,
     )
@@ -121,7 +136,8 @@ def load_scenes(spec: SweepSpec, out_dir: pathlib.Path, log: Callable[[str], Non
         path = pathlib.Path(name)
         best = spec.scenes.oracle_s_pick[i] if spec.scenes.oracle_s_pick else None
         stratum = spec.scenes.strata[i] if spec.scenes.strata else None
-        scenes.append(RunScene(scene_mod.load_scene(path), path, best, stratum))
+        track = spec.scenes.tracks[i] if spec.scenes.tracks else None
+        scenes.append(RunScene(scene_mod.load_scene(path), path, best, stratum, track))
     fam = spec.scenes.family
     if fam is not None:
         place = pathlib.Path(fam.directory) if fam.directory else out_dir / "family"
@@ -157,6 +173,7 @@ def rows_of_chunk(spec, items, scenes, result, log) -> tuple[list[dict], list[di
             row["oracle_s_pick"] = sc.oracle_s_pick
         if sc.stratum is not None:
             row["stratum"] = sc.stratum
+            row["track"] = sc.track or ""
         trial_rows.append(metrics.derive_regret(row))
         for view in records.view_rows(log, point.planner, sc.loaded.name, item.seed, index=j):
             view_rows.append({"item": item.id, **view})
@@ -203,7 +220,12 @@ def make_groups(spec: SweepSpec, scenes: list[RunScene], todo: list[Item]) -> li
                 ctx=trial.make_context(static, scenes[0].loaded.scene),
                 params=runner.stack([spec.params_for(spec.points[p]) for p in point_ids]),
                 items=mine,
-                batch=[runner.BatchItem(it.seed, it.scene, local[it.point]) for it in mine],
+                batch=[
+                    runner.BatchItem(
+                        it.seed, it.scene, local[it.point], scenes[it.scene].loaded.stream
+                    )
+                    for it in mine
+                ],
             )
         )
     return groups
@@ -395,7 +417,12 @@ def write_manifest(spec, out_dir, scenes, command: str, n_trials: int) -> dict:
         seeds=list(range(spec.first_seed, spec.first_seed + spec.trials)),
         scenes=[s.loaded.name for s in scenes],
         suite=(
-            {"name": spec.scenes.suite, "strata": list(spec.scenes.strata_order)}
+            {
+                "name": spec.scenes.suite,
+                "strata": list(spec.scenes.strata_order),
+                "tracks": list(spec.scenes.track_order),
+                "oracle_preset": spec.scenes.oracle_preset,
+            }
             if spec.scenes.suite
             else None
         ),

@@ -62,7 +62,8 @@ def run_one(loaded: scene_mod.LoadedScene, cfg: config_mod.Config, seed: int):
     def run(key, scene, params):
         return trial.run_trial(key, ctx, scene, params)
 
-    once = timing.timed(run, jax.random.key(seed), loaded.scene, cfg.params, repeats=1, warm=False)
+    key = trial.trial_key(seed, loaded.stream)
+    once = timing.timed(run, key, loaded.scene, cfg.params, repeats=1, warm=False)
     result, log = once.output
     return ctx, jax.device_get(result), jax.device_get(log), once.as_dict()
 
@@ -84,7 +85,7 @@ def replay_views(
     """Each view taken, sensed again with its own key at its logged pose: labels, masks,
     obstacle pair. (K, ...) arrays, K the views taken, in view order."""
     static, params = cfg.static, cfg.params
-    keys = trial.trial_keys(jax.random.key(seed), static.views)
+    keys = trial.trial_keys(trial.trial_key(seed, loaded.stream), static.views)
 
     @jax.jit
     def replay(key, pose):

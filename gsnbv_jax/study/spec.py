@@ -96,6 +96,9 @@ class SceneSpec:
     strata: tuple[str, ...] = ()
     suite: str | None = None
     strata_order: tuple[str, ...] = ()  # the suite's strata, easiest last
+    tracks: tuple[str, ...] = ()  # each file's track (a suite with tracks; empty otherwise)
+    track_order: tuple[str, ...] = ()
+    oracle_preset: str | None = None  # the preset oracle_s_pick was computed at
 
 
 @dataclasses.dataclass(frozen=True)
@@ -154,6 +157,7 @@ def study_spec(
     first_seed: int = 0,
     static: dict[str, Any] | None = None,
     sensor: str = "ideal",
+    params: dict[str, float] | None = None,
 ) -> tuple[SweepSpec, str]:
     """The paper study (``gsnbv bench``) as a spec: one point per planner and no axes.
 
@@ -189,6 +193,15 @@ def study_spec(
                 "oracle_s_pick": list(scenes.oracle_s_pick),
                 "strata": list(scenes.strata),
                 "strata_order": list(scenes.strata_order),
+                **(
+                    {
+                        "tracks": list(scenes.tracks),
+                        "track_order": list(scenes.track_order),
+                        "oracle_preset": scenes.oracle_preset,
+                    }
+                    if any(scenes.tracks)
+                    else {}
+                ),
             }
             if scenes.suite
             else {}
@@ -198,6 +211,8 @@ def study_spec(
         "preset": preset,
         "noise": noise,
     }
+    if params:  # shared knobs a suite sets (its [prior]): part of the study's definition
+        definition["params"] = dict(sorted(params.items()))
     static = dict(static or {})
     if sensor != "ideal":  # --sensor picks the depth sensor and the detector of one name
         static.update(sensor=sensor, detector=sensor)
@@ -215,7 +230,7 @@ def study_spec(
         scenes=scenes,
         search="none",
         axes=(),
-        fixed_params={} if noise else {"noise_on": 0.0},
+        fixed_params={**(params or {}), **({} if noise else {"noise_on": 0.0})},
         fixed_static=static,
         points=tuple(Point(i, planner, ()) for i, planner in enumerate(planners)),
         text_hash=hashlib.sha256(text.encode()).hexdigest(),
