@@ -4,7 +4,8 @@
 #   bash benchmarks/gpu_hard_v2.sh OUT [SECONDS]
 #
 # Run from a clean copy of the commit being measured (.devtree/, made here with
-#   rm -rf .devtree && mkdir .devtree && git archive HEAD | tar x -C .devtree
+#   rm -rf .devtree && mkdir .devtree &&
+#   git archive HEAD gsnbv_jax benchmarks sweeps pyproject.toml | tar x -C .devtree
 # so that files being edited in the checkout do not travel into the run), with the
 # device's missing packages unpacked from .devcarry/devsite.tar.xz (mujoco, mujoco-mjx,
 # typer and its dependencies, tqdm, jaxtyping: pruned site-packages, see docs/suites.md)
@@ -28,6 +29,8 @@ OUT=${1:?usage: gpu_hard_v2.sh OUT [SECONDS]}
 LIMIT=${2:-560}
 T0=$SECONDS
 left() { echo $((LIMIT - (SECONDS - T0))); }
+# The built suites travel as tracked files of the checkout, one folder up.
+[ -e suites ] || ln -s ../suites suites
 if [ -f ../.devcarry/state.tgz ]; then tar xzf ../.devcarry/state.tgz
 elif [ -f /tmp/gsnbv-state.tgz ]; then tar xzf /tmp/gsnbv-state.tgz; fi
 export XLA_PYTHON_CLIENT_MEM_FRACTION=${MEM_FRACTION:-0.9} PYTHONUNBUFFERED=1 MUJOCO_GL=disable
@@ -44,7 +47,7 @@ bench() {  # bench FOLDER ARGS...: one study, resumed where an earlier call stop
     [ "$(left)" -gt 120 ] || return 1
     # shellcheck disable=SC2086
     stop_in $(($(left) - 40)) python -m gsnbv_jax bench "$@" --trials "$TRIALS" $chunk \
-        --out "$folder" --no-figures
+        --out "$folder" --no-figures --no-stages
 }
 
 step() {
