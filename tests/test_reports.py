@@ -16,6 +16,7 @@ from gsnbv_jax import cli, trial
 from gsnbv_jax.perception import scores as perception
 from gsnbv_jax.sim import render
 from gsnbv_jax.study import metrics, oracle, records, scene_stats, single, tables
+from gsnbv_jax.study import spec as sweep_spec
 from gsnbv_jax.viz import figures, replay
 from gsnbv_jax.viz import scene as scene_figures
 
@@ -27,7 +28,7 @@ def _unavailable(*args, **kwargs):
 def _without_kernels(monkeypatch):
     for module, name in (
         (render, "render"),
-        (trial, "sense"),
+        (trial, "sense_view"),
         (trial, "run_trial"),
         (perception, "perceive"),
         (oracle, "ring_oracle"),
@@ -201,37 +202,262 @@ def test_paired_scene_difference_against_theory_and_by_hand():
         metrics.paired_scene_difference([0.1, 0.2], [0.1])
 
 
-def test_suite_table_compares_planners_paired_by_scene():
-    def trial(planner, scene, stratum, success):
-        return {
-            "planner": planner,
-            "scene": scene,
-            "stratum": stratum,
-            "seed": "0",
-            "success": success,
-            "iterations": "1",
-            "pos_err_m": "0.01",
-            "axis_err_deg": "5",
-            "final_unoccluded": "1",
-            "regret_s_pick": "0",
-            "extra_iterations": "0",
-        }
+def _trial(planner, scene, seed, success, **extra):
+    """A hand-built trials.csv row; with ``believed`` it has the true-success columns."""
+    row = {
+        "planner": planner,
+        "scene": scene,
+        "seed": str(seed),
+        "success": str(success).lower(),
+        "iterations": "1",
+        "pos_err_m": "0.01",
+        "axis_err_deg": "5",
+        "final_unoccluded": "1",
+        "failure_reason": "" if success else "max_iterations",
+        "stratum": "lo",
+        "regret_s_pick": "0",
+        "extra_iterations": "0",
+    }
+    if "believed" in extra:
+        believed = extra.pop("believed")
+        row["believed_success"] = str(believed).lower()
+        row["failure_reason"] = (
+            "" if success else ("false_pickable" if believed else "max_iterations")
+        )
+        row.setdefault("view0_state", "detected")
+    return {**row, **extra}
 
+
+def _section(text: str, heading: str) -> str:
+    """The lines under a Markdown heading, up to the next heading of any level."""
+    start = text.index(f"{heading}\n")
+    rest = text[start + len(heading) + 1 :]
+    following = [i for i in (rest.find("\n#"),) if i >= 0]
+    return rest[: following[0]] if following else rest
+
+
+def test_suite_table_of_old_rows_compares_planners_paired_by_scene():
+    # Rows without believed_success: written when success was the planner's belief.
     rows = []
     # Scene s0 (stratum lo): gsnbv 2/2, gnbv 0/2; scene s1 (hi): gsnbv 1/2, gnbv 1/2.
     for planner, scene, stratum, wins in [
-        ("gsnbv", "s0", "lo", ["true", "true"]),
-        ("gnbv", "s0", "lo", ["false", "false"]),
-        ("gsnbv", "s1", "hi", ["true", "false"]),
-        ("gnbv", "s1", "hi", ["false", "true"]),
+        ("gsnbv", "s0", "lo", [True, True]),
+        ("gnbv", "s0", "lo", [False, False]),
+        ("gsnbv", "s1", "hi", [True, False]),
+        ("gnbv", "s1", "hi", [False, True]),
     ]:
-        rows += [trial(planner, scene, stratum, w) for w in wins]
+        rows += [_trial(planner, scene, k, w, stratum=stratum) for k, w in enumerate(wins)]
     text = tables.suite_table(rows, ["lo", "hi"])
-    assert "| lo | GS-NBV − GNBV | +100.0 (+100.0 to +100.0) | 1 / 0 / 0 |" in text
-    assert "| hi | GS-NBV − GNBV | +0.0 (+0.0 to +0.0) | 0 / 0 / 1 |" in text
-    # Over both scenes the mean per-scene gap is (1.0 + 0.0) / 2.
-    assert "| all | GS-NBV − GNBV | +50.0 (" in text and " | 1 / 0 / 1 |" in text
+    # True success unknown (—); believed success is compared: +100 pp on s0's two seeds.
+    lo = "| lo | GS-NBV − GNBV | — | — | +100.0 (+100.0 to +100.0) | separated | 1 / 0 / 0 |"
+    hi = "| hi | GS-NBV − GNBV | — | — | +0.0 (-100.0 to +100.0) | not separated | 0 / 0 / 1 |"
+    assert lo in text and hi in text
+    # Over both scenes the mean over the four cells is (1 + 1 + 1 - 1) / 4.
+    assert "| all | GS-NBV − GNBV | — | — | +50.0 (" in text and " | 1 / 0 / 1 | 4 |" in text
+    assert "| all | GS-NBV | 4 | 2 | — | 75 % (30–95) | — |" in text
     assert "SC-NBVP" not in text  # only the planners the study ran
+    assert "Ranked by believed success over all these trials: 1. GS-NBV 75 %, 2. GNBV 25 %" in text
+    assert "The view-0 state is not recorded" in text
+
+
+def test_two_way_bootstrap_constant_gap_missing_cell_and_determinism():
+    cells = {(s, t): 0.25 for s in "abcd" for t in range(3)}
+    del cells[("b", 1)]  # a cell one planner did not run
+    d = metrics.paired_two_way_difference(cells)
+    assert d["difference"] == pytest.approx(0.25)  # the same gap in every cell: no width
+    assert d["lo"] == pytest.approx(0.25) and d["hi"] == pytest.approx(0.25)
+    assert d["separated"] and (d["scenes"], d["seeds"], d["cells"]) == (4, 3, 11)
+    # A missing cell drops out of the mean (not counted as 0, not a per-scene mean).
+    masked = metrics.paired_two_way_difference({("a", 0): 1.0, ("a", 1): 1.0, ("b", 0): 0.0})
+    assert masked["difference"] == pytest.approx(2 / 3)
+    assert (masked["better"], masked["worse"], masked["tied"]) == (1, 0, 1)
+    rng = np.random.default_rng(5)
+    noisy = {(f"s{i}", t): float(rng.normal()) for i in range(30) for t in range(5)}
+    again = metrics.paired_two_way_difference(dict(reversed(list(noisy.items()))))
+    assert metrics.paired_two_way_difference(noisy) == again  # seeded: a rewrite is the same
+    other = metrics.paired_two_way_difference(noisy, seed=1)
+    assert other["lo"] != again["lo"]  # the seed is what fixes it
+    assert not metrics.paired_two_way_difference({("a", 0): 0.0})["separated"]
+
+
+def _width(d: dict) -> float:
+    return d["hi"] - d["lo"]
+
+
+def test_two_way_bootstrap_resamples_scenes_and_seeds_both():
+    rng = np.random.default_rng(7)
+    scene, seed = rng.normal(0, 0.3, 40), rng.normal(0, 0.3, 10)
+    small = rng.normal(0, 0.02, (40, 10))
+    by_scene = {(f"s{i:02d}", j): scene[i] + small[i, j] for i in range(40) for j in range(10)}
+    by_seed = {(f"s{i:02d}", j): seed[j] + small[i, j] for i in range(40) for j in range(10)}
+    # A scene effect: two-way is as wide as resampling scenes, far wider than seeds only.
+    two_way = metrics.paired_two_way_difference(by_scene)
+    assert _width(two_way) > 4 * _width(metrics.paired_two_way_difference(by_scene, axes=("seed",)))
+    half = 1.96 * scene.std() / np.sqrt(40)
+    assert _width(two_way) == pytest.approx(2 * half, rel=0.25)
+    # A seed effect (one seed's draws shared by every scene): seeds must be resampled too.
+    two_way = metrics.paired_two_way_difference(by_seed)
+    scenes_only = metrics.paired_two_way_difference(by_seed, axes=("scene",))
+    assert _width(two_way) > 4 * _width(scenes_only)
+
+
+def test_paired_cells_pair_trials_by_scene_and_seed():
+    rows = [
+        _trial("gsnbv", "a", 0, True, believed=True),
+        _trial("gsnbv", "a", 1, False, believed=True),
+        _trial("gnbv", "a", 0, False, believed=False),
+        _trial("gnbv", "a", 1, True, believed=True),
+        _trial("gnbv", "b", 0, True, believed=True),  # gsnbv did not run (b, 0)
+    ]
+    assert metrics.paired_cells(rows, "gsnbv", "gnbv") == {("a", "0"): 1.0, ("a", "1"): -1.0}
+    believed = metrics.paired_cells(rows, "gsnbv", "gnbv", "believed")
+    assert believed == {("a", "0"): 1.0, ("a", "1"): 0.0}
+
+
+def test_summarise_counts_believed_success_and_false_pickable():
+    rows = [
+        _trial("gsnbv", "a", 0, True, believed=True),
+        _trial("gsnbv", "a", 1, False, believed=True),  # false_pickable
+        _trial("gsnbv", "a", 2, False, believed=True),  # false_pickable
+        _trial("gsnbv", "a", 3, False, believed=False),
+    ]
+    (s,) = metrics.summarise(rows)
+    assert s["true_known"] and s["success_rate"] == 0.25 and s["believed_success_rate"] == 0.75
+    assert (s["believed_lo"], s["believed_hi"]) == pytest.approx(metrics.wilson_interval(3, 4))
+    assert s["false_pickable"] == 2 and s["false_pickable_rate"] == 0.5
+    assert s["false_pickable_share"] == pytest.approx(2 / 3)
+    (old,) = metrics.summarise(
+        [{k: v for k, v in r.items() if k != "believed_success"} for r in rows]
+    )
+    assert not old["true_known"] and old["believed_success_rate"] == old["success_rate"] == 0.25
+    assert old["false_pickable"] is None and np.isnan(old["false_pickable_share"])
+    text = tables.suite_table(
+        [{**r, "regret_s_pick": g} for r, g in zip(rows, "-0.4 0.1 0.1 0".split(), strict=True)]
+    )
+    row = "| all | GS-NBV | 4 | 1 | 25 % (5–70) | 75 % (30–95) | 2 of 3 (67 %) | 1.00 |"
+    assert row in text
+    assert "| -0.050 |" in _section(text, "### All starts, by stratum")  # negative mean kept
+
+
+def _split_rows():
+    """Two tracks; in acquisition the view-0 states differ by seed. gsnbv wins on seed 0,
+    gnbv on seed 1; gsnbv believes every stop, so its seed-1 trials are false_pickable."""
+    rows = []
+    for track, scenes in (("discoverable", ("d0", "d1")), ("acquisition", ("q0", "q1", "q2"))):
+        for i, scene in enumerate(scenes):
+            for seed in range(2):
+                state = (
+                    "detected"
+                    if track == "discoverable"
+                    else ("not_visible", "visible_undetected")[seed]
+                )
+                extra = dict(track=track, stratum=("lo", "hi")[i % 2], view0_state=state)
+                rows.append(_trial("gsnbv", scene, seed, seed == 0, believed=True, **extra))
+                rows.append(_trial("gnbv", scene, seed, seed == 1, believed=seed == 1, **extra))
+    return rows
+
+
+def test_suite_table_splits_by_track_and_view0_state():
+    text = tables.suite_table(_split_rows(), ["lo", "hi"], ["discoverable", "acquisition"])
+    together = _section(text, "## All tracks: each track and both together")
+    assert (
+        "| discoverable | GS-NBV | 4 | 2 | 50 % (15–85) | 100 % (51–100) | 2 of 4 (50 %) |"
+        in together
+    )
+    assert "| acquisition | GNBV | 6 | 3 | 50 % (" in together
+    assert "| all | GS-NBV | 10 | 5 |" in together
+    track = _section(text, "### All starts, by stratum")  # the first: discoverable's
+    assert "| lo | GS-NBV | 2 | 1 |" in track and "| hi | GS-NBV | 2 | 1 |" in track
+    assert "| all | GS-NBV | 4 | 2 |" in track and "acquisition" not in track
+    assert "Track acquisition: 3 scenes, 12 trials" in text
+    hidden = _section(text, "### Starts with the fruit not visible at the first view, by stratum")
+    # Acquisition's seed-0 starts: q0 and q2 in stratum lo, q1 in hi; gsnbv wins them all.
+    assert "| lo | GS-NBV | 2 | 2 | 100 % (" in hidden and "| hi | GNBV | 1 | 1 | 0 % (" in hidden
+    assert "| all | GS-NBV | 3 | 3 | 100 % (" in hidden
+    assert hidden.index("| all | GS-NBV") < hidden.index("| all | GNBV")  # ranked by true success
+    seen = _section(
+        text, "### Starts with the fruit visible at the first view but not detected, by stratum"
+    )
+    assert seen.index("| all | GNBV | 3 | 3 | 100 % (") < seen.index("| all | GS-NBV")
+    paired = _section(text, "### Track acquisition: planners compared, paired by scene and seed")
+    assert (
+        "| view 0: not visible | GS-NBV − GNBV | +100.0 (+100.0 to +100.0) | separated |" in paired
+    )
+    assert (
+        "| view 0: visible, not detected | GS-NBV − GNBV | -100.0 (-100.0 to -100.0) | separated |"
+        in paired
+    )
+    assert "| all | GS-NBV − GNBV | +0.0 (" in paired and "| not separated |" in paired
+    assert "view 0: detected" not in paired  # acquisition has no detected start
+    assert len([line for line in paired.splitlines() if line.startswith("| ")]) == 1 + 5
+
+
+def test_suite_table_bins_undetected_starts_by_the_priors_distance():
+    rows = []
+    errors = {
+        "0.03": True,
+        "0.04": True,
+        "0.05": False,
+        "0.09": True,
+        "0.12": False,
+        "0.2": True,
+        "nan": True,
+    }
+    for k, (error, ok) in enumerate(errors.items()):
+        state = ("visible_undetected", "not_visible")[k % 2]
+        rows.append(
+            _trial("gsnbv", f"s{k}", 0, ok, believed=ok, view0_state=state, prior_error_m=error)
+        )
+    rows.append(_trial("gsnbv", "d", 0, False, believed=False, prior_error_m="0.01"))  # detected
+    text = _section(
+        tables.suite_table(rows), "## Undetected starts and the prior's distance from the truth"
+    )
+    assert "| track | planner | ≤ 4 cm | 4–8 cm | 8–10 cm | 10–14 cm | > 14 cm | all |" in text
+    assert (
+        "| all | GS-NBV | 100 % (n 2) | 0 % (n 1) | 100 % (n 1) | 0 % (n 1) | 100 % (n 1) | "
+        "67 % (n 6) |" in text
+    )
+
+
+def test_old_rows_make_every_table_with_true_success_unknown():
+    rows = [_trial("gsnbv", "paper_group1", k, k < 2) for k in range(3)]
+    text = tables.table3(rows)
+    assert "| paper_group1 | GS-NBV | 3 | — | 67 % (21–94) | 100 % |" in text
+    assert "true success shows as —" in text
+    new = [_trial("gsnbv", "paper_group1", k, k < 1, believed=k < 2) for k in range(3)]
+    assert "| paper_group1 | GS-NBV | 3 | 33 % (6–79) | 67 % (21–94) | 100 % |" in tables.table3(
+        new
+    )
+    spec = sweep_spec.parse(
+        'planners = ["gsnbv"]\ntrials = 3\n[scenes]\ngroups = [1]\n'
+        "[params]\ngsnbv.ring_radius = { values = [0.2, 0.3] }\n"
+    )
+    old = [{**r, "point": str(p)} for p in range(2) for r in rows]
+    summary = tables.summary_markdown(spec, tables.point_rows(spec, old))
+    assert "| GS-NBV | 0 | 0.2 | — | 67 % (21–94) |" in summary and "ranked by it" in summary
+
+
+def test_sweep_points_carry_true_and_believed_success_and_rank_by_true():
+    spec = sweep_spec.parse(
+        'planners = ["gsnbv"]\ntrials = 4\n[scenes]\ngroups = [1]\n'
+        "[params]\ngsnbv.ring_radius = { values = [0.2, 0.3] }\n"
+    )
+    # Point 0: believed 4/4, true 2/4; point 1: believed 3/4, true 3/4.
+    rows = [
+        _trial("gsnbv", "paper_group1", k, k < (2, 3)[p], believed=k < (4, 3)[p], point=str(p))
+        for p in range(2)
+        for k in range(4)
+    ]
+    points = tables.point_rows(spec, rows)
+    first = next(r for r in points if r["point"] == 0 and r["scene"] == "all")
+    assert first["success_rate"] == 0.5 and first["believed_success_rate"] == 1.0
+    assert first["true_known"] and first["false_pickable_rate"] == 0.5
+    assert set(tables.VERDICT_FIELDS) <= set(tables.point_fields(spec))
+    summary = tables.summary_markdown(spec, points)
+    assert summary.index("| GS-NBV | 1 | 0.3 | 75 % (") < summary.index(
+        "| GS-NBV | 0 | 0.2 | 50 % ("
+    )
+    assert "| 50 % (15–85) | 100 % (51–100) |" in summary
 
 
 def test_detection_table_counts_views_and_trials_with_s_dis_zero():

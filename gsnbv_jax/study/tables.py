@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
 import pathlib
@@ -34,27 +35,39 @@ def _group_of(scene: str) -> int | None:
 
 
 def table3(rows: list[dict]) -> str:
-    """Table III's layout (success, iterations, pose errors), ours beside the paper's."""
+    """Table III's layout (success, iterations, pose errors), ours beside the paper's: true
+    success first, then the planner's believed success (the paper's verdict is its own)."""
     lines = [
-        "| scene | planner | trials | success (95 % CI) | paper | planning iterations | "
-        "paper | position error (m) | paper | axis error (°) | paper |",
-        "|---|---|---|---|---|---|---|---|---|---|---|",
+        "| scene | planner | trials | true success (95 % CI) | believed success (95 % CI) | "
+        "paper | planning iterations | paper | position error (m) | paper | axis error (°) | "
+        "paper |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
-    for s in sorted(metrics.summarise(rows), key=lambda r: (r["scene"], r["planner"])):
+    summaries = metrics.summarise(rows)
+    for s in sorted(summaries, key=lambda r: (r["scene"], r["planner"])):
         ref = metrics.PAPER_TABLE3.get((s["planner"], _group_of(s["scene"])), {})
+        true = _rate(s["success_rate"], s["success_lo"], s["success_hi"])
         lines.append(
-            f"| {s['scene']} | {metrics.PLANNER_TITLES.get(s['planner'], s['planner'])} | "
-            f"{s['trials']} | {100 * s['success_rate']:.0f} % ({100 * s['success_lo']:.0f}–"
-            f"{100 * s['success_hi']:.0f}) | "
+            f"| {s['scene']} | {_title(s['planner'])} | {s['trials']} | "
+            f"{true if s['true_known'] else '—'} | "
+            f"{_rate(s['believed_success_rate'], s['believed_lo'], s['believed_hi'])} | "
             f"{_fmt(100 * ref['success'], 0) + ' %' if ref else '—'} | "
             f"{_fmt(s['iterations'], 1)} | {_fmt(ref.get('iterations'), 1)} | "
             f"{_fmt(s['pos_err_m'], 3)} | {_fmt(ref.get('pos_err_m'), 2)} | "
             f"{_fmt(s['axis_err_deg'], 1)} | {_fmt(ref.get('axis_err_deg'), 1)} |"
         )
     note = (
-        "Iterations and pose errors are means over successful trials (as the paper); "
-        "the interval is a 95 % Wilson score interval."
+        "True success: the planner stopped on a view it believed pickable and that view is "
+        "truly pickable (noise off, ideal labels); believed success: its own s_pick passed "
+        "0.9 (docs/scores.md). Iterations and pose errors are means over (true) successful "
+        "trials, as the paper's over its successes; the intervals are 95 % Wilson score "
+        "intervals."
     )
+    if not all(s["true_known"] for s in summaries):
+        note += (
+            " These trials were written before true success was recorded: their success "
+            "is the believed verdict, and true success shows as —."
+        )
     return "\n".join(["# Table III: planner performance", "", *lines, "", note, ""])
 
 
@@ -106,85 +119,319 @@ def table2(manifest: dict) -> str:
     return "\n".join(lines)
 
 
-def suite_table(rows: list[dict], strata_order: list[str] | None = None) -> str:
-    """suite_table.md: per stratum and overall, each planner's success (95 % Wilson
-    interval), mean iterations (successes), mean regret against the oracle view's s_pick
-    and extra iterations over the oracle's one move, and pose errors (successes)."""
-    strata = strata_order or sorted({r["stratum"] for r in rows})
+# view0_state (trial.VIEW0_STATES): a heading and a short row label each.
+VIEW0_TITLES = {
+    "detected": ("Starts whose first view detected the fruit", "detected"),
+    "visible_undetected": (
+        "Starts with the fruit visible at the first view but not detected",
+        "visible, not detected",
+    ),
+    "not_visible": ("Starts with the fruit not visible at the first view", "not visible"),
+}
+PRIOR_BINS_CM = (4.0, 8.0, 10.0, 14.0)  # issue 27, cause 1: the bins the leak showed in
+
+
+def suite_table(
+    rows: list[dict],
+    strata_order: list[str] | None = None,
+    track_order: list[str] | None = None,
+) -> str:
+    """suite_table.md: per track (where the suite has tracks) and per view-0 state, each
+    planner's true and believed success by stratum and overall, with the planners compared
+    two at a time, paired by scene and seed; then the undetected starts by the prior's
+    distance from the truth."""
+    strata = _ordered(strata_order, (r["stratum"] for r in rows))
+    tracks = _ordered(track_order, (r.get("track", "") for r in rows))
+    planners = list(dict.fromkeys(r["planner"] for r in rows))  # the study's order
+    known = all(metrics.true_known(r) for r in rows)
+    lines = [*_suite_intro(known)]
+    if tracks != [""]:
+        lines += _tracks_together(rows, tracks, planners)
+    for track in tracks:
+        mine = [r for r in rows if r.get("track", "") == track]
+        if mine:
+            lines += _track_section(mine, track, strata, planners)
+    lines += _prior_section(rows, tracks, planners)
+    return "\n".join(lines) + "\n"
+
+
+def _ordered(order, values) -> list[str]:
+    """The manifest's order, then any value it does not name (none is dropped)."""
+    seen = list(dict.fromkeys(values))
+    return [v for v in (order or []) if v in seen] + [v for v in seen if v not in (order or [])]
+
+
+def _suite_intro(known: bool) -> list[str]:
     lines = [
-        "# Suite study: success and cost by difficulty stratum",
+        "# Suite study: true and believed success by track, stratum and view-0 state",
         "",
-        "Strata are the oracle pickable fraction of the reachable true ring (scene statistics "
-        "only). Iterations, extra iterations and pose errors are means over successful "
-        "trials; regret (oracle s_pick - final s_pick) is over all trials.",
+        "True success: the planner stopped on a view it believed pickable and that view is "
+        "truly pickable (re-scored with noise off, ideal labels, as the oracle scores). "
+        "Believed success: the planner's own verdict (its s_pick passed 0.9). False pickable: "
+        "a believed success that is not truly pickable, counted against the believed ones "
+        '(docs/scores.md, "True and believed success"). Strata are the oracle pickable '
+        "fraction of the reachable true ring (scene statistics only). Iterations, extra "
+        "iterations (moves to the first truly pickable view beyond the oracle's one) and "
+        "pose errors are means over true successes; regret (oracle s_pick − best true s_pick "
+        "reached) is the mean over all trials, negative where a trial beat the oracle's view "
+        "(not clipped). Within each table the planners are ranked by true success in its "
+        '"all" row; the paired comparisons keep the study\'s planner order.',
         "",
-        "| stratum | planner | scenes | trials | success (95 % CI) | iterations | "
-        "extra iterations | regret s_pick | pos. error (m) | axis error (deg) |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        PAIRED_NOTE,
+        "",
     ]
-    planners = list(dict.fromkeys(r["planner"] for r in rows))
-    for stratum in [*strata, "all"]:
+    if not known:
+        lines += [
+            "This folder's trials were written before true success was recorded: their "
+            "success is the planner's belief, so true success and false pickable show as —, "
+            "planners are ranked and compared by believed success, iterations and pose "
+            "errors are over believed successes, and regret is oracle s_pick − final s_pick.",
+            "",
+        ]
+    return lines
+
+
+def _track_section(rows, track: str, strata: list[str], planners: list[str]) -> list[str]:
+    """One track's tables: all starts and each view-0 state by stratum, then the paired
+    comparisons per stratum and per view-0 state."""
+    here = [s for s in strata if any(r["stratum"] == s for r in rows)]
+    scenes = len({r["scene"] for r in rows})
+    name = f"Track {track}" if track else "All scenes"
+    lines = [f"## {name}: {scenes} scenes, {len(rows)} trials", ""]
+    ranked = _ranked(rows, planners)
+    lines += ["### All starts, by stratum", "", *_ranking_line(rows, ranked), ""]
+    lines += _planner_table("stratum", _by_stratum(rows, here), ranked)
+    states = _view0_groups(rows)
+    for state, mine in states:
+        lines += ["", f"### {_view0(state)[0]}, by stratum", ""]
+        lines += _planner_table("stratum", _by_stratum(mine, here), _ranked(mine, planners))
+    if not states:
+        lines += ["", "The view-0 state is not recorded in these trials (an older folder)."]
+    groups = _by_stratum(rows, here) + [(f"view 0: {_view0(s)[1]}", m) for s, m in states]
+    return [*lines, "", *_paired_lines(groups, planners, name), ""]
+
+
+def _view0(state: str) -> tuple[str, str]:
+    return VIEW0_TITLES.get(state, (f"Starts in view-0 state {state}", state))
+
+
+def _by_stratum(rows: list[dict], strata: list[str]) -> list[tuple[str, list[dict]]]:
+    groups = [(s, [r for r in rows if r["stratum"] == s]) for s in strata]
+    return [g for g in groups if g[1]] + [("all", rows)]
+
+
+def _view0_groups(rows: list[dict]) -> list[tuple[str, list[dict]]]:
+    """The trials by view-0 state, in VIEW0_TITLES' order; none in a folder without it."""
+    if not all(_present(r, "view0_state") for r in rows):
+        return []
+    states = _ordered(list(VIEW0_TITLES), (r["view0_state"] for r in rows))
+    return [(s, [r for r in rows if r["view0_state"] == s]) for s in states]
+
+
+def _tracks_together(rows, tracks: list[str], planners: list[str]) -> list[str]:
+    """Each track's "all" row and both tracks together, with the paired comparisons per
+    track and per view-0 state over both tracks."""
+    lines = ["## All tracks: each track and both together", ""]
+    groups = [(t, [r for r in rows if r.get("track", "") == t]) for t in tracks]
+    groups = [*(g for g in groups if g[1]), ("all", rows)]
+    ranked = _ranked(rows, planners)
+    lines += [*_ranking_line(rows, ranked), ""]
+    lines += _planner_table("track", groups, ranked)
+    states = [(f"view 0: {_view0(s)[1]}", m) for s, m in _view0_groups(rows)]
+    paired = _paired_lines([*groups, *states], planners, "All tracks", label="track")
+    return [*lines, "", *paired, ""]
+
+
+def _ranked(rows: list[dict], planners: list[str]) -> list[str]:
+    """The planners by success over these rows, best first (ties: the study's order)."""
+    rate = {s["planner"]: s["success_rate"] for s in _summaries(rows).values()}
+    present = [p for p in planners if p in rate]
+    return sorted(present, key=lambda p: (-rate[p], present.index(p)))
+
+
+def _ranking_line(rows: list[dict], ranked: list[str]) -> list[str]:
+    summaries = _summaries(rows)
+    what = "true" if all(metrics.true_known(r) for r in rows) else "believed"
+    order = ", ".join(
+        f"{k + 1}. {_title(p)} {100 * summaries[p]['success_rate']:.0f} %"
+        for k, p in enumerate(ranked)
+    )
+    return [f"Ranked by {what} success over all these trials: {order}."]
+
+
+def _summaries(rows: list[dict]) -> dict[str, dict]:
+    """metrics.summarise per planner over all the rows given (their scenes together)."""
+    together = metrics.summarise([{**r, "scene": "all"} for r in rows], keys=("planner", "scene"))
+    return {s["planner"]: s for s in together}
+
+
+def _planner_table(label: str, groups, planners: list[str]) -> list[str]:
+    lines = [
+        f"| {label} | planner | trials | scenes | true success (95 % CI) | believed success "
+        "(95 % CI) | false pickable, of believed | iterations | extra iterations | regret "
+        "s_pick | pos. error (m) | axis error (deg) |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for name, members in groups:
+        summaries = _summaries(members)
         for planner in planners:
-            mine = [r for r in rows if r["planner"] == planner and stratum in ("all", r["stratum"])]
-            if not mine:
-                continue
-            (summary,) = metrics.summarise(
-                [{**r, "scene": "x"} for r in mine], keys=("planner", "scene")
-            )
-            regrets = [float(r["regret_s_pick"]) for r in mine if _present(r, "regret_s_pick")]
-            extra = [
-                float(r["extra_iterations"])
-                for r in mine
-                if _present(r, "extra_iterations") and metrics.truthy(r["success"])
-            ]
-            lines.append(
-                f"| {stratum} | {metrics.PLANNER_TITLES.get(planner, planner)} | "
-                f"{len({r['scene'] for r in mine})} | {summary['trials']} | "
-                f"{100 * summary['success_rate']:.0f} % ({100 * summary['success_lo']:.0f}–"
-                f"{100 * summary['success_hi']:.0f}) | {_fmt(summary['iterations'])} | "
-                f"{_fmt(float(np.mean(extra)) if extra else None)} | "
-                f"{_fmt(float(np.mean(regrets)) if regrets else None, 3)} | "
-                f"{_fmt(summary['pos_err_m'], 3)} | {_fmt(summary['axis_err_deg'], 1)} |"
-            )
-    return "\n".join([*lines, "", *_paired_lines(rows, strata, planners)]) + "\n"
+            if planner in summaries:
+                mine = [r for r in members if r["planner"] == planner]
+                lines.append(_planner_row(name, planner, mine, summaries[planner]))
+    return lines
 
 
-def _paired_lines(rows: list[dict], strata: list[str], planners: list[str]) -> list[str]:
-    """The planners compared two at a time, paired by scene (metrics.paired_scene_difference)."""
+def _planner_row(name: str, planner: str, mine: list[dict], s: dict) -> str:
+    regrets = [float(r["regret_s_pick"]) for r in mine if _present(r, "regret_s_pick")]
+    extra = [
+        float(r["extra_iterations"])
+        for r in mine
+        if _present(r, "extra_iterations") and metrics.truthy(r["success"])
+    ]
+    true = _rate(s["success_rate"], s["success_lo"], s["success_hi"]) if s["true_known"] else "—"
+    false = (
+        f"{s['false_pickable']} of {s['believed_successes']}"
+        f" ({_fmt(100 * s['false_pickable_share'], 0)} %)"
+        if s["true_known"]
+        else "—"
+    )
+    return (
+        f"| {name} | {_title(planner)} | {s['trials']} | {len({r['scene'] for r in mine})} | "
+        f"{true} | {_rate(s['believed_success_rate'], s['believed_lo'], s['believed_hi'])} | "
+        f"{false} | {_fmt(s['iterations'])} | {_mean(extra, 2)} | {_mean(regrets, 3)} | "
+        f"{_fmt(s['pos_err_m'], 3)} | {_fmt(s['axis_err_deg'], 1)} |"
+    )
+
+
+def _rate(rate: float, lo: float, hi: float) -> str:
+    return f"{100 * rate:.0f} % ({100 * lo:.0f}–{100 * hi:.0f})"
+
+
+def _mean(values: list[float], digits: int) -> str:
+    return _fmt(float(np.mean(values)) if values else None, digits)
+
+
+def _title(planner: str) -> str:
+    return metrics.PLANNER_TITLES.get(planner, planner)
+
+
+PAIRED_NOTE = (
+    "Paired comparisons: success of the first planner minus the second, in percentage "
+    "points, the mean over the scene × seed cells both ran (their random keys are the same "
+    "per scene and seed), with a 95 % crossed two-way bootstrap interval that resamples "
+    "scenes and seeds independently (metrics.paired_two_way_difference). Trials of one "
+    "scene, or of one seed, are not independent, so the Wilson intervals of the tables are "
+    "too narrow to compare planners by. Separated: the interval excludes 0; not separated: "
+    "it contains 0 and does not tell the two apart. Scenes better / worse / tied compare "
+    "each scene's mean over its seeds."
+)
+
+
+def _paired_lines(groups, planners: list[str], name: str, label: str = "stratum") -> list[str]:
+    """The planners compared two at a time, paired by (scene, seed) cell, per group of
+    trials (PAIRED_NOTE)."""
     if len(planners) < 2:
         return []
     lines = [
-        "## Planners compared, paired by scene",
+        f"### {name}: planners compared, paired by scene and seed",
         "",
-        "Success of the first planner minus the second: the mean over scenes of the "
-        "per-scene difference in success rate, in percentage points, with a 95 % bootstrap "
-        "interval that resamples scenes (trials of one scene are not independent, so the "
-        "intervals above are too narrow to compare planners by). An interval that contains "
-        "0 does not tell the two apart.",
-        "",
-        "| stratum | first − second | difference (pp, 95 % CI) | scenes first better / "
-        "worse / tied |",
-        "|---|---|---|---|",
+        f"| {label} or view-0 state | first − second | true success difference (pp, 95 % "
+        "CI) | true: separated? | believed success difference (pp, 95 % CI) | believed: "
+        "separated? | scenes first better / worse / tied | scene × seed cells |",
+        "|---|---|---|---|---|---|---|---|",
     ]
-    rate = {(s["planner"], s["scene"]): s["success_rate"] for s in metrics.summarise(rows)}
-    stratum_of = {r["scene"]: r["stratum"] for r in rows}
-    title = metrics.PLANNER_TITLES
-    for stratum in [*strata, "all"]:
-        scenes = sorted(s for s, st in stratum_of.items() if stratum in ("all", st))
+    for group, members in groups:
         for i, first in enumerate(planners):
             for second in planners[i + 1 :]:
-                both = [s for s in scenes if (first, s) in rate and (second, s) in rate]
-                if not both:
-                    continue
-                d = metrics.paired_scene_difference(
-                    [rate[(first, s)] for s in both], [rate[(second, s)] for s in both]
-                )
-                lines.append(
-                    f"| {stratum} | {title.get(first, first)} − {title.get(second, second)} | "
-                    f"{100 * d['difference']:+.1f} ({100 * d['lo']:+.1f} to "
-                    f"{100 * d['hi']:+.1f}) | {d['better']} / {d['worse']} / {d['tied']} |"
-                )
+                lines += _paired_row(group, members, first, second)
     return lines
+
+
+def _paired_row(label: str, rows: list[dict], first: str, second: str) -> list[str]:
+    known = all(metrics.true_known(r) for r in rows)
+    believed_cells = metrics.paired_cells(rows, first, second, "believed")
+    if not believed_cells:
+        return []
+    b = metrics.paired_two_way_difference(believed_cells)
+    t = (
+        metrics.paired_two_way_difference(metrics.paired_cells(rows, first, second))
+        if known
+        else None
+    )
+    shown = t or b
+    return [
+        f"| {label} | {_title(first)} − {_title(second)} | {_difference(t)} | "
+        f"{_separated(t)} | {_difference(b)} | {_separated(b)} | "
+        f"{shown['better']} / {shown['worse']} / {shown['tied']} | {b['cells']} |"
+    ]
+
+
+def _difference(d: dict | None) -> str:
+    if d is None:
+        return "—"
+    return f"{100 * d['difference']:+.1f} ({100 * d['lo']:+.1f} to {100 * d['hi']:+.1f})"
+
+
+def _separated(d: dict | None) -> str:
+    return "—" if d is None else ("separated" if d["separated"] else "not separated")
+
+
+def _prior_section(rows: list[dict], tracks: list[str], planners: list[str]) -> list[str]:
+    """Undetected starts binned by the no-detection prior's distance from the true fruit:
+    a planner blind to the truth should not succeed more where the prior is closer."""
+    undetected = [r for r in rows if _undetected_with_prior(r)]
+    lines = ["## Undetected starts and the prior's distance from the truth", ""]
+    if not all(_present(r, "view0_state") and "prior_error_m" in r for r in rows):
+        return [*lines, "Not recorded: these trials predate view0_state and prior_error_m."]
+    if not undetected:
+        return [*lines, "Every trial's first view detected the fruit."]
+    edges = _bin_labels()
+    lines += [
+        "Trials whose first view did not detect the fruit (visible but not detected, or not "
+        "visible): true success and n per bin of prior_error_m, the distance of the "
+        "no-detection prior from the true fruit. A planner blind to the truth succeeds no "
+        "more often where the prior happens to lie closer than its error model implies.",
+        "",
+        "| track | planner | " + " | ".join(edges) + " | all |",
+        "|---|---|" + "---|" * (len(edges) + 1),
+    ]
+    for track in tracks:
+        mine = [r for r in undetected if r.get("track", "") == track]
+        for planner in planners:
+            lines += _prior_row(
+                track or "all", planner, [r for r in mine if r["planner"] == planner]
+            )
+    return lines
+
+
+def _bin_labels() -> list[str]:
+    """PRIOR_BINS_CM's bins as column heads: ≤ 4 cm, 4–8 cm, ..., > 14 cm."""
+    e = [f"{x:g}" for x in PRIOR_BINS_CM]
+    return [f"≤ {e[0]} cm", *(f"{a}–{b} cm" for a, b in itertools.pairwise(e)), f"> {e[-1]} cm"]
+
+
+def _undetected_with_prior(row: dict) -> bool:
+    if not (_present(row, "view0_state") and _present(row, "prior_error_m")):
+        return False
+    return row["view0_state"] != "detected" and math.isfinite(float(row["prior_error_m"]))
+
+
+def _prior_row(track: str, planner: str, mine: list[dict]) -> list[str]:
+    if not mine:
+        return []
+    bins: list[list[dict]] = [[] for _ in range(len(PRIOR_BINS_CM) + 1)]
+    for r in mine:
+        cm = 100 * float(r["prior_error_m"])
+        bins[int(np.searchsorted(PRIOR_BINS_CM, cm, side="left"))].append(r)
+    cells = [_bin_cell(b) for b in [*bins, mine]]
+    return [f"| {track} | {_title(planner)} | " + " | ".join(cells) + " |"]
+
+
+def _bin_cell(members: list[dict]) -> str:
+    if not members:
+        return "— (n 0)"
+    ok = sum(metrics.truthy(r["success"]) for r in members)
+    return f"{100 * ok / len(members):.0f} % (n {len(members)})"
 
 
 def write_tables(out_dir: pathlib.Path) -> None:
@@ -203,8 +450,9 @@ def write_tables(out_dir: pathlib.Path) -> None:
         views = records.read_csv(out_dir / "views.csv")
         io.atomic_write_text(out_dir / "detection.md", detection_table(views, manifest))
     if rows and "stratum" in rows[0]:
-        order = list((manifest.get("suite") or {}).get("strata", [])) or None
-        io.atomic_write_text(out_dir / "suite_table.md", suite_table(rows, order))
+        suite = manifest.get("suite") or {}
+        text = suite_table(rows, suite.get("strata") or None, suite.get("tracks") or None)
+        io.atomic_write_text(out_dir / "suite_table.md", text)
 
 
 def detection_table(views: list[dict], manifest: dict | None = None) -> str:
@@ -248,6 +496,17 @@ def detection_table(views: list[dict], manifest: dict | None = None) -> str:
 # ------------------------------------------------------------------ sweeps
 
 
+# points.csv's verdict columns beside success_rate (metrics.summarise): true_known false
+# marks a point whose trials predate true success (its success_rate is then believed).
+VERDICT_FIELDS = (
+    "true_known",
+    "believed_success_rate",
+    "believed_lo",
+    "believed_hi",
+    "false_pickable_rate",
+)
+
+
 def write_sweep_tables(spec: SweepSpec, out_dir: pathlib.Path, trial_rows: list[dict]) -> None:
     """points.csv and summary.md of a sweep folder, from its trial rows."""
     points = point_rows(spec, trial_rows)
@@ -288,6 +547,7 @@ def point_rows(spec: SweepSpec, trial_rows: list[dict]) -> list[dict]:
                         "success_rate",
                         "success_lo",
                         "success_hi",
+                        *VERDICT_FIELDS,
                         "iterations",
                         "pos_err_m",
                         "axis_err_deg",
@@ -316,6 +576,7 @@ def point_fields(spec: SweepSpec) -> tuple[str, ...]:
         "success_rate",
         "success_lo",
         "success_hi",
+        *VERDICT_FIELDS,
         "iterations",
         "pos_err_m",
         "axis_err_deg",
@@ -326,8 +587,8 @@ def point_fields(spec: SweepSpec) -> tuple[str, ...]:
 
 
 def summary_markdown(spec: SweepSpec, points: list[dict], top: int = 10) -> str:
-    """The best points over all scenes, per planner (ties: fewer iterations first); a knob
-    another planner owns shows as ·."""
+    """The best points over all scenes, per planner, ranked by true success (ties: fewer
+    iterations first), believed success beside it; a knob another planner owns shows as ·."""
     axes = [a.name for a in spec.axes]
     lines = [
         f"# Sweep {spec.name}: best points ({spec.preset} preset, {spec.trials} trials per "
@@ -335,20 +596,29 @@ def summary_markdown(spec: SweepSpec, points: list[dict], top: int = 10) -> str:
         "",
         "| planner | point | "
         + " | ".join(with_unit(a) for a in axes)
-        + " | success (95 % CI) | planning iterations | regret in s_pick (0–1) |",
-        "|---" * (len(axes) + 5) + "|",
+        + " | true success (95 % CI) | believed success (95 % CI) | planning iterations | "
+        "regret in s_pick (0–1) |",
+        "|---" * (len(axes) + 6) + "|",
     ]
+    overall = [p for p in points if p["scene"] == "all"]
     for planner in spec.planners:
-        mine = [p for p in points if p["scene"] == "all" and p["planner"] == planner]
+        mine = [p for p in overall if p["planner"] == planner]
         mine.sort(key=lambda p: (-p["success_rate"], _nan_last(p["iterations"])))
         for p in mine[:top]:
+            true = _rate(p["success_rate"], p["success_lo"], p["success_hi"])
             lines.append(
-                f"| {metrics.PLANNER_TITLES.get(planner, planner)} | {p['point']} | "
+                f"| {_title(planner)} | {p['point']} | "
                 + " | ".join(plain(p[a]) if uses(planner, a) else "·" for a in axes)
-                + f" | {100 * p['success_rate']:.0f} % ({100 * p['success_lo']:.0f}–"
-                f"{100 * p['success_hi']:.0f}) | {_fmt(p['iterations'], 2)} | "
-                f"{_fmt(p['regret_s_pick'], 3)} |"
+                + f" | {true if metrics.truthy(p.get('true_known', True)) else '—'} | "
+                f"{_rate(p['believed_success_rate'], p['believed_lo'], p['believed_hi'])} | "
+                f"{_fmt(p['iterations'], 2)} | {_fmt(p['regret_s_pick'], 3)} |"
             )
+    if not all(metrics.truthy(p.get("true_known", True)) for p in overall):
+        lines += [
+            "",
+            "Trials written before true success was recorded: their success is the "
+            "planner's belief, the points are ranked by it, and true success shows as —.",
+        ]
     return "\n".join(lines) + "\n"
 
 
