@@ -212,3 +212,29 @@ def test_two_processes_joined_by_jax_distributed_give_the_same_trials(setup):
         assert p.returncode == 0, err[-2000:]
     for out, _ in outputs:
         _same(here, json.loads(out.split("ROWS", 1)[1])["rows"])
+
+
+def test_keys_are_drawn_per_scene_and_seed(paper_scenes):
+    """trial_key folds the scene's stream (its file's sha256) into key(seed): the same for
+    every planner and batch layout, different across scenes, and what the runner uses."""
+    from gsnbv_jax.sim import scene as scene_mod
+
+    s1, s2 = paper_scenes[1].stream, paper_scenes[2].stream
+    assert s1 != s2
+    text = scene_mod.paper_scene_path(1).read_text()
+    assert scene_mod.load_scene_xml(text, "copy").stream == s1  # the bytes decide, not the path
+
+    def data(seed, stream):
+        return np.asarray(jax.random.key_data(trial.trial_key(seed, stream)))
+
+    assert np.array_equal(data(4, s1), data(4, s1))
+    assert not np.array_equal(data(4, s1), data(4, s2))
+    assert not np.array_equal(data(4, s1), data(5, s1))
+    from gsnbv_jax.sim.stack import stacked_scenes
+
+    stacked = stacked_scenes([paper_scenes[1], paper_scenes[2]])
+    params = runner.stack([base.default_params()])
+    items = [runner.BatchItem(4, 0, 0, s1), runner.BatchItem(4, 1, 0, s2)]
+    keys = runner._chunk_args(stacked, params, items, np.arange(2), 2)[0]
+    got = np.asarray(jax.random.key_data(keys))
+    np.testing.assert_array_equal(got, np.stack([data(4, s1), data(4, s2)]))

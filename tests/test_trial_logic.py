@@ -21,6 +21,7 @@ import pytest
 from gsnbv_jax import config, trial
 from gsnbv_jax.mapping.traversal import grid_spec
 from gsnbv_jax.perception import scores as perception
+from gsnbv_jax.perception.sense import SensedView
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.types import Pose
@@ -95,14 +96,18 @@ def scripted(monkeypatch, paper_scenes):
     monkeypatch.setattr(arm_mod, "solve_ik", fake_ik)
     monkeypatch.setattr(trial, "_map_update", lambda ctx, vmap_, *a: vmap_)
 
-    def run(script, max_iterations, failure_at=None):
+    def run(script, max_iterations, failure_at=None, truth=None):
         table = jnp.asarray(script, jnp.float32)
+        true_table = jnp.asarray(script if truth is None else truth, jnp.float32)
 
-        def sense(key, static, detector, scene, pose, params):
+        def sense_view(key, static, detector, scene, pose, params):
             view = jnp.round(jnp.linalg.norm(pose.position - start)).astype(jnp.int32)
-            return None, None, scripted_perception(table[view], params)
+            seen = scripted_perception(table[view], params)
+            truly = scripted_perception(true_table[view], params)  # the view scored truly
+            return SensedView(None, None, seen, truly, jnp.zeros((SIZE, SIZE), jnp.int32))
 
-        monkeypatch.setattr(trial, "sense", sense)
+        monkeypatch.setattr(trial, "sense_view", sense_view)
+        monkeypatch.setattr(trial, "visible_fraction", lambda *a: jnp.float32(0.5))
         static = config.StaticConfig(max_iterations=max_iterations)
         grid = grid_spec(np.asarray(scene.map_min), np.asarray(scene.map_max), 0.05)
         ctx = trial.TrialContext(
@@ -117,7 +122,7 @@ def scripted(monkeypatch, paper_scenes):
             state = jax.lax.while_loop(
                 lambda s: ~s.done, lambda s: trial.step(ctx, scene, params, s), state
             )
-            return trial.result_of(state, scene), state.log, state.planner_state
+            return trial.result_of(state, scene, params), state.log, state.planner_state
 
         result, log, calls = go(jax.random.key(0))
         return jax.tree.map(np.asarray, result), jax.tree.map(np.asarray, log), int(calls)
@@ -210,3 +215,22 @@ def test_a_stay_keeps_the_pose_takes_a_new_view_and_the_trial_goes_on(scripted):
     np.testing.assert_allclose(log.s_pick, [0.1, 0.2, 0.2, 0.3, 0.3], rtol=1e-6)
     assert not bool(result.success) and int(result.iterations) == 4
     assert base.FAILURE_NAMES[int(result.failure)] == "max_iterations"
+
+
+def test_a_believed_stop_on_a_view_not_truly_pickable_is_false_pickable(scripted):
+    # The planner believes view 2 pickable (0.95); scored truly it is 0.7.
+    result, log, _ = scripted([0.2, 0.5, 0.95, 0.99], 5, truth=[0.2, 0.5, 0.7, 0.99])
+    assert bool(result.believed_success) and not bool(result.success)
+    assert base.FAILURE_NAMES[int(result.failure)] == "false_pickable"
+    assert int(result.iterations) == 2 and int(result.first_true_pickable) == -1
+    np.testing.assert_allclose(float(result.best_true_s_pick), 0.7)
+    np.testing.assert_allclose(log.true_s_pick[:3], [0.2, 0.5, 0.7])
+
+
+def test_true_success_and_the_first_truly_pickable_view(scripted):
+    # View 1 is truly pickable but the planner's noisy score misses it; it stops at view 3.
+    result, _, _ = scripted([0.2, 0.85, 0.6, 0.95], 5, truth=[0.2, 0.93, 0.5, 0.96])
+    assert bool(result.success) and bool(result.believed_success)
+    assert int(result.failure) == base.OK and int(result.iterations) == 3
+    assert int(result.first_true_pickable) == 1
+    np.testing.assert_allclose(float(result.best_true_s_pick), 0.96)
