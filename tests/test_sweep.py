@@ -383,3 +383,20 @@ def test_dry_run_on_the_command_line_writes_nothing(tmp_path):
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert "= 16 trials, 1 compile" in proc.stdout and "nothing was run or written" in proc.stdout
     assert not out.exists()
+
+
+def test_a_sweep_on_a_suite_track_takes_its_scenes_and_prior():
+    """[scenes] suite/track/count (sweeps/detector.toml): the track's scenes in manifest
+    order, their strata and oracle, and the suite's [prior] knobs as fixed values."""
+    path = ROOT / "sweeps" / "detector.toml"
+    full = sweep_spec.parse(path.read_text(), str(path))
+    assert full.scenes.suite == "hard-v2" and len(full.scenes.files) == 150
+    assert set(full.scenes.tracks) == {"discoverable"}
+    assert full.scenes.oracle_preset == "paper" and len(full.points) == 36
+    assert full.fixed_params["prior_aim_error_deg"] == 0.0
+    small = ROOT / "sweeps" / "detector-cpu.toml"
+    sub = sweep_spec.parse(small.read_text(), str(small))
+    assert sub.scenes.files == full.scenes.files[:6] and sub.scenes.oracle_preset == "quick"
+    bad = path.read_text().replace('track = "discoverable"', 'track = "nope"')
+    with pytest.raises(SweepFileError, match="track"):
+        sweep_spec.parse(bad, str(path))

@@ -536,12 +536,48 @@ def _parse_axis(name: str, body: dict, static: bool, search: str) -> Axis:
     return Axis(name, static, kind, (lo, hi))
 
 
+SUITE_SCENE_KEYS = ("suite", "track", "count")
+
+
+def _suite_scenes(body: dict, preset: str) -> tuple[SceneSpec, dict[str, float]]:
+    """[scenes] suite = NAME (a built suite), track = NAME and count = N (its first N
+    scenes) optional: the scenes and the shared knobs the suite sets (its [prior])."""
+    from gsnbv_jax.study import suite as suite_mod  # scene curation, below the driver
+
+    for k in body:
+        if k not in SUITE_SCENE_KEYS:
+            raise _fail(f"scenes.{k}", f"with suite, allowed: {', '.join(SUITE_SCENE_KEYS)}")
+    name, track, count = body["suite"], body.get("track"), body.get("count")
+    if not isinstance(name, str) or not name:
+        raise _fail("scenes.suite", f"must be a built suite's name, got {name!r}")
+    if track is not None and not isinstance(track, str):
+        raise _fail("scenes.track", f"must be a track's name, got {track!r}")
+    if count is not None and (not isinstance(count, int) or isinstance(count, bool)):
+        raise _fail("scenes.count", f"must be an integer, got {count!r}")
+    try:
+        on = suite_mod.suite_study(name, count, suite_mod.SUITES_DIR, preset, track)
+    except suite_mod.SuiteFileError as err:
+        raise _fail("scenes", str(err)) from None
+    tracked = any(on.tracks)
+    scenes = SceneSpec(
+        files=on.files,
+        oracle_s_pick=on.oracle_s_pick,
+        strata=on.strata,
+        suite=name,
+        strata_order=on.strata_order,
+        tracks=on.tracks if tracked else (),
+        track_order=on.track_order if tracked else (),
+        oracle_preset=on.oracle_preset,
+    )
+    return scenes, on.params
+
+
 def _parse_scenes(body: Any, here: pathlib.Path) -> SceneSpec:
     if not isinstance(body, dict) or not body:
-        raise _fail("scenes", "must be a table with groups, files and/or family")
+        raise _fail("scenes", "must be a table with groups, files and/or family, or a suite")
     for k in body:
         if k not in ("groups", "files", "family"):
-            raise _fail(f"scenes.{k}", "unknown key; allowed: groups, files, family")
+            raise _fail(f"scenes.{k}", "unknown key; allowed: groups, files, family, suite")
     groups = body.get("groups", [])
     if not isinstance(groups, list) or any(g not in (1, 2) or isinstance(g, bool) for g in groups):
         raise _fail("scenes.groups", f"must be a list of paper groups 1 and/or 2, got {groups!r}")
@@ -615,7 +651,12 @@ def parse(text: str, source: str = "<sweep>", preset_override: str | None = None
     first_seed = check_seed(data.get("first_seed", 0), "first_seed", trials)
     # Scene files are named relative to the sweep file's folder.
     here = pathlib.Path(source).parent if source != "<sweep>" else pathlib.Path(".")
-    scenes = _parse_scenes(data.get("scenes", {"groups": [1, 2]}), here)
+    scenes_body = data.get("scenes", {"groups": [1, 2]})
+    suite_params: dict[str, float] = {}
+    if isinstance(scenes_body, dict) and "suite" in scenes_body:
+        scenes, suite_params = _suite_scenes(scenes_body, preset)
+    else:
+        scenes = _parse_scenes(scenes_body, here)
     search_body = data.get("search", {"kind": "grid"})
     if not isinstance(search_body, dict):
         raise _fail("search", "must be a table {kind, count, seed}")
@@ -643,6 +684,8 @@ def parse(text: str, source: str = "<sweep>", preset_override: str | None = None
                 fixed_static[pname] = _check_static_value(pname, value, f"static.{pname}")
             else:
                 fixed_params[pname] = _check_traced_value(pname, value, f"params.{pname}")
+    # The suite's knobs ([prior]) hold unless the file sets them itself.
+    fixed_params = {**suite_params, **fixed_params}
     if not axes:
         raise _fail(
             "params",
