@@ -43,6 +43,7 @@ import numpy as np
 from gsnbv_jax import config
 from gsnbv_jax.planners import base
 from gsnbv_jax.study import io
+from gsnbv_jax.study import suite as suite_mod
 
 TOP_KEYS = {
     "name",
@@ -542,8 +543,6 @@ SUITE_SCENE_KEYS = ("suite", "track", "count")
 def _suite_scenes(body: dict, preset: str) -> tuple[SceneSpec, dict[str, float]]:
     """[scenes] suite = NAME (a built suite), track = NAME and count = N (its first N
     scenes) optional: the scenes and the shared knobs the suite sets (its [prior])."""
-    from gsnbv_jax.study import suite as suite_mod  # scene curation, below the driver
-
     for k in body:
         if k not in SUITE_SCENE_KEYS:
             raise _fail(f"scenes.{k}", f"with suite, allowed: {', '.join(SUITE_SCENE_KEYS)}")
