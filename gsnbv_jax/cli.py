@@ -31,6 +31,8 @@ from gsnbv_jax.study import (  # noqa: E402
     families,
     folder,
     io,
+    loader,
+    records,
     scene_stats,
     single,
     spec,
@@ -300,7 +302,7 @@ def _draw_figures(
         drawn = figures.write_study_figures(out_dir, scenes, seed)
     else:
         drawn = sweep_figures.write_sweep_figures(run_spec, out_dir)
-    manifest = json.loads((out_dir / "manifest.json").read_text())
+    manifest = loader.load_json(out_dir / "manifest.json", records.MANIFEST)
     manifest["figures"] = drawn
     io.write_json(out_dir / "manifest.json", manifest)
     return [*drawn, html.write_index(out_dir)]

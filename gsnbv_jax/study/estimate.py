@@ -17,7 +17,7 @@ import pathlib
 
 import jax
 
-from gsnbv_jax.study import compile_cache, folder, io
+from gsnbv_jax.study import compile_cache, families, folder, io, records
 from gsnbv_jax.study.spec import SweepSpec, value_label
 
 RATES_FILE = "rates.json"
@@ -80,16 +80,17 @@ def n_scenes(spec: SweepSpec) -> int:
     if fam.directory:
         meta = pathlib.Path(fam.directory) / "family.json"
         if meta.is_file():
-            return count + len(json.loads(meta.read_text())["scenes"])
+            return count + len(families.read_family(meta.parent)["scenes"])
     return count + fam.count  # generated at run time; a family may keep fewer
 
 
 def _done(out_dir: pathlib.Path) -> int:
     """Trials already in ``out_dir``: its parts, or its trials.csv once assembled."""
     if (out_dir / folder.PARTS).is_dir():
-        return len(folder.read_parts(out_dir)[0])
+        # a damaged chunk counts as not run: the run drops it and runs its trials again
+        return len(folder.read_parts(out_dir, on_damaged=lambda path, err: None)[0])
     if (out_dir / "trials.csv").is_file():
-        return len(io.read_csv(out_dir / "trials.csv"))
+        return len(records.read_trials(out_dir / "trials.csv"))
     return 0
 
 

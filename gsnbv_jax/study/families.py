@@ -19,7 +19,7 @@ from gsnbv_jax.planners import base
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import family, scene
 from gsnbv_jax.sim.builder import layout_to_mjcf
-from gsnbv_jax.study import io, oracle
+from gsnbv_jax.study import io, loader, oracle
 
 
 @dataclasses.dataclass(frozen=True)
@@ -116,3 +116,25 @@ def write_family(
     }
     io.write_json(folder / "family.json", meta)
     return meta
+
+
+FAMILY_FILE = "family.json"
+FAMILY = loader.Doc(
+    "a scene family's family.json",
+    keys={
+        "scenes": loader.list_of(
+            loader.Doc(
+                "a family's scene",
+                keys={"name": loader.STR},
+                optional={"best_s_pick": loader.optional(loader.NUMBER)},
+            )
+        )
+    },
+    optional={"seed": loader.INT, "preset": loader.one_of("quick", "paper")},
+    fix="write the family again with `gsnbv family` (or --force)",
+)
+
+
+def read_family(folder: pathlib.Path) -> dict:
+    """A family folder's family.json, checked."""
+    return loader.load_json(pathlib.Path(folder) / FAMILY_FILE, FAMILY)

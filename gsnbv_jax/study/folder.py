@@ -9,11 +9,12 @@ invocation that ran trials (compile and run times, groups).
 
 from __future__ import annotations
 
-import json
 import pathlib
 import shutil
+from collections.abc import Callable
 
-from gsnbv_jax.study import io, records
+from gsnbv_jax.study import io, loader, records
+from gsnbv_jax.study.loader import STR, Doc, ResultsFileError
 
 STATE_FILE = "state.json"  # what this folder is a run of (kind, name, spec hash, preset)
 LEGACY_STATE_FILE = "sweep_state.json"  # sweep folders written before the one driver
@@ -30,11 +31,28 @@ def state_of(spec) -> dict:
     return {"kind": spec.kind, "name": spec.name, "hash": spec.text_hash, "preset": spec.preset}
 
 
+_CLAIM_FIX = "use --force to discard what the folder holds, or another --out"
+STATE = Doc(
+    "a folder's state",
+    keys={"kind": STR, "name": STR, "hash": STR},
+    optional={"preset": loader.optional(STR)},
+    fix=_CLAIM_FIX,
+)
+LEGACY_STATE = Doc(  # only sweeps wrote it, with no kind
+    "a sweep folder's state", keys={"name": STR, "hash": STR, "preset": STR}, fix=_CLAIM_FIX
+)
+SESSIONS = Doc(
+    "a folder's sessions",
+    keys={"sessions": loader.list_of(loader.OBJECT)},
+    fix="delete it (only the recorded timings of earlier sessions are lost)",
+)
+
+
 def read_state(out_dir: pathlib.Path) -> dict | None:
     if (out_dir / STATE_FILE).is_file():
-        return json.loads((out_dir / STATE_FILE).read_text())
-    if (out_dir / LEGACY_STATE_FILE).is_file():  # only sweeps wrote it, with no kind
-        return {"kind": "sweep", **json.loads((out_dir / LEGACY_STATE_FILE).read_text())}
+        return loader.load_json(out_dir / STATE_FILE, STATE)
+    if (out_dir / LEGACY_STATE_FILE).is_file():
+        return {"kind": "sweep", **loader.load_json(out_dir / LEGACY_STATE_FILE, LEGACY_STATE)}
     return None
 
 
@@ -83,7 +101,12 @@ def claim_folder(out_dir: pathlib.Path, state: dict, force: bool) -> pathlib.Pat
     command that writes a results folder claims it here.
     """
     out_dir = io.prepare_out_dir(out_dir)
-    old = read_state(out_dir)
+    try:
+        old = read_state(out_dir)
+    except ResultsFileError:
+        if not force:
+            raise
+        old = {"kind": "damaged"}  # cleared below
     same = old is not None and all(old.get(k) == v for k, v in state.items())
     busy = old is not None or any(not p.name.startswith(".") for p in out_dir.iterdir())
     if busy and not same:
@@ -157,24 +180,82 @@ def write_part(
     io.atomic_write_text(trials_path, records.csv_text(trial_rows, trial_fields))
 
 
-def read_parts(out_dir: pathlib.Path) -> tuple[dict[int, dict], dict[int, list[dict]]]:
-    """Trial rows and view rows already written, by item id (finished chunks only)."""
+def chunk_fix(path: pathlib.Path) -> str:
+    """How to mend a damaged chunk by hand: re-run it."""
+    stem = path.name.removesuffix(".csv")
+    return (
+        f"delete parts/{stem}.csv and parts/{stem}{VIEW_PART_SUFFIX}, then run the same "
+        "command again (that chunk is re-run)"
+    )
+
+
+RowCheck = Callable[[dict], str | None]  # what is wrong with a trial row (None: fine)
+
+
+def read_chunk(
+    path: pathlib.Path, fields=None, view_fields=None, check: RowCheck | None = None
+) -> tuple[list[dict], list[dict]]:
+    """One chunk's trial rows and view rows, each file checked against its schema
+    (``fields``: exactly these columns), each row by ``check``; every view row belongs to
+    one of the chunk's trials."""
+    fix = chunk_fix(path)
+    rows = loader.load_csv(path, records.part_table(fields, views=False), fix)
+    view_path = path.with_name(path.name.removesuffix(".csv") + VIEW_PART_SUFFIX)
+    views = loader.load_csv(view_path, records.part_table(view_fields, views=True), fix)
+    items: set[str] = set()
+    for row in rows:
+        if row["item"] in items:
+            raise ResultsFileError(path, f"item {row['item']}", "appears twice", fix)
+        items.add(row["item"])
+        problem = check(row) if check is not None else None
+        if problem is not None:
+            raise ResultsFileError(path, f"item {row['item']}", problem, fix)
+    stray = next((v["item"] for v in views if v["item"] not in items), None)
+    if stray is not None:
+        problem = f"a view of item {stray}, which {path.name} has no trial of"
+        raise ResultsFileError(view_path, "", problem, fix)
+    return rows, views
+
+
+def read_parts(
+    out_dir: pathlib.Path,
+    fields=None,
+    view_fields=None,
+    check: RowCheck | None = None,
+    on_damaged: Callable[[pathlib.Path, ResultsFileError], None] | None = None,
+) -> tuple[dict[int, dict], dict[int, list[dict]]]:
+    """Trial rows and view rows already written, by item id (finished chunks only), each
+    chunk checked (``read_chunk``). A damaged chunk raises its one line, or, given
+    ``on_damaged``, is handed to it and left out (its trials count as not run)."""
     trials: dict[int, dict] = {}
     views: dict[int, list[dict]] = {}
     for path in sorted((out_dir / PARTS).glob("*.csv")):
         if path.name.endswith(VIEW_PART_SUFFIX):
             continue
-        for row in records.read_csv(path):
+        try:
+            rows, view_rows = read_chunk(path, fields, view_fields, check)
+        except ResultsFileError as err:
+            if on_damaged is None:
+                raise
+            on_damaged(path, err)
+            continue
+        for row in rows:
             trials[int(row["item"])] = row
-        view_path = path.with_name(path.name[: -len(".csv")] + VIEW_PART_SUFFIX)
-        for row in records.read_csv(view_path):
+        for row in view_rows:
             views.setdefault(int(row["item"]), []).append(row)
     return trials, views
 
 
+def drop_chunk(path: pathlib.Path) -> None:
+    """Remove a chunk's two files, its trials first: a views file alone is left out, as
+    after a kill between ``write_part``'s two writes."""
+    path.unlink(missing_ok=True)
+    path.with_name(path.name.removesuffix(".csv") + VIEW_PART_SUFFIX).unlink(missing_ok=True)
+
+
 def read_sessions(out_dir: pathlib.Path) -> list[dict]:
     path = out_dir / SESSIONS_FILE
-    return json.loads(path.read_text())["sessions"] if path.is_file() else []
+    return loader.load_json(path, SESSIONS)["sessions"] if path.is_file() else []
 
 
 def append_session(out_dir: pathlib.Path, session: dict) -> None:

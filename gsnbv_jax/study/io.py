@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import contextlib
-import contextvars
 import csv
 import hashlib
 import importlib.metadata
@@ -16,13 +14,14 @@ import platform
 import subprocess
 import sys
 import tempfile
-from collections.abc import Iterator
 from typing import Any
 
 import cv2
 import jax
 import mujoco
 import numpy as np
+
+from gsnbv_jax.study import loader
 
 
 def _file_mode() -> int:
@@ -81,10 +80,6 @@ def _jsonable(value: Any) -> Any:
 
 def write_json(path: pathlib.Path, payload: dict) -> None:
     atomic_write_text(path, json.dumps(_jsonable(payload), indent=2, sort_keys=False) + "\n")
-
-
-def read_json(path: pathlib.Path) -> dict:
-    return json.loads(pathlib.Path(path).read_text())
 
 
 def sha256_file(path: pathlib.Path) -> str:
@@ -190,27 +185,16 @@ def csv_text(rows: list[dict], fields: tuple[str, ...]) -> str:
     return buf.getvalue()
 
 
-# Column renames read_csv applies inside ``renamed_columns``; none outside it.
-_RENAMED: contextvars.ContextVar[dict[str, str] | None] = contextvars.ContextVar(
-    "gsnbv_renamed_columns", default=None
-)
+# Reading is the loader's (study/loader.py): every results file is checked on read.
+renamed_columns = loader.renamed_columns
 
 
-@contextlib.contextmanager
-def renamed_columns(mapping: dict[str, str]) -> Iterator[None]:
-    """Within it, ``read_csv`` reads a column named ``old`` as ``mapping[old]``: files
-    written before a rename are read under today's names (the files are not changed)."""
-    token = _RENAMED.set(dict(mapping))
-    try:
-        yield
-    finally:
-        _RENAMED.reset(token)
+def read_json(path: pathlib.Path) -> Any:
+    """A JSON file's value (no schema); a missing or malformed file is one line naming it."""
+    return loader.load_json(path)
 
 
 def read_csv(path: pathlib.Path) -> list[dict]:
-    with open(path, newline="") as handle:
-        rows = list(csv.DictReader(handle))
-    rename = _RENAMED.get()
-    if not rename:
-        return rows
-    return [{rename.get(k, k): v for k, v in row.items()} for row in rows]
+    """A CSV file's rows (no schema: a derived file such as points.csv); a results file
+    with a schema is read through ``loader.load_csv``."""
+    return loader.read_csv(path)

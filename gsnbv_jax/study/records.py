@@ -5,8 +5,10 @@ from __future__ import annotations
 import numpy as np
 
 from gsnbv_jax.planners.base import FAILURE_NAMES
+from gsnbv_jax.study import loader
 from gsnbv_jax.study.io import csv_text as csv_text  # re-exported: records.csv_text
-from gsnbv_jax.study.io import read_csv as read_csv
+from gsnbv_jax.study.io import read_csv as read_csv  # no schema: points.csv and such
+from gsnbv_jax.study.loader import STR, Cell, Doc, Table
 from gsnbv_jax.trial import VIEW0_STATES
 
 TRIAL_FIELDS = (
@@ -45,6 +47,162 @@ VIEW_FIELDS = (
     "cam_qx",
     "cam_qy",
     "cam_qz",
+)
+
+
+# ---------------------------------------------------------------- schemas (study/loader.py)
+
+_NUMBER = Cell("float", empty=True)  # "" is NaN: not measured
+# Every column a trials, views or parts file may have, with its cell type: DESIGN.md's
+# schema, the columns beyond it, study.run's result, suite and part columns.
+COLUMNS = {
+    **dict.fromkeys(("item", "point", "seed", "view", "iterations"), Cell("int")),
+    **dict.fromkeys(("planner", "scene"), Cell("name")),
+    **dict.fromkeys(("success", "believed_success"), Cell("bool")),
+    "failure_reason": Cell("choice", choices=FAILURE_NAMES),
+    "view0_state": Cell("choice", choices=VIEW0_STATES),
+    "first_true_pickable_view": Cell("int"),
+    "extra_iterations": Cell("int", empty=True),  # empty: no oracle, or never truly pickable
+    **dict.fromkeys(("track", "stratum"), Cell("text")),
+    **dict.fromkeys(
+        (
+            "pos_err_m",
+            "axis_err_deg",
+            "final_unoccluded",
+            "initial_unoccluded",
+            "final_s_pick",
+            "best_true_s_pick",
+            "view0_visible_fraction",
+            "view0_true_s_dis",
+            "prior_error_m",
+            "oracle_s_pick",
+            "regret_s_pick",
+            *VIEW_FIELDS[4:],
+        ),
+        _NUMBER,
+    ),
+}
+_OLD = "written before the column existed"
+# Columns an older trials.csv lacks, and what readers do without them (docs/scores.md).
+TRIAL_DEFAULTS = {
+    "believed_success": f"{_OLD}: success is the planner's own verdict, shown alone",
+    "best_true_s_pick": f"{_OLD}: regret is taken from final_s_pick",
+    "first_true_pickable_view": f"{_OLD}: extra_iterations from iterations",
+    **dict.fromkeys(
+        ("view0_state", "view0_visible_fraction", "view0_true_s_dis", "prior_error_m"),
+        f"{_OLD}: no view-0 or prior breakdown",
+    ),
+    "track": "a suite without tracks, or not a suite study",
+    "stratum": "not a suite study",
+    **dict.fromkeys(
+        ("final_s_pick", "oracle_s_pick", "regret_s_pick", "extra_iterations"),
+        "not a suite study: no regret",
+    ),
+    "initial_unoccluded": "a study's trials.csv: Fig. 8 reads it from views.csv",
+}
+TRIALS = Table(
+    "a study's trials.csv",
+    COLUMNS,
+    required=TRIAL_FIELDS[:9],  # DESIGN.md's first schema
+    optional=TRIAL_DEFAULTS,
+)
+# A sweep's trials.csv (its columns are study.run.part_fields): a column not named in
+# COLUMNS is a swept value, which is never empty.
+SWEEP_TRIALS = Table(
+    "a sweep's trials.csv",
+    COLUMNS,
+    required=("item", "point", *TRIAL_FIELDS[:9]),
+    optional=TRIAL_DEFAULTS,
+    other=Cell("name"),
+)
+VIEWS = Table(
+    "a views.csv",
+    COLUMNS,
+    required=tuple(f for f in VIEW_FIELDS if f != "true_s_pick"),
+    optional={"true_s_pick": f"{_OLD}: views are scored as the planner believed them"},
+)
+
+
+def trials_table(header_has_item: bool) -> Table:
+    return SWEEP_TRIALS if header_has_item else TRIALS
+
+
+def read_trials(path) -> list[dict]:
+    """A study's or a sweep's trials.csv, checked (a sweep's has the item column)."""
+    try:
+        with open(path, "rb") as handle:
+            first = handle.readline()
+    except OSError:
+        first = b""  # the loader says what is wrong
+    return loader.load_csv(path, trials_table(b"item" in first.split(b",")))
+
+
+def read_views(path) -> list[dict]:
+    return loader.load_csv(path, VIEWS)
+
+
+def part_table(fields: tuple[str, ...] | None, views: bool) -> Table:
+    """A ``parts/`` chunk's schema: exactly this version's ``fields`` (None: any columns
+    of a chunk, each of its type), its trials or its views."""
+    required = ("item", *VIEW_FIELDS) if views else ("item", "point", *TRIAL_FIELDS[:9])
+    what = "a parts/ views chunk" if views else "a parts/ trials chunk"
+    other = None if views else Cell("name")
+    return Table(what, COLUMNS, required, other=other, exact=fields)
+
+
+STORED_SWEEP_FIX = "restore it: it is the copy of the sweep file the folder was run from"
+_NAMES = loader.list_of(STR)
+# A study's or a sweep's manifest.json: the keys every one has (older ones: no kind,
+# trials or suite; readers then take the kind from the folder's files and the trial
+# count from trials.csv).
+MANIFEST = Doc(
+    "a study's or sweep's manifest",
+    keys={"planners": _NAMES, "scenes": _NAMES, "preset": loader.one_of("quick", "paper")},
+    optional={
+        "kind": loader.one_of("study", "sweep"),
+        "name": STR,
+        "trials": loader.INT,
+        "points": loader.INT,
+        "image_size": loader.INT,
+        "max_iterations": loader.INT,
+        "voxel_size": loader.NUMBER,
+        "pick_threshold": loader.NUMBER,
+        "figures": _NAMES,
+        "seeds": loader.list_of(loader.INT),
+        "sessions": loader.list_of(loader.OBJECT),
+        "fixed_static": loader.optional(loader.OBJECT),
+        "fixed_params": loader.optional(loader.OBJECT),
+        "stage_times": loader.OBJECT,
+        "batch": loader.OBJECT,
+        "scene_files": loader.OBJECT,
+        "suite": loader.optional(
+            Doc(
+                "a suite study's suite entry",
+                keys={"name": STR},
+                optional={
+                    "strata": _NAMES,
+                    "tracks": _NAMES,
+                    "oracle_preset": loader.optional(STR),
+                },
+            )
+        ),
+        **dict.fromkeys(("compile_s", "run_s", "wall_s", "compile_wall_s"), loader.NUMBER),
+    },
+)
+# study.json: the study's definition (spec.study_spec), whose hash state.json records.
+STUDY = Doc(
+    "a study's definition (study.json)",
+    keys={
+        "kind": loader.one_of("study"),
+        "planners": _NAMES,
+        "scenes": Doc("study.json's scenes", keys={"groups": loader.LIST, "files": _NAMES}),
+        "trials": loader.INT,
+        "first_seed": loader.INT,
+        "preset": loader.one_of("quick", "paper"),
+        "noise": loader.BOOL,
+    },
+    optional={"suite": STR, "params": loader.OBJECT, "static": loader.OBJECT},
+    fix="restore it, or redo the study with --force",
 )
 
 

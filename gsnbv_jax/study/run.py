@@ -34,6 +34,7 @@ from gsnbv_jax.study import (
     families,
     folder,
     io,
+    loader,
     metrics,
     records,
     tables,
@@ -147,7 +148,7 @@ def load_scenes(spec: SweepSpec, out_dir: pathlib.Path, log: Callable[[str], Non
                     f"scenes.family.dir: {place} has no family.json (write one with `gsnbv family`)"
                 )
             families.write_family(fam.seed, fam.count, spec.preset, place, log)
-        meta = json.loads((place / "family.json").read_text())
+        meta = families.read_family(place)
         for entry in meta["scenes"]:
             path = place / f"{entry['name']}.xml"
             scenes.append(RunScene(scene_mod.load_scene(path), path, entry.get("best_s_pick")))
@@ -278,10 +279,10 @@ def run(
         folder.prepare_folder(spec, text, spec_file, out_dir, force)
     items = items_of(spec, len(scenes))
     if (out_dir / "manifest.json").is_file() and not (out_dir / folder.PARTS).is_dir():
-        manifest = json.loads((out_dir / "manifest.json").read_text())
+        manifest = loader.load_json(out_dir / "manifest.json", records.MANIFEST)
         if manifest.get("trials") == len(items):
             return {"ran": 0, "manifest": manifest}
-    done, _ = folder.read_parts(out_dir)
+    done = read_parts(spec, out_dir, items, scenes, log)[0]
     todo = [it for it in items if it.id not in done]
     if progress is not None:
         progress(len(items) - len(todo), len(items), "")
@@ -299,6 +300,49 @@ def run(
         )
     manifest = assemble(spec, out_dir, items, scenes, command)
     return {"ran": len(todo), "manifest": manifest}
+
+
+def _row_check(spec: SweepSpec, items: list[Item], scenes: list[RunScene]):
+    """A parts row must be the trial its item id names in this run (point, planner,
+    scene and seed): a chunk of another run is damaged."""
+
+    def check(row: dict) -> str | None:
+        i = int(row["item"])
+        if not 0 <= i < len(items):
+            return f"not one of this run's {len(items)} trials"
+        item = items[i]
+        want = {
+            "point": item.point,
+            "planner": spec.points[item.point].planner,
+            "scene": scenes[item.scene].loaded.name,
+            "seed": item.seed,
+        }
+        for key, value in want.items():
+            got = int(row[key]) if isinstance(value, int) else row[key]
+            if got != value:
+                return f"{key} is {row[key]!r}, but this run's item {i} has {value!r}"
+        return None
+
+    return check
+
+
+def read_parts(spec, out_dir, items, scenes, log=None):
+    """The finished chunks' (trial rows, view rows) by item, each chunk checked against
+    this run's columns and items. With ``log``, a damaged chunk is dropped with a
+    one-line notice and its trials run again (they are seeded: the same trials); without
+    it, or in a multi-process run (every process reads parts/), it is one line with the
+    fix."""
+
+    def drop(path: pathlib.Path, err: loader.ResultsFileError) -> None:
+        folder.drop_chunk(path)
+        log(f"notice: {err.fault}; that chunk is dropped and its trials run again")
+
+    single = log is not None and jax.process_count() == 1
+    view_fields = ("item", *records.VIEW_FIELDS)
+    check = _row_check(spec, items, scenes)
+    return folder.read_parts(
+        out_dir, part_fields(spec), view_fields, check, on_damaged=drop if single else None
+    )
 
 
 def _run_todo(
@@ -362,7 +406,7 @@ def assemble(spec: SweepSpec, out_dir: pathlib.Path, items, scenes, command: str
     """trials.csv, views.csv, the tables and the manifest, from parts/ and sessions.json."""
     if jax.process_index() != 0:
         return {}
-    rows, views = folder.read_parts(out_dir)
+    rows, views = read_parts(spec, out_dir, items, scenes)
     missing = [it.id for it in items if it.id not in rows]
     if missing:
         raise RuntimeError(f"{len(missing)} trials missing after the run (first item {missing[0]})")
@@ -458,20 +502,29 @@ def write_manifest(spec, out_dir, scenes, command: str, n_trials: int) -> dict:
 
 def report(out_dir: pathlib.Path) -> dict:
     """Re-make a finished run folder's derived columns and tables from its files."""
-    manifest = json.loads((out_dir / "manifest.json").read_text())
+    manifest = loader.load_json(out_dir / "manifest.json", records.MANIFEST)
     if manifest.get("kind", "sweep" if (out_dir / "sweep.toml").is_file() else "study") == "study":
+        if (out_dir / "study.json").is_file():  # older study folders have none
+            loader.load_json(out_dir / "study.json", records.STUDY)
         tables.write_tables(out_dir)
         return manifest
     spec = sweep_spec_of(out_dir, manifest)
-    trial_rows = [metrics.derive_regret(r) for r in records.read_csv(out_dir / "trials.csv")]
-    io.atomic_write_text(out_dir / "trials.csv", records.csv_text(trial_rows, trial_fields(spec)))
+    trial_rows = [metrics.derive_regret(r) for r in records.read_trials(out_dir / "trials.csv")]
+    # Today's columns, less those an older file lacks (never written back empty).
+    fields = tuple(f for f in trial_fields(spec) if not trial_rows or f in trial_rows[0])
+    io.atomic_write_text(out_dir / "trials.csv", records.csv_text(trial_rows, fields))
     tables.write_sweep_tables(spec, out_dir, trial_rows)
     return manifest
 
 
 def sweep_spec_of(out_dir: pathlib.Path, manifest: dict) -> SweepSpec:
     """The spec a sweep folder was run from (its copy of the sweep file and its preset)."""
-    text = (out_dir / "sweep.toml").read_text()
+    path = out_dir / "sweep.toml"
+    text = loader.read_text(path, records.STORED_SWEEP_FIX)
     state = folder.read_state(out_dir) or {}
     preset = state.get("preset", manifest.get("preset"))
-    return parse(text, str(out_dir / "sweep.toml"), preset)
+    try:
+        return parse(text, str(path), preset)
+    except SweepFileError as err:
+        where = str(err).removeprefix(f"{path}: ")
+        raise loader.ResultsFileError(path, "", where, records.STORED_SWEEP_FIX) from None

@@ -183,7 +183,7 @@ def read_run(run_dir: pathlib.Path) -> RunRecord:
         *(arrays.pop(f"log_candidates_{name}") for name in base.PlanInfo._fields)
     )
     log = trial.ViewLog(*(arrays.pop(f"log_{name}") for name in LOG_FIELDS), candidates=candidates)
-    return RunRecord(meta, row, records.read_csv(run_dir / VIEWS_CSV), log, arrays)
+    return RunRecord(meta, row, records.read_views(run_dir / VIEWS_CSV), log, arrays)
 
 
 def load_recorded_scene(meta: dict) -> scene_mod.LoadedScene:

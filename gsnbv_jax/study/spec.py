@@ -42,7 +42,7 @@ import numpy as np
 
 from gsnbv_jax import config
 from gsnbv_jax.planners import base
-from gsnbv_jax.study import io
+from gsnbv_jax.study import io, loader
 from gsnbv_jax.study import suite as suite_mod
 
 TOP_KEYS = {
@@ -764,5 +764,8 @@ def load(path: pathlib.Path, preset_override: str | None = None) -> tuple[SweepS
     path = pathlib.Path(path)
     if not path.is_file():
         raise SweepFileError(f"{path}: no such sweep file")
-    text = path.read_text()
+    try:
+        text = loader.read_text(path, "save it as UTF-8 text")
+    except loader.ResultsFileError as err:
+        raise SweepFileError(str(err)) from None
     return parse(text, str(path), preset_override), text

@@ -28,7 +28,8 @@ from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import canopy
 from gsnbv_jax.sim.builder import layout_to_mjcf
 from gsnbv_jax.sim.scene import load_scene_xml
-from gsnbv_jax.study import canopy_stats, io
+from gsnbv_jax.study import canopy_stats, io, loader
+from gsnbv_jax.study.loader import BOOL, INT, NUMBER, OBJECT, STR, Doc
 
 SUITES_DIR = pathlib.Path("suites")
 PROGRESS_FILE = "progress.jsonl"  # one record per drawn seed, appended as it is decided
@@ -355,7 +356,10 @@ def load(name_or_path: str | pathlib.Path, suites_dir: pathlib.Path = SUITES_DIR
         path = suite_path(str(name_or_path), suites_dir)
     if not path.is_file():
         raise SuiteFileError(f"{path}: no such suite file")
-    text = path.read_text()
+    try:
+        text = loader.read_text(path, "save it as UTF-8 text")
+    except loader.ResultsFileError as err:
+        raise SuiteFileError(str(err)) from None
     return parse(text, str(path)), text
 
 
@@ -528,7 +532,7 @@ def study_oracle(suite: Suite, seed: int, arm) -> dict:
 def _read_progress(path: pathlib.Path, suite: Suite) -> list[dict]:
     if not path.is_file():
         return []
-    lines = [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+    lines = loader.load_jsonl(path, PROGRESS_RECORD, PROGRESS_HEADER, _progress_fix(suite.name))
     if lines and lines[0].get("suite_sha256") != suite.text_sha256:
         raise SuiteFileError(
             f"{path}: written for another version of the suite file (delete the folder "
@@ -554,7 +558,7 @@ def build_suite(
     folder = pathlib.Path(out_dir) / suite.name
     folder.mkdir(parents=True, exist_ok=True)
     if (folder / MANIFEST_FILE).is_file():
-        manifest = json.loads((folder / MANIFEST_FILE).read_text())
+        manifest = read_built_manifest(folder / MANIFEST_FILE, suite.name)
         if manifest.get("suite_sha256") != suite.text_sha256:
             raise SuiteFileError(
                 f"{folder}: a frozen suite built from another suite file; make a new version"
@@ -633,11 +637,7 @@ def build_suite(
 
 
 def write_manifest(suite: Suite, folder: pathlib.Path, records, command: str, complete: bool):
-    sessions = [
-        json.loads(line)
-        for line in (folder / "sessions.jsonl").read_text().splitlines()
-        if line.strip()
-    ]
+    sessions = loader.load_jsonl(folder / "sessions.jsonl", SESSION)
     scenes = []
     for r in records:
         if not r["kept"]:
@@ -723,6 +723,66 @@ def _best_entry(st: dict) -> dict:
     }
 
 
+# ---------------------------------------------------------------- stored files (loader)
+
+_BEST = Doc("an oracle's best view", keys={"s_pick": loader.optional(NUMBER)})
+SCENE_ENTRY = Doc(
+    "a suite scene's entry",
+    keys={
+        "file": STR,
+        "name": STR,
+        "seed": INT,
+        "sha256": STR,
+        "stratum": STR,
+        "oracle_best": _BEST,
+    },
+    optional={
+        "track": STR,
+        "study_oracle": Doc("a study-preset oracle", keys={"preset": STR, "oracle_best": _BEST}),
+    },
+)
+# A built suite's manifest.json (write_manifest): what a study on it reads.
+MANIFEST = Doc(
+    "a built suite's manifest",
+    keys={"suite": STR, "suite_sha256": STR, "scenes": loader.list_of(SCENE_ENTRY)},
+    optional={"preset": STR, "complete": BOOL, "version": INT, "skipped": loader.LIST},
+)
+PROGRESS_HEADER = Doc("progress.jsonl's first line", keys={"suite": STR, "suite_sha256": STR})
+PROGRESS_RECORD = Doc(
+    "a drawn seed's record",
+    keys={"seed": INT, "kept": BOOL, "stats": OBJECT},
+    optional={
+        "reason": STR,
+        "track": STR,
+        "stratum": STR,
+        "index": INT,
+        "file": STR,
+        "sha256": STR,
+    },
+)
+SESSION = Doc(
+    "a build session",
+    keys={"wall_s": NUMBER},
+    fix="delete the damaged line (only that session's record is lost)",
+)
+
+
+def read_built_manifest(path: pathlib.Path, name: str) -> dict:
+    """A built suite's manifest.json, checked (a study reads its scenes from it)."""
+    fix = (
+        f"delete it and run `gsnbv build-suite {name}`: the manifest is written again "
+        "from progress.jsonl"
+    )
+    return loader.load_json(path, MANIFEST, fix)
+
+
+def _progress_fix(name: str) -> str:
+    return (
+        f"delete that line and the lines after it, then run `gsnbv build-suite {name}` "
+        "(those seeds are drawn again)"
+    )
+
+
 def read_manifest(name: str, suites_dir: pathlib.Path = SUITES_DIR) -> tuple[pathlib.Path, dict]:
     """(folder, manifest) of a built suite, every scene file present and unchanged; one
     line naming what is wrong otherwise."""
@@ -734,7 +794,7 @@ def read_manifest(name: str, suites_dir: pathlib.Path = SUITES_DIR) -> tuple[pat
         raise SuiteFileError(
             f"--suite {name}: not built yet ({path} missing; run `gsnbv build-suite {name}`)"
         )
-    manifest = json.loads(path.read_text())
+    manifest = read_built_manifest(path, name)
     for entry in manifest["scenes"]:
         scene_file = folder / entry["file"]
         if not scene_file.is_file():

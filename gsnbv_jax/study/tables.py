@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import itertools
-import json
 import math
 import pathlib
 
 import numpy as np
 
-from gsnbv_jax.study import io, metrics, records
+from gsnbv_jax.study import io, loader, metrics, records
 from gsnbv_jax.study.spec import SweepSpec, owner_of, value_label, with_unit
 from gsnbv_jax.study.timing import STAGES
 
@@ -435,8 +434,8 @@ def _bin_cell(members: list[dict]) -> str:
 
 
 def write_tables(out_dir: pathlib.Path) -> None:
-    rows = records.read_csv(out_dir / "trials.csv")
-    manifest = json.loads((out_dir / "manifest.json").read_text())
+    rows = records.read_trials(out_dir / "trials.csv")
+    manifest = loader.load_json(out_dir / "manifest.json", records.MANIFEST)
     text = table3(rows)
     static = manifest.get("fixed_static") or {}
     if static:  # say which settings differ from the paper's text (e.g. --variant authors)
@@ -447,7 +446,7 @@ def write_tables(out_dir: pathlib.Path) -> None:
     io.atomic_write_text(out_dir / "table3.md", text)
     io.atomic_write_text(out_dir / "table2.md", table2(manifest))
     if (out_dir / "views.csv").is_file():
-        views = records.read_csv(out_dir / "views.csv")
+        views = records.read_views(out_dir / "views.csv")
         io.atomic_write_text(out_dir / "detection.md", detection_table(views, manifest))
     if rows and "stratum" in rows[0]:
         suite = manifest.get("suite") or {}

@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import json
 import pathlib
 
 import numpy as np
 
 from gsnbv_jax.geometry import quat_to_mat
-from gsnbv_jax.study import metrics, records
+from gsnbv_jax.study import loader, metrics, records
 from gsnbv_jax.viz.rgb import render_rgb
 from gsnbv_jax.viz.style import planner_colour, planner_title, pyplot, save_figure
 
@@ -17,9 +16,9 @@ def unoccluded_figure(out_dir: pathlib.Path) -> None:
     """Fig. 8: mean unoccluded rate per view, successful solid, failed dashed, each with
     its 95 % interval of the mean as a band, and the pickable threshold labelled."""
     plt = pyplot()
-    trials = records.read_csv(out_dir / "trials.csv")
-    views = records.read_csv(out_dir / "views.csv")
-    manifest = json.loads((out_dir / "manifest.json").read_text())
+    trials = records.read_trials(out_dir / "trials.csv")
+    views = records.read_views(out_dir / "views.csv")
+    manifest = loader.load_json(out_dir / "manifest.json", records.MANIFEST)
     n_views = int(manifest.get("max_iterations", 10)) + 1
     per_trial = metrics.unoccluded_trials(views, trials, n_views)
     threshold = float(manifest.get("pick_threshold", 0.9))
@@ -69,9 +68,9 @@ def views_figure(
     of ``seed``, or by default each planner and scene's first; ``only``: just these
     scenes. Each panel names its seed."""
     plt = pyplot()
-    views = records.read_csv(out_dir / "views.csv")
-    trials = records.read_csv(out_dir / "trials.csv")
-    manifest = json.loads((out_dir / "manifest.json").read_text())
+    views = records.read_views(out_dir / "views.csv")
+    trials = records.read_trials(out_dir / "trials.csv")
+    manifest = loader.load_json(out_dir / "manifest.json", records.MANIFEST)
     size = int(manifest.get("image_size", 320))
     focal = 462.14 * size / 640
     firsts = {}
@@ -117,8 +116,8 @@ def suite_figure(out_dir: pathlib.Path) -> None:
     """Success (95 % Wilson interval) and mean iterations of successes against the suite's
     difficulty stratum, one line per planner (from trials.csv and manifest.json)."""
     plt = pyplot()
-    trials = records.read_csv(out_dir / "trials.csv")
-    manifest = json.loads((out_dir / "manifest.json").read_text())
+    trials = records.read_trials(out_dir / "trials.csv")
+    manifest = loader.load_json(out_dir / "manifest.json", records.MANIFEST)
     order = list((manifest.get("suite") or {}).get("strata", [])) or sorted(
         {r["stratum"] for r in trials}
     )
@@ -169,7 +168,7 @@ def write_study_figures(out_dir: pathlib.Path, scenes: dict, seed: int | None = 
     """Fig. 8 and Fig. 6 (of ``seed``'s trials, default each first) of a study folder (a
     suite study: the suite figure and the views of its first scenes); returns the file
     names written."""
-    manifest = json.loads((out_dir / "manifest.json").read_text())
+    manifest = loader.load_json(out_dir / "manifest.json", records.MANIFEST)
     if manifest.get("suite"):
         suite_figure(out_dir)
         first = manifest.get("scenes", [])[:SUITE_VIEW_SCENES]

@@ -15,7 +15,7 @@ import os
 import pathlib
 from collections.abc import Iterable
 
-from gsnbv_jax.study import io, scene_stats, single, spec
+from gsnbv_jax.study import io, loader, records, scene_stats, single, spec
 
 INDEX_FILE = "index.html"
 COMPARE_FILE = "index.html"
@@ -170,8 +170,7 @@ def markdown(text: str) -> str:
 
 
 def csv_table(path: pathlib.Path, limit: int | None = None) -> str:
-    with open(path, newline="") as handle:
-        rows = list(csv.reader(handle))
+    rows = list(csv.reader(loader.read_text(path, "restore the file").splitlines()))
     if not rows:
         return "<p class='note'>(empty)</p>"
     header, body = rows[0], rows[1:]
@@ -282,7 +281,8 @@ def _study_title(folder: pathlib.Path, manifest: dict, kind: str) -> str:
 def _old_names_note(folder: pathlib.Path) -> str:
     """Says which old flat knob names a stored sweep file uses and how they were read."""
     path = folder / "sweep.toml"
-    mapped = spec.old_names(path.read_text()) if path.is_file() else []
+    text = loader.read_text(path, records.STORED_SWEEP_FIX) if path.is_file() else ""
+    mapped = spec.old_names(text)
     if not mapped:
         return ""
     names = ", ".join(f"{old} as {new}" for old, new in mapped)
@@ -296,7 +296,7 @@ def _old_names_note(folder: pathlib.Path) -> str:
 def run_page(folder: pathlib.Path) -> str:
     meta = io.read_json(folder / single.RUN_FILE)
     row = io.read_json(folder / single.TRIAL_FILE)
-    views = _read_csv(folder / single.VIEWS_CSV)
+    views = records.read_views(folder / single.VIEWS_CSV)
     body = ["<h2>Trial (trial.json)</h2>", key_values(row)]
     if (folder / "top_down.png").is_file():
         body += ["<h2>From above</h2>", figure("top_down.png")]
@@ -359,11 +359,6 @@ def _short(text) -> str:
         return str(text)
 
 
-def _read_csv(path: pathlib.Path) -> list[dict]:
-    with open(path, newline="") as handle:
-        return list(csv.DictReader(handle))
-
-
 def folder_page(folder: pathlib.Path) -> str:
     """The page of any folder kind ``gsnbv report`` reads."""
     if (folder / single.TRIAL_FILE).is_file():
@@ -371,7 +366,7 @@ def folder_page(folder: pathlib.Path) -> str:
     if (folder / scene_stats.SCENE_FILE).is_file():
         return scene_page(folder)
     if (folder / "manifest.json").is_file():
-        return study_page(folder, io.read_json(folder / "manifest.json"))
+        return study_page(folder, loader.load_json(folder / "manifest.json", records.MANIFEST))
     raise io.OutputError(f"{folder}: not a run, scene, study or sweep folder")
 
 
@@ -453,7 +448,7 @@ def compare_page(a: pathlib.Path, b: pathlib.Path, out_dir: pathlib.Path) -> str
         "on scene and planner; the values that differ are highlighted.</p>",
         table(header, rows, classes, marked),
     ]
-    manifests = [io.read_json(f / "manifest.json") for f in (a, b)]
+    manifests = [loader.load_json(f / "manifest.json", records.MANIFEST) for f in (a, b)]
     body.append("<h2>Manifests</h2>")
     body.append(
         "<div class='side'>"

@@ -200,7 +200,7 @@ def scenes_figure(spec: SweepSpec, trial_rows: list[dict], path: pathlib.Path) -
 
 def write_sweep_figures(spec: SweepSpec, out_dir: pathlib.Path) -> list[str]:
     """Every figure the sweep's shape allows; returns the file names written."""
-    trial_rows = records.read_csv(out_dir / "trials.csv")
+    trial_rows = records.read_trials(out_dir / "trials.csv")
     points = records.read_csv(out_dir / "points.csv")
     written = []
     for axis in spec.axes:
