@@ -480,6 +480,7 @@ def report(
         int | None,
         typer.Option(help="a study's Fig. 6 shows this seed's trials (default: each first)"),
     ] = None,
+    force: Annotated[bool, typer.Option(help="--compare: discard other results in --out")] = False,
 ) -> None:
     """Re-make a folder's tables, figures and index.html from its files alone (e.g. after
     a GPU run): a run folder (trial.json), a scene folder (scene.json), a study or sweep
@@ -491,7 +492,11 @@ def report(
         if len(folders) != 2:
             raise UserError(f"--compare takes two study folders, got {len(folders)}")
         a, b = folders
-        page = html.write_compare(a, b, out or pathlib.Path("runs") / f"compare-{a.name}-{b.name}")
+        out_dir = out or pathlib.Path("runs") / f"compare-{a.name}-{b.name}"
+        pair = f"{a.resolve()}\n{b.resolve()}"
+        state = {"kind": "compare", "name": f"{a.name} vs {b.name}", "preset": None}
+        state["hash"] = hashlib.sha256(pair.encode()).hexdigest()
+        page = html.write_compare(a, b, folder.claim_folder(out_dir, state, force))
         print(f"wrote {page}")
         return
     if len(folders) != 1:
@@ -534,6 +539,20 @@ def _report(out_dir: pathlib.Path, seed: int | None = None) -> None:
     print(f"wrote {out_dir}/{tables}" + "".join(f", {f}" for f in drawn))
 
 
+# What `gsnbv run`, its report and its replay write into a run folder.
+RUN_FILES = (
+    single.TRIAL_FILE,
+    single.RUN_FILE,
+    single.VIEWS_CSV,
+    single.VIEWS_NPZ,
+    "view_*.png",
+    "top_down.png",
+    html.INDEX_FILE,
+    replay_mod.PATH_FILE,
+    replay_mod.GIF_FILE,
+)
+
+
 @app.command()
 def replay(
     run_dir: Annotated[pathlib.Path, typer.Argument(help="a folder written by gsnbv run")],
@@ -549,6 +568,18 @@ def replay(
     """Play a recorded trial back: path.xml (the scene, the arm, a marker and a keyframe
     per view) and replay.gif (each view beside the path so far); with a display, MuJoCo's
     viewer with the arm at each view's joints (arrow keys step through the views)."""
+    if not run_dir.is_dir():
+        raise UserError(f"{run_dir}: no such folder")
+    # Any `gsnbv run` folder, this one's files added to it (its state.json kept).
+    folder.claim_folder(
+        run_dir,
+        {"kind": "run"},
+        False,
+        own=RUN_FILES,
+        record=False,
+        flag="",
+        fix="give a folder written by `gsnbv run`",
+    )
     if not (run_dir / single.TRIAL_FILE).is_file():
         raise UserError(f"{run_dir}: no trial.json (not a `gsnbv run` folder)")
     written = replay_mod.write_replay(run_dir)
@@ -589,16 +620,21 @@ def family(
     count: Annotated[int, typer.Option(help="trees to generate")] = 10,
     quick: Annotated[bool, typer.Option(help="judge solvability at the quick preset")] = False,
     out: Annotated[pathlib.Path | None, typer.Option(help="output folder")] = None,
+    force: Annotated[bool, typer.Option(help="discard other results in --out")] = False,
 ) -> None:
     """Generate a seeded scene family; keep the trees with an oracle view (docs/scenes.md)."""
     spec.check_seed(seed, "--seed")
     if not 1 <= count <= 100_000:
         raise UserError(f"--count must be in [1, 100000], got {count}")
-    out_dir = io.prepare_out_dir(out or pathlib.Path("runs") / f"family{seed}")
+    preset = "quick" if quick else "paper"
+    definition = json.dumps({"seed": seed, "count": count}, sort_keys=True)
+    state = {"kind": "family", "name": f"family{seed}", "preset": preset}
+    state["hash"] = hashlib.sha256(definition.encode()).hexdigest()
+    out_dir = folder.claim_folder(out or pathlib.Path("runs") / f"family{seed}", state, force)
     meta = families.write_family(
         seed,
         count,
-        "quick" if quick else "paper",
+        preset,
         out_dir,
         lambda line: print(line, flush=True),
         until_kept=False,
@@ -663,10 +699,18 @@ def build_scenes(
         pathlib.Path | None,
         typer.Option(help="folder for the MJCF files (default: where the loader reads them)"),
     ] = None,
+    force: Annotated[bool, typer.Option(help="discard other results in --out")] = False,
 ) -> None:
     """Regenerate the shipped paper scenes (frozen layouts) and the dense paper scenes
     (their recorded canopy seed)."""
-    folder_out = io.prepare_out_dir(out or scene_mod.SCENES_DIR)
+    # A folder of scene files (the shipped one) is this command's; it records no state.
+    folder_out = folder.claim_folder(
+        out or scene_mod.SCENES_DIR,
+        {"kind": "scenes", "name": "paper scenes"},
+        force,
+        own=("*.xml", "paper_dense.json"),
+        record=False,
+    )
     for path in paper.write_paper_scenes(folder_out) + canopy.write_dense_paper_scenes(folder_out):
         print(f"wrote {path.resolve()}")
 
@@ -684,12 +728,23 @@ def build_suite(
         float,
         typer.Option(help="stop after this many seconds (0: no limit); run again to resume"),
     ] = 0.0,
+    force: Annotated[bool, typer.Option(help="discard other results in --out/<name>")] = False,
 ) -> None:
     """Generate a frozen scene suite from its suite file: seeds drawn in order, kept by scene
     statistics into strata (docs/suites.md); resumable (progress.jsonl)."""
     the_suite, text = suite_mod.load(name, suites_dir)
     if budget < 0:
         raise UserError(f"--budget must be >= 0, got {budget}")
+    # A suite's folder (scenes, manifest, progress) records no state: its files say
+    # which suite file built it (build_suite checks their sha256).
+    folder.claim_folder(
+        out / the_suite.name,
+        {"kind": "suite", "name": the_suite.name, "preset": the_suite.preset},
+        force,
+        own=("*.xml", suite_mod.MANIFEST_FILE, suite_mod.PROGRESS_FILE, "sessions.jsonl"),
+        record=False,
+        flag="--out/<name>",
+    )
     outcome = suite_mod.build_suite(
         the_suite,
         text,

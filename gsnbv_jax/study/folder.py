@@ -71,6 +71,7 @@ MARKERS = (
     ("scene.json", "a `gsnbv scene` record"),
     ("sweep.toml", "a sweep"),
     ("study.json", "a study"),
+    ("progress.jsonl", "a scene suite"),
     ("manifest.json", "a study or a sweep"),
     ("family.json", "a scene family"),
 )
@@ -79,26 +80,47 @@ KIND_NAMES = {
     "sweep": "a sweep",
     "run": "a `gsnbv run` trial",
     "scene": "a `gsnbv scene` record",
+    "family": "a scene family",
+    "compare": "a `gsnbv report --compare` page",
+    "suite": "a scene suite",
+    "scenes": "scene files",
 }
 
 
 def holds(out_dir: pathlib.Path, old: dict | None) -> str:
     """What a folder holds, in words, for a refusal."""
     if old is not None:
-        kind, name = old.get("kind"), old.get("name")
+        kind, name, preset = old.get("kind"), old.get("name"), old.get("preset")
         what = KIND_NAMES.get(kind, f"a {kind} run")
-        return f"{what} ({'' if name == kind else f'{name}, '}preset {old.get('preset')})"
+        said = [*([name] if name != kind else []), *([f"preset {preset}"] if preset else [])]
+        return f"{what} ({', '.join(said)})" if said else what
     names = sorted(p.name for p in out_dir.iterdir() if not p.name.startswith("."))
     found = [(f, what) for f, what in MARKERS if f in names]
     return f"{found[0][1]} ({found[0][0]})" if found else f"{names[0]}, ..."
 
 
-def claim_folder(out_dir: pathlib.Path, state: dict, force: bool) -> pathlib.Path:
+def claim_folder(
+    out_dir: pathlib.Path,
+    state: dict,
+    force: bool,
+    *,
+    own: tuple[str, ...] = (),
+    record: bool = True,
+    flag: str = "--out",
+    fix: str = "use --force to discard it, or another --out",
+) -> pathlib.Path:
     """Make ``out_dir`` the folder of the run ``state`` names (kind, name, hash, preset).
 
     The same run's folder is kept (it resumes); any other non-empty folder is refused,
     saying what it holds, unless ``force``, which clears what runs wrote there. Every
     command that writes a results folder claims it here.
+
+    ``state`` may name fewer keys: a folder whose state agrees on those is the same
+    (``gsnbv replay`` writes into any `gsnbv run` folder). ``own``: the file patterns of
+    a folder of this kind that records no state.json (``gsnbv build-scenes``' and
+    ``build-suite``'s folders, a run folder from before folders were claimed): a folder
+    holding only such files is the same. ``record``: write ``state`` as its state.json.
+    ``flag`` and ``fix`` word the refusal.
     """
     out_dir = io.prepare_out_dir(out_dir)
     try:
@@ -107,27 +129,31 @@ def claim_folder(out_dir: pathlib.Path, state: dict, force: bool) -> pathlib.Pat
         if not force:
             raise
         old = {"kind": "damaged"}  # cleared below
+    files = [p for p in out_dir.iterdir() if not p.name.startswith(".")]
     same = old is not None and all(old.get(k) == v for k, v in state.items())
-    busy = old is not None or any(not p.name.startswith(".") for p in out_dir.iterdir())
-    if busy and not same:
+    if old is None and own and files:
+        same = all(p.is_file() and any(p.match(g) for g in own) for p in files)
+    if (old is not None or files) and not same:
         if not force:
-            raise FolderStateError(f"--out {out_dir}: {_refusal(out_dir, old, state)}")
+            where = f"{flag} {out_dir}" if flag else str(out_dir)
+            raise FolderStateError(f"{where}: {_refusal(out_dir, old, state, fix)}")
         clear_folder(out_dir)
-    io.write_json(out_dir / STATE_FILE, state)
-    (out_dir / LEGACY_STATE_FILE).unlink(missing_ok=True)
+    if record:
+        io.write_json(out_dir / STATE_FILE, state)
+        (out_dir / LEGACY_STATE_FILE).unlink(missing_ok=True)
     return out_dir
 
 
-def _refusal(out_dir: pathlib.Path, old: dict | None, state: dict) -> str:
-    fix = "use --force to discard it, or another --out"
+def _refusal(out_dir: pathlib.Path, old: dict | None, state: dict, fix: str) -> str:
     if old is None:
         return f"not empty: holds {holds(out_dir, None)}; {fix}"
     if old.get("kind") != state["kind"]:
         return f"holds {holds(out_dir, old)}, not {KIND_NAMES[state['kind']]}; {fix}"
-    what = "preset" if old.get("hash") == state["hash"] else f"{state['kind']} definition"
-    return (
-        f"holds a run of a different {what} ({old.get('name')}, preset {old.get('preset')}); {fix}"
+    what = "preset" if old.get("hash") == state.get("hash") else f"{state['kind']} definition"
+    said = ", ".join(
+        [str(old.get("name")), *([f"preset {old['preset']}"] if old.get("preset") else [])]
     )
+    return f"holds a run of a different {what} ({said}); {fix}"
 
 
 def clear_folder(out_dir: pathlib.Path) -> None:
@@ -151,6 +177,9 @@ def clear_folder(out_dir: pathlib.Path) -> None:
         "views.npz",
         "scene.json",
         "scene.npz",
+        # a suite build's records (its scene files, as every *.xml, are kept)
+        "progress.jsonl",
+        "sessions.jsonl",
         "stats.json",
         "path.xml",
         "replay.gif",
