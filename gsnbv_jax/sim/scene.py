@@ -121,10 +121,30 @@ def _check_one_fruit(model, names, classes, fruit_body: int, path: str) -> None:
             )
 
 
+def _check_finite(model: mujoco.MjModel, data: mujoco.MjData, path: str) -> None:
+    """Every geom, site, camera and body placed at finite coordinates with finite sizes:
+    MuJoCo accepts a NaN or an inf in a scene file (with a warning), the loader does not."""
+    for kind, obj, arrays in (
+        ("geom", mujoco.mjtObj.mjOBJ_GEOM, (model.geom_size, data.geom_xpos, data.geom_xmat)),
+        ("site", mujoco.mjtObj.mjOBJ_SITE, (model.site_size, data.site_xpos, data.site_xmat)),
+        ("camera", mujoco.mjtObj.mjOBJ_CAMERA, (data.cam_xpos, data.cam_xmat)),
+        ("body", mujoco.mjtObj.mjOBJ_BODY, (data.xpos, data.xmat)),
+    ):
+        finite = [np.isfinite(a.reshape(len(a), -1)).all(axis=1) for a in arrays]
+        bad = np.flatnonzero(~np.all(finite, axis=0))
+        if bad.size:
+            name = mujoco.mj_id2name(model, obj, int(bad[0])) or f"{kind} {int(bad[0])}"
+            raise SceneError(
+                f"{path}: {kind} '{name}' has a size, position or orientation that is not "
+                "finite (NaN or inf)"
+            )
+
+
 def load_model(model: mujoco.MjModel, path: str = "<model>", capacity: int = 0) -> LoadedScene:
     """Check a compiled scene model against SPEC §1 and build its ``Scene`` arrays."""
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
+    _check_finite(model, data, path)
     names = tuple(
         mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, i) or f"geom{i}"
         for i in range(model.ngeom)

@@ -29,6 +29,7 @@ from __future__ import annotations
 import contextlib
 import contextvars
 import dataclasses
+import functools
 import hashlib
 import itertools
 import json
@@ -281,7 +282,14 @@ def with_unit(key: str) -> str:
 
 
 def _knobs() -> dict[str, tuple[dataclasses.Field, Any]]:
-    """Every traced knob by (dotted) name, at its default: the registered planners' too."""
+    """Every traced knob by (dotted) name, at its default: the registered planners' too
+    (read only; made once for each registry, as a parse asks for it once a value)."""
+    return _knobs_of(tuple((name, r.params) for name, r in base.registry().items()))
+
+
+@functools.lru_cache(maxsize=8)
+def _knobs_of(planners: tuple) -> dict[str, tuple[dataclasses.Field, Any]]:
+    # default_params makes device arrays: about 15 ms, once a value of a 10 000-point range
     return {name: (field, value) for name, field, value in config.knobs(base.default_params())}
 
 
@@ -632,7 +640,11 @@ def parse(text: str, source: str = "<sweep>", preset_override: str | None = None
         raise _fail("name", f"must be a string, got {name!r}")
     planners = data.get("planners", ["gsnbv"])
     registered = base.registry()
-    if not isinstance(planners, list) or not planners or any(p not in registered for p in planners):
+    if (
+        not isinstance(planners, list)
+        or not planners
+        or not all(isinstance(p, str) and p in registered for p in planners)
+    ):
         raise _fail(
             "planners",
             f"must be a non-empty list of {', '.join(base.planner_names())}, got {planners!r}",
@@ -695,6 +707,9 @@ def parse(text: str, source: str = "<sweep>", preset_override: str | None = None
     if search == "grid":
         if "count" in search_body or "seed" in search_body:
             raise _fail("search.count", "is for random search; a grid runs every combination")
+        size = math.prod(len(a.spec) for a in axes)  # before the product is made
+        if size * len(planners) > MAX_POINTS:
+            raise _fail("params", f"{size * len(planners)} points; at most {MAX_POINTS}")
         combos = list(itertools.product(*(a.spec for a in axes)))
     else:
         count = search_body.get("count")
