@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from gsnbv_jax import cli
-from gsnbv_jax.study import io, scene_stats
+from gsnbv_jax.study import io, records, scene_stats
 from gsnbv_jax.viz import html
 
 CHROMIUM = next(
@@ -58,6 +58,10 @@ def _manifest(**extra) -> dict:
         "jax": "0.0",
         "mujoco": "0.0",
         "numpy": "0.0",
+        # a study's or sweep's manifest has these (records.MANIFEST, checked on read)
+        "planners": ["gsnbv"],
+        "scenes": ["paper_group1"],
+        "preset": "quick",
         **extra,
     }
 
@@ -96,7 +100,13 @@ def make_run(folder: pathlib.Path) -> pathlib.Path:
         folder / "run.json",
         _manifest(planner="gsnbv", scene="paper_group1", seed=0, command="gsnbv run"),
     )
-    (folder / "views.csv").write_text("view,s_pick,unoccluded\n0,0.69,0.69\n1,0.97,0.97\n")
+    views = [
+        {"planner": "gsnbv", "scene": "paper_group1", "seed": 0, "view": k, "s_pick": s_pick}
+        | {"s_dis": 1.0, "s_occ": s_pick, "unoccluded_rate": s_pick, "true_s_pick": s_pick}
+        | dict.fromkeys(records.VIEW_FIELDS[-7:], 0.0)
+        for k, s_pick in enumerate((0.69, 0.97))
+    ]
+    (folder / "views.csv").write_text(records.csv_text(views, records.VIEW_FIELDS))
     for name in ("view_00.png", "view_01.png", "top_down.png"):
         _png(folder / name)
     return folder

@@ -146,20 +146,22 @@ def test_report_redraws_a_scene_folder_from_its_files(tmp_path, monkeypatch):
 
 
 def _tiny_study(folder):
+    """A study folder by hand, its files as their schemas say (records, checked on read)."""
     folder.mkdir(exist_ok=True)
-    (folder / "trials.csv").write_text(
-        "planner,scene,seed,success\n"
-        + "".join(f"gsnbv,paper_group1,{s},{int(s < 2)}\n" for s in range(3))
-    )
-    (folder / "views.csv").write_text(
-        "planner,scene,seed,view,unoccluded_rate\n"
-        + "".join(
-            f"gsnbv,paper_group1,{s},{v},{0.5 + 0.1 * v + 0.01 * s}\n"
-            for s in range(3)
-            for v in range(3)
-        )
-    )
-    (folder / "manifest.json").write_text(json.dumps({"max_iterations": 3}))
+    trials = [_trial("gsnbv", "paper_group1", s, s < 2) for s in range(3)]
+    fields = records.TRIAL_FIELDS[:9]
+    (folder / "trials.csv").write_text(records.csv_text(trials, fields))
+    views = [
+        {"planner": "gsnbv", "scene": "paper_group1", "seed": s, "view": v}
+        | dict.fromkeys(("s_dis", "s_occ", "s_pick", *records.VIEW_FIELDS[-7:]), 0.5)
+        | {"unoccluded_rate": 0.5 + 0.1 * v + 0.01 * s}
+        for s in range(3)
+        for v in range(3)
+    ]
+    fields = tuple(f for f in records.VIEW_FIELDS if f != "true_s_pick")
+    (folder / "views.csv").write_text(records.csv_text(views, fields))
+    manifest = {"planners": ["gsnbv"], "scenes": ["paper_group1"], "preset": "quick"}
+    (folder / "manifest.json").write_text(json.dumps({**manifest, "max_iterations": 3}))
     return folder
 
 
