@@ -28,6 +28,9 @@ from gsnbv_jax.sim import scene
 from gsnbv_jax.study import spec, suite
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
+# Hypothesis keeps its caches under .pytest_cache/, as pytest does, not in the cwd (it
+# reads the variable when it first stores something, during a test).
+os.environ.setdefault("HYPOTHESIS_STORAGE_DIRECTORY", str(ROOT / ".pytest_cache" / "hypothesis"))
 # Valid files, each parsed in well under a second (no suite-based sweep: its parse reads
 # a built suite's 300 scene files).
 SWEEPS = ["ring_radius", "fruit_axis", "baselines_tuned", "families", "samples_per_iteration"]
@@ -321,8 +324,8 @@ def test_found_a_nan_in_a_scene_is_refused_naming_the_geom():
 
 def test_a_grid_too_big_is_refused_before_it_is_made():
     axes = "\n".join(
-        f"gsnbv.{k} = {{ range = {{ start = 0.1, stop = 0.3, num = 10000 }} }}"
+        f"gsnbv.{k} = {{ range = {{ start = 0.1, stop = 0.3, num = 2000 }} }}"
         for k in ("ring_radius", "gain_min")
     )
-    with pytest.raises(spec.SweepFileError, match="100000000 points; at most 100000"):
+    with pytest.raises(spec.SweepFileError, match="4000000 points; at most 100000"):
         spec.parse(f"[scenes]\ngroups = [1]\n[params]\n{axes}\n")
