@@ -1,18 +1,30 @@
-"""The one batched entry point: ``jit(vmap(run_trial))`` over trials x scenes x param points.
+"""The one batched entry point: trials x scenes x param points on a fixed set of slots.
 
-A batch is a flat list of items (seed, scene index, param index). Items run in
-chunks of a fixed size (one compile for all chunks), each chunk sharded over all
-local devices along its batch axis; a short last chunk is padded with copies of
-its first item and the padding is dropped. Returns numpy arrays.
+A batch is a flat list of items (seed, scene index, param index). Two executors run
+them, each sharded over all local devices along its batch axis; both return numpy
+arrays in item order, bit-identical for the same chunk size (DESIGN.md: batch by
+slots, not by chunks).
+
+* ``"slots"`` (the default, continuous batching): ``chunk`` trial slots live on the
+  device as one batched ``TrialState``. ``advance`` runs every live slot for up to
+  ``steps_per_call`` planning iterations (``trial.advance``; a done slot is frozen),
+  then the host reads the done flags and ``refill`` collects finished slots (their
+  ``result_of`` and ``ViewLog``) and writes the next items' ``reset`` into them. No
+  slot waits for the slowest trial of a batch; the share of slot-iterations doing
+  work is the run's ``occupancy``.
+* ``"chunks"``: ``jit(vmap(run_trial))`` on chunks of ``chunk`` items; a vmapped
+  ``while_loop`` runs every trial of a chunk until the chunk's slowest is done. A
+  short last chunk is padded with copies of its first item and the padding dropped.
 """
 
 from __future__ import annotations
 
+import concurrent.futures
 import dataclasses
 import itertools
 import time
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import Any, NamedTuple
 
 import jax
 import jax.numpy as jnp
@@ -23,6 +35,7 @@ from jax.sharding import Mesh, NamedSharding, PartitionSpec
 
 from gsnbv_jax import trial
 from gsnbv_jax.config import Params
+from gsnbv_jax.planners import base
 from gsnbv_jax.sim.stack import stack as stack  # re-exported: runner.stack(params)
 from gsnbv_jax.types import Scene
 
@@ -38,14 +51,30 @@ class BatchItem:
 ChunkHook = Callable[[np.ndarray, trial.TrialResult, trial.ViewLog], None]
 
 
+EXECUTORS = ("slots", "chunks")
+STEPS_PER_CALL = 1  # planning iterations an ``advance`` call runs (see lower_trials)
+
+
 @dataclasses.dataclass
 class BatchTiming:
     compile_s: float = 0.0
     run_s: float = 0.0
+    # Chunks run; "slots": slot counts of trials (ceil(trials / slots)), so that
+    # chunks x chunk_size reads the same for both executors.
     chunks: int = 0
-    chunk_size: int = 0
+    chunk_size: int = 0  # trials in flight: the chunk, or the slot count
     devices: int = 1
     trials: int = 0
+    executor: str = "slots"
+    # Slot-iterations: ``offered`` = calls x iterations a call x slots (a chunk offers its
+    # size times its longest trial), ``busy`` = those that ran a live trial's step.
+    busy_slot_steps: int = 0
+    offered_slot_steps: int = 0
+    occupancy: float = 0.0  # busy / offered: the share of slot-iterations doing work
+    advance_calls: int = 0  # "slots": compiled calls of advance
+    refill_calls: int = 0  # "slots": compiled calls of refill
+    steps_per_call: int = 0  # "slots": planning iterations an advance call runs at most
+    refill_width: int = 0  # "slots": slots a refill call can collect and fill
 
 
 def _pick(tree, index: np.ndarray):
@@ -123,27 +152,38 @@ def run_trials(
     progress: Callable[[int], None] | None = None,
     on_chunk: ChunkHook | None = None,
     compiled: Compiled | None = None,
+    executor: str = "slots",
 ) -> tuple[trial.TrialResult, trial.ViewLog, BatchTiming]:
     """Run every item; ``scenes``/``params`` are stacked (leading axis) pytrees.
 
-    ``compiled`` (``compile_trials`` of the same arguments) skips the compile; a
+    ``executor``: ``"slots"`` (continuous batching) or ``"chunks"`` (the module
+    docstring); ``chunk_size`` is the slot count or the chunk. ``compiled``
+    (``compile_trials`` of the same arguments) skips the compile; its executor wins; a
     multi-process run compiles for its own share of the items and ignores it.
-    ``on_chunk(positions, result, log)`` sees each finished chunk (positions into
-    ``items``, numpy arrays), e.g. to write it out before the next one runs; it is
-    called in a single process only.
+    ``on_chunk(positions, result, log)`` sees finished trials in batches (positions
+    into ``items``, numpy arrays; a chunk, or about a slot count of trials as they
+    finish), e.g. to write them out while the rest run; it is called in a single
+    process only. ``progress(n)`` is told of every ``n`` trials just finished.
 
     Under ``jax.distributed`` each process runs items p, p + P, p + 2P, ... on its
-    local devices and every process gets all results back (in item order).
+    local devices with the same executor and every process gets all results back (in
+    item order).
     """
+    if executor not in EXECUTORS:
+        raise ValueError(f"executor must be one of {EXECUTORS}, got {executor!r}")
     count, index = jax.process_count(), jax.process_index()
     if count == 1:
-        return _run_local(ctx, scenes, params, items, chunk_size, progress, on_chunk, compiled)
+        compiled = compiled or compile_trials(
+            ctx, scenes, params, items, chunk_size, executor=executor
+        )
+        return _RUNS[compiled.executor](compiled, scenes, params, items, progress, on_chunk)
     if on_chunk is not None:
         raise ValueError("on_chunk is for single-process runs (results gather at the end)")
     mine = list(items[index::count])
     per = -(-len(items) // count)
     mine += [mine[0]] * (per - len(mine))  # equal shapes for the all-gather
-    result, log, timing = _run_local(ctx, scenes, params, mine, chunk_size, progress)
+    own = compile_trials(ctx, scenes, params, mine, chunk_size, executor=executor)
+    result, log, timing = _RUNS[executor](own, scenes, params, mine, progress, None)
     _wait_for_every_process()
     gathered = multihost_utils.process_allgather((result, log))  # (P, per, ...)
     order = [(i % count, i // count) for i in range(len(items))]
@@ -156,11 +196,19 @@ def run_trials(
 
 @dataclasses.dataclass(frozen=True)
 class Compiled:
-    """``batched_trials`` compiled for one context and chunk shape (``compile_trials``)."""
+    """An executor's programs compiled for one context and slot count (``compile_trials``).
+
+    ``executable`` is the chunk program (``"chunks"``) or ``advance`` (``"slots"``,
+    whose ``refill`` and ``blank`` come beside it)."""
 
     executable: Any
     chunk: int
     compile_s: float
+    executor: str = "chunks"
+    refill: Any = None
+    blank: Any = None
+    width: int = 0  # refill width
+    steps: int = 0  # planning iterations an advance call runs at most
 
 
 def _chunk_size(ctx: trial.TrialContext, n_items: int, chunk_size: int) -> int:
@@ -191,9 +239,19 @@ def lower_trials(
     params: Params,
     items: Sequence[BatchItem],
     chunk_size: int = 0,
+    executor: str = "slots",
+    steps_per_call: int = STEPS_PER_CALL,
+    refill_width: int = 0,
 ) -> tuple[Any, int]:
-    """``batched_trials`` traced and lowered for ``run_trials``'s chunks: (lowered, chunk)."""
+    """The executor's programs traced and lowered for ``run_trials``: (lowered, chunk).
+
+    ``"slots"``: ``steps_per_call`` iterations an ``advance`` call (1: a slot waits at
+    most for the rest of one iteration; more amortise the dispatch and the host's read
+    of the done flags), ``refill_width`` slots a refill call (0: ``default_width``)."""
     chunk = _chunk_size(ctx, len(items), chunk_size)
+    if executor == "slots":
+        width = refill_width or default_width(chunk, jax.local_device_count())
+        return lower_slots(ctx, scenes, params, chunk, width, steps_per_call), chunk
     args = _chunk_args(scenes, params, items, np.arange(min(chunk, len(items))), chunk)
     return make_batched(ctx).lower(*args), chunk
 
@@ -202,6 +260,8 @@ def compile_lowered(lowered: Any, chunk: int) -> Compiled:
     """XLA's compile of a ``lower_trials`` result. It releases the GIL, so compiles of
     several contexts from threads overlap (``study.run_study``); tracing does not."""
     t0 = time.perf_counter()
+    if isinstance(lowered, SlotsLowered):
+        return compile_slots(lowered, chunk)
     executable = lowered.compile()
     return Compiled(executable, chunk, time.perf_counter() - t0)
 
@@ -212,26 +272,38 @@ def compile_trials(
     params: Params,
     items: Sequence[BatchItem],
     chunk_size: int = 0,
+    executor: str = "slots",
+    **slot_options: int,
 ) -> Compiled:
-    """Compile ahead of ``run_trials`` (same arguments)."""
-    return compile_lowered(*lower_trials(ctx, scenes, params, items, chunk_size))
+    """Compile ahead of ``run_trials`` (same arguments; ``lower_trials``'s options)."""
+    return compile_lowered(
+        *lower_trials(ctx, scenes, params, items, chunk_size, executor, **slot_options)
+    )
 
 
-def _run_local(
-    ctx: trial.TrialContext,
+def _trial_steps(result: trial.TrialResult) -> np.ndarray:
+    """Planning iterations each trial ran: one a view after the first, plus the one that
+    found no candidate (it ends the trial without a view)."""
+    failure = np.asarray(result.failure)
+    return np.asarray(result.iterations) + (failure == base.NO_CANDIDATE)
+
+
+def _run_chunks(
+    compiled: Compiled,
     scenes: Scene,
     params: Params,
     items: Sequence[BatchItem],
-    chunk_size: int = 0,
     progress: Callable[[int], None] | None = None,
     on_chunk: ChunkHook | None = None,
-    compiled: Compiled | None = None,
 ) -> tuple[trial.TrialResult, trial.ViewLog, BatchTiming]:
-    devices = jax.local_device_count()
-    compiled = compiled or compile_trials(ctx, scenes, params, items, chunk_size)
+    """The chunks executor on this process's devices."""
     chunk = compiled.chunk
     timing = BatchTiming(
-        chunk_size=chunk, devices=devices, trials=len(items), compile_s=compiled.compile_s
+        chunk_size=chunk,
+        devices=jax.local_device_count(),
+        trials=len(items),
+        compile_s=compiled.compile_s,
+        executor="chunks",
     )
     outputs = []
     for lo in range(0, len(items), chunk):
@@ -243,9 +315,338 @@ def _run_local(
         timing.chunks += 1
         real = len(idx)
         outputs.append(jax.tree.map(lambda a: np.asarray(a)[:real], out))  # noqa: B023
+        steps = _trial_steps(outputs[-1][0])
+        timing.busy_slot_steps += int(steps.sum())
+        timing.offered_slot_steps += chunk * int(steps.max())
         if on_chunk is not None:
             on_chunk(idx, *outputs[-1])
         if progress is not None:
             progress(len(idx))
+    timing.occupancy = timing.busy_slot_steps / max(timing.offered_slot_steps, 1)
     result, log = jax.tree.map(lambda *xs: np.concatenate(xs), *outputs)
     return result, log, timing
+
+
+# The slots executor (continuous batching): programs, then the host's bookkeeping.
+
+
+class Slots(NamedTuple):
+    """The device side of the slots executor: the trial in flight in each slot."""
+
+    state: trial.TrialState
+    scene: Scene
+    params: Params
+
+
+class Request(NamedTuple):
+    """One refill call's entries (device d's in the d-th of D equal blocks): the slot
+    each collects and may fill, as an index among its own device's slots (the local
+    slot count: none), and the item that goes in."""
+
+    pos: jax.Array  # int32
+    seed: jax.Array  # uint32
+    stream: jax.Array  # uint32
+    scene: jax.Array  # int32, into the stacked scenes
+    point: jax.Array  # int32, into the stacked params
+    fill: jax.Array  # bool: write the item's reset (else the slot keeps its state)
+    hold: jax.Array  # bool: the reset only pads an unused slot: mark it done
+
+
+def default_width(n_slots: int, n_devices: int) -> int:
+    """Slots a refill call collects and fills: a quarter of them, at least one a device.
+
+    A call resets every entry, used or not (static shapes), so a call as wide as the
+    slots would reset them all where a few trials ended; one a device per call would
+    take many calls when many end at once. On hard-v1 a trial runs 0-10 iterations,
+    about a quarter of the slots ending in an iteration; more take more calls."""
+    quarter = -(-n_slots // 4)
+    return min(n_slots, -(-quarter // n_devices) * n_devices)
+
+
+def _tree_where(pred, a, b):
+    return jax.tree.map(lambda x, y: jnp.where(pred, x, y), a, b)
+
+
+def _fresh(ctx: trial.TrialContext, scenes: Scene, params: Params, req: Request) -> Slots:
+    """The request's items reset (one lane an entry), their scenes and params gathered."""
+    scene, par = _pick(scenes, req.scene), _pick(params, req.point)
+
+    def one(seed, stream, sc, pa):
+        return trial.reset(trial.trial_key(seed, stream), ctx, sc, pa)
+
+    state = jax.vmap(one)(req.seed, req.stream, scene, par)
+    return Slots(state._replace(done=state.done | req.hold), scene, par)
+
+
+def _advance_local(ctx: trial.TrialContext, steps: int) -> Callable:
+    """One device's slots, each run for up to ``steps`` iterations; how many each ran."""
+
+    def advance(slots: Slots):
+        def one(scene, par, state):
+            return trial.advance(ctx, scene, par, state, steps)
+
+        state, ran = jax.vmap(one)(slots.scene, slots.params, slots.state)
+        return slots._replace(state=state), ran
+
+    return advance
+
+
+def _refill_local(ctx: trial.TrialContext) -> Callable:
+    """One device's refill: collect the requested slots' results and logs, then write
+    the new items' resets into the slots marked ``fill``."""
+
+    def refill(slots: Slots, scenes: Scene, params: Params, req: Request):
+        old = jax.tree.map(lambda a: a.at[req.pos].get(mode="clip"), slots)
+        result = jax.vmap(trial.result_of)(old.state, old.scene, old.params)
+        # A call that only collects (the queue is empty) skips the resets: lax.cond at
+        # this level is a real branch, not a select.
+        new = jax.lax.cond(jnp.any(req.fill), lambda: _fresh(ctx, scenes, params, req), lambda: old)
+        new = jax.vmap(_tree_where)(req.fill, new, old)
+        slots = jax.tree.map(lambda a, b: a.at[req.pos].set(b, mode="drop"), slots, new)
+        return slots, (result, old.state.log), new.state.done
+
+    return refill
+
+
+def _blank_local(shapes: Slots) -> Callable:
+    """Zero slots marked done: placeholders until the first refill writes real resets."""
+
+    def leaf(s):
+        if jax.dtypes.issubdtype(s.dtype, jax.dtypes.prng_key):
+            return jnp.broadcast_to(jax.random.key(0), s.shape)
+        return jnp.zeros(s.shape, s.dtype)
+
+    def blank():
+        slots = jax.tree.map(leaf, shapes)
+        return slots._replace(
+            state=slots.state._replace(done=jnp.ones(slots.state.done.shape, bool))
+        )
+
+    return blank
+
+
+@dataclasses.dataclass(frozen=True)
+class SlotsLowered:
+    """The slots executor's three programs, lowered (``lower_slots``)."""
+
+    blank: Any
+    advance: Any
+    refill: Any
+    width: int
+    steps: int
+
+
+def _request_shapes(width: int, sharding) -> Request:
+    dtypes = (jnp.int32, jnp.uint32, jnp.uint32, jnp.int32, jnp.int32, jnp.bool_, jnp.bool_)
+    return Request(*(jax.ShapeDtypeStruct((width,), d, sharding=sharding) for d in dtypes))
+
+
+def lower_slots(
+    ctx: trial.TrialContext, scenes: Scene, params: Params, n_slots: int, width: int, steps: int
+) -> SlotsLowered:
+    """``blank``, ``advance`` and ``refill`` for ``n_slots`` slots, traced and lowered.
+
+    Each is jitted once for the context and slot count; ``advance`` and ``refill`` are
+    ``shard_map``s over the local devices, so a device only touches its own slots (a
+    refill's scatter never crosses devices) and donate the slots they are given."""
+    mesh = _mesh()
+    if n_slots % mesh.size or width % mesh.size or not 0 < width <= n_slots or steps < 1:
+        raise ValueError(
+            f"slots ({n_slots}) and refill width ({width}) must be multiples of the "
+            f"{mesh.size} devices, 0 < width <= slots, and steps a call ({steps}) >= 1"
+        )
+    batch, whole = NamedSharding(mesh, PartitionSpec("batch")), NamedSharding(mesh, PartitionSpec())
+
+    def shaped(tree, sharding):
+        return jax.tree.map(
+            lambda s: jax.ShapeDtypeStruct(s.shape, s.dtype, sharding=sharding), tree
+        )
+
+    shapes = jax.eval_shape(
+        lambda sc, pa, r: _fresh(ctx, sc, pa, r), scenes, params, _request_shapes(n_slots, None)
+    )
+    slots, tables = shaped(shapes, batch), shaped((scenes, params), whole)
+
+    def smap(f, in_specs):
+        b = PartitionSpec("batch")
+        return jax.shard_map(f, mesh=mesh, in_specs=in_specs, out_specs=b, check_vma=False)
+
+    b, r = PartitionSpec("batch"), PartitionSpec()
+    advance = jax.jit(smap(_advance_local(ctx, steps), (b,)), donate_argnums=0)
+    refill = jax.jit(smap(_refill_local(ctx), (b, r, r, b)), donate_argnums=0)
+    return SlotsLowered(
+        blank=jax.jit(_blank_local(shapes), out_shardings=batch).lower(),
+        advance=advance.lower(slots),
+        refill=refill.lower(slots, *tables, _request_shapes(width, batch)),
+        width=width,
+        steps=steps,
+    )
+
+
+def compile_slots(lowered: SlotsLowered, n_slots: int) -> Compiled:
+    """The three programs compiled side by side (XLA's compile releases the GIL)."""
+    t0 = time.perf_counter()
+    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+        advance = pool.submit(lowered.advance.compile)
+        refill = pool.submit(lowered.refill.compile)
+        blank = lowered.blank.compile()
+        advance, refill = advance.result(), refill.result()
+    return Compiled(
+        executable=advance,
+        chunk=n_slots,
+        compile_s=time.perf_counter() - t0,
+        executor="slots",
+        refill=refill,
+        blank=blank,
+        width=lowered.width,
+        steps=lowered.steps,
+    )
+
+
+class _Board:
+    """The host's book of the slots, in small numpy arrays: the item each holds, which
+    are done, and the queue's head. Nothing here reads the device."""
+
+    def __init__(self, items: Sequence[BatchItem], n_slots: int, devices: int, width: int):
+        self.items = items
+        self.item = np.full(n_slots, -1)  # the item a slot holds (-1: none)
+        self.done = np.ones(n_slots, bool)  # from the device after each advance
+        self.blank = np.ones(n_slots, bool)  # no valid state yet: filled first, even as padding
+        self.head = 0  # the next item of the queue
+        self.local, self.per_call, self.devices = n_slots // devices, width // devices, devices
+
+    def pending(self) -> np.ndarray:
+        """Slots a refill must visit: finished ones (to collect), empty ones while the
+        queue lasts, and blank ones."""
+        finished = (self.item >= 0) & self.done
+        empty = (self.item < 0) & (self.head < len(self.items))
+        return finished | empty | self.blank
+
+    def live(self) -> bool:
+        return bool(np.any((self.item >= 0) & ~self.done))
+
+    def plan(self) -> tuple[Request, np.ndarray, np.ndarray, np.ndarray]:
+        """One refill call: its request, and per entry the slot (-1: none), the item it
+        collects and the item it starts (-1: none). Up to ``per_call`` a device."""
+        width = self.per_call * self.devices
+        slot, collect, start = (np.full(width, -1) for _ in range(3))
+        pending = self.pending().reshape(self.devices, self.local)
+        for d in range(self.devices):
+            mine = np.flatnonzero(pending[d])[: self.per_call]
+            entries = d * self.per_call + np.arange(len(mine))
+            slot[entries] = d * self.local + mine
+        for e in np.flatnonzero(slot >= 0):
+            s = slot[e]
+            collect[e] = self.item[s] if self.item[s] >= 0 and self.done[s] else -1
+            if self.head < len(self.items):
+                start[e], self.head = self.head, self.head + 1
+        return self._request(slot, start), slot, collect, start
+
+    def _request(self, slot: np.ndarray, start: np.ndarray) -> Request:
+        # An entry without a new item resets item 0, a valid trial: its lane is dropped
+        # (fill off), or pads a blank slot, held done so that it never runs.
+        chosen = [self.items[i] for i in np.maximum(start, 0)]
+        local = np.where(slot >= 0, slot % self.local, self.local)  # local count: dropped
+        return Request(
+            pos=local.astype(np.int32),
+            seed=np.array([it.seed for it in chosen], np.uint32),
+            stream=np.array([it.stream for it in chosen], np.uint32),
+            scene=np.array([it.scene for it in chosen], np.int32),
+            point=np.array([it.point for it in chosen], np.int32),
+            fill=(start >= 0) | ((slot >= 0) & self.blank[slot]),
+            hold=(start < 0) & (slot >= 0) & self.blank[slot],
+        )
+
+    def update(self, slot: np.ndarray, start: np.ndarray, started_done: np.ndarray) -> None:
+        """After a refill: the slots hold their new items (done ones are collected next)."""
+        used = slot >= 0
+        s = slot[used]
+        self.item[s] = start[used]
+        self.done[s] = np.where(start[used] >= 0, started_done[used], True)
+        self.blank[s] = False
+
+
+class _Collected:
+    """Finished trials by item (numpy), told to ``progress`` as they come and handed to
+    ``on_chunk`` about a slot count at a time (one parts file each, as a chunk was)."""
+
+    def __init__(self, n_items: int, batch: int, progress, on_chunk):
+        self.n_items, self.batch, self.progress, self.on_chunk = n_items, batch, progress, on_chunk
+        self.out: Any = None
+        self.waiting: list[int] = []
+        self.callback_s = 0.0  # time in the callers' hooks, not the runner's
+
+    def take(self, harvest, collect: np.ndarray) -> None:
+        rows = np.flatnonzero(collect >= 0)
+        if not len(rows):
+            return
+        got = jax.tree.map(lambda a: a[rows], jax.device_get(harvest))
+        if self.out is None:
+            self.out = jax.tree.map(lambda a: np.zeros((self.n_items, *a.shape[1:]), a.dtype), got)
+        for out, new in zip(jax.tree.leaves(self.out), jax.tree.leaves(got), strict=True):
+            out[collect[rows]] = new
+        t0 = time.perf_counter()
+        if self.progress is not None:
+            self.progress(len(rows))
+        self.waiting.extend(int(i) for i in collect[rows])
+        if len(self.waiting) >= self.batch:
+            self.flush()
+        self.callback_s += time.perf_counter() - t0
+
+    def flush(self) -> None:
+        if self.waiting and self.on_chunk is not None:
+            idx = np.sort(np.asarray(self.waiting))
+            self.on_chunk(idx, *_pick(self.out, idx))
+        self.waiting = []
+
+
+def _run_slots(
+    compiled: Compiled,
+    scenes: Scene,
+    params: Params,
+    items: Sequence[BatchItem],
+    progress: Callable[[int], None] | None = None,
+    on_chunk: ChunkHook | None = None,
+) -> tuple[trial.TrialResult, trial.ViewLog, BatchTiming]:
+    """The slots executor on this process's devices: refill what is pending, advance
+    every slot, read the done flags; until the queue is empty and every slot done."""
+    n, mesh = compiled.chunk, _mesh()
+    timing = BatchTiming(
+        chunk_size=n,
+        devices=mesh.size,
+        trials=len(items),
+        compile_s=compiled.compile_s,
+        executor="slots",
+        steps_per_call=compiled.steps,
+        refill_width=compiled.width,
+    )
+    t0 = time.perf_counter()
+    tables = jax.device_put((scenes, params), NamedSharding(mesh, PartitionSpec()))
+    batch = NamedSharding(mesh, PartitionSpec("batch"))
+    board, got = (
+        _Board(items, n, mesh.size, compiled.width),
+        _Collected(len(items), n, progress, on_chunk),
+    )
+    slots = compiled.blank()
+    while True:
+        while board.pending().any():
+            req, slot, collect, start = board.plan()
+            slots, harvest, started = compiled.refill(slots, *tables, jax.device_put(req, batch))
+            board.update(slot, start, np.asarray(started))
+            got.take(harvest, collect)
+            timing.refill_calls += 1
+        if not board.live():
+            break
+        slots, ran = compiled.executable(slots)
+        board.done = np.array(slots.state.done)  # the one read an iteration: n flags
+        timing.advance_calls += 1
+        timing.busy_slot_steps += int(np.asarray(ran).sum())
+    got.flush()
+    timing.run_s = time.perf_counter() - t0 - got.callback_s
+    timing.chunks = -(-len(items) // n)
+    timing.offered_slot_steps = timing.advance_calls * compiled.steps * n
+    timing.occupancy = timing.busy_slot_steps / max(timing.offered_slot_steps, 1)
+    return *got.out, timing
+
+
+_RUNS = {"slots": _run_slots, "chunks": _run_chunks}

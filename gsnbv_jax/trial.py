@@ -357,3 +357,21 @@ def run_trial(key, ctx: TrialContext, scene: Scene, params: Params):
     state = reset(key, ctx, scene, params)
     state = jax.lax.while_loop(lambda s: ~s.done, lambda s: step(ctx, scene, params, s), state)
     return result_of(state, scene, params), state.log
+
+
+def advance(ctx: TrialContext, scene: Scene, params: Params, state: TrialState, steps: int):
+    """At most ``steps`` more planning iterations (none once the trial is done), and how
+    many ran: ``run_trial``'s loop cut into pieces, for the runner's slots. It is the same
+    ``while_loop`` over ``step``, so under ``vmap`` a slot runs the same ops as a chunk's
+    trial and ends with the same bits (tests/test_continuous_batching.py)."""
+
+    def more(carry):
+        ran, s = carry
+        return ~s.done & (ran < steps)
+
+    def one(carry):
+        ran, s = carry
+        return ran + 1, step(ctx, scene, params, s)
+
+    ran, state = jax.lax.while_loop(more, one, (jnp.asarray(0, jnp.int32), state))
+    return state, ran
