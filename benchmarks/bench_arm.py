@@ -1,7 +1,7 @@
 """Arm FK and IK times: MJX / jnp-chain FK vs a C mj_kinematics loop, batched IK.
 
     JAX_PLATFORMS=cpu python benchmarks/bench_arm.py [--out PATH] [--repeats N]
-        [--ik-iterations N] [--ik-restarts N]
+        [--ik-iterations N] [--ik-restarts N] [--poses N] [--ring-points N]
 
 FK: 1024 random in-limit configurations through ``arm.camera_fk`` (MJX) and
 ``arm.chain_frames`` (the IK's jnp chain), jit + vmap, against C ``mj_kinematics`` over
@@ -68,20 +68,23 @@ def paper_scene(n_geoms: int = 64) -> Scene:
     )
 
 
-def bench(repeats: int, static: StaticConfig) -> dict:
+def bench(repeats: int, static: StaticConfig, n_poses: int = N_POSES) -> dict:
     arm = arm_lib.load_arm()
     params = default_params()
     lo = np.where(np.isfinite(arm.q_min), arm.q_min, -np.pi)
     hi = np.where(np.isfinite(arm.q_max), arm.q_max, np.pi)
-    qs = jnp.asarray(np.random.default_rng(0).uniform(lo, hi, (N_POSES, 6)), jnp.float32)
+    qs = jnp.asarray(np.random.default_rng(0).uniform(lo, hi, (n_poses, 6)), jnp.float32)
     rows = {}
 
-    c, run, times, _, _ = timed(jax.vmap(lambda q: arm_lib.camera_fk(arm, q)), qs, repeats=repeats)
-    rows["fk_mjx"] = {"n": N_POSES, "compile_s": c, "run_s": run, "run_s_all": times}
-    c, run, times, frames, _ = timed(
-        jax.vmap(lambda q: arm_lib.chain_frames(arm, q)), qs, repeats=repeats
+    def fk_row(t):
+        return {"n": n_poses, "compile_s": t.compile_s, "run_s": t.run_s, "run_s_all": t.runs}
+
+    rows["fk_mjx"] = fk_row(
+        timed(jax.vmap(lambda q: arm_lib.camera_fk(arm, q)), qs, repeats=repeats)
     )
-    rows["fk_chain"] = {"n": N_POSES, "compile_s": c, "run_s": run, "run_s_all": times}
+    t = timed(jax.vmap(lambda q: arm_lib.chain_frames(arm, q)), qs, repeats=repeats)
+    frames = t.output
+    rows["fk_chain"] = fk_row(t)
     m = mujoco.MjModel.from_xml_path(str(arm_lib.ARM_XML))
     d = mujoco.MjData(m)
     q64 = np.asarray(qs, np.float64)
@@ -93,7 +96,7 @@ def bench(repeats: int, static: StaticConfig) -> dict:
             mujoco.mj_kinematics(m, d)
         c_times.append(time.perf_counter() - t0)
     c_run = statistics.median(c_times)
-    rows["fk_c_loop"] = {"n": N_POSES, "run_s": c_run, "run_s_all": c_times}
+    rows["fk_c_loop"] = {"n": n_poses, "run_s": c_run, "run_s_all": c_times}
     rows["fk_mjx"]["speedup_vs_c_loop"] = c_run / rows["fk_mjx"]["run_s"]
     rows["fk_chain"]["speedup_vs_c_loop"] = c_run / rows["fk_chain"]["run_s"]
 
@@ -103,7 +106,7 @@ def bench(repeats: int, static: StaticConfig) -> dict:
     )
     targets = {
         "random_poses": (frames[0][:, -1], frames[1][:, -1, :, 2]),
-        "paper_ring": (ring, geometry.normalize(jnp.asarray(FRUIT) - ring)),
+        "paper_ring": (ring, geometry.normalize(jnp.asarray(FRUIT)[None] - ring)),
     }
     for name, (points, axes) in targets.items():
         for scene_name, scene in (("no_scene", None), ("group2_scene", paper_scene())):
@@ -111,13 +114,14 @@ def bench(repeats: int, static: StaticConfig) -> dict:
             def solve(p, a, s, scene=scene):
                 return arm_lib.solve_ik_batch(arm, p, a, arm.home, static, s, scene)
 
-            c, run, times, out, _ = timed(solve, points, axes, params, repeats=repeats)
+            t = timed(solve, points, axes, params, repeats=repeats)
+            out = t.output
             reach = np.asarray(out.reachable)
             rows[f"ik_{name}_{scene_name}"] = {
                 "n": int(points.shape[0]),
-                "compile_s": c,
-                "run_s": run,
-                "run_s_all": times,
+                "compile_s": t.compile_s,
+                "run_s": t.run_s,
+                "run_s_all": t.runs,
                 "reachable_fraction": float(reach.mean()),
                 "max_position_error_m": float(np.asarray(out.position_error)[reach].max()),
                 "max_axis_error_deg": float(np.asarray(out.axis_error_deg)[reach].max()),
@@ -132,10 +136,16 @@ def main():
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--ik-iterations", type=int, default=StaticConfig().ik_iterations)
     parser.add_argument("--ik-restarts", type=int, default=StaticConfig().ik_restarts)
+    parser.add_argument("--poses", type=int, default=N_POSES, help="random FK / IK poses")
+    parser.add_argument("--ring-points", type=int, default=StaticConfig().ring_points)
     args = parser.parse_args()
 
-    static = StaticConfig(ik_iterations=args.ik_iterations, ik_restarts=args.ik_restarts)
-    rows = bench(args.repeats, static)
+    static = StaticConfig(
+        ik_iterations=args.ik_iterations,
+        ik_restarts=args.ik_restarts,
+        ring_points=args.ring_points,
+    )
+    rows = bench(args.repeats, static, args.poses)
     device = jax.devices()[0]
     report = {
         "benchmark": "arm.camera_fk / arm.solve_ik_batch",

@@ -6,6 +6,10 @@ thread) for rendering and OctoMap's ``insertPointCloud`` for the map update.
 
     python benchmarks/bench_perf.py --out results/perf-gpu/perf.json          # paper fidelity
     python benchmarks/bench_perf.py --quick --out results/perf-cpu/perf.json  # laptop sizes
+
+``--smoke``: tiny sizes for tests/test_benchmarks_smoke.py (the quick preset with 12 mm
+voxels, 2 planning iterations and a short IK; batches of 1 and 2 views, 1 and 4
+candidates, one trial); its numbers mean nothing.
 """
 
 from __future__ import annotations
@@ -24,7 +28,7 @@ from gsnbv_jax import config, geometry, runner, trial
 from gsnbv_jax.backend import use_pallas
 from gsnbv_jax.mapping import line_of_sight as visibility
 from gsnbv_jax.mapping import voxel_map
-from gsnbv_jax.perception import detector
+from gsnbv_jax.perception import detector, sense
 from gsnbv_jax.perception import scores as perception
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import render, scene
@@ -84,6 +88,17 @@ def octomap_insert_s(depth, pose, static, params, voxel) -> float | None:
 
 
 SECTIONS = ("kernels", "render", "gain", "trials")
+# --smoke: the static changes on the quick preset of every script's --smoke (one set, so
+# their programs compile once through the persistent cache: tests/test_benchmarks_smoke.py),
+# and this script's batch sizes.
+SMOKE_STATIC = {
+    "voxel_size": 0.012,
+    "max_iterations": 2,
+    "ik_iterations": 30,
+    "ik_restarts": 2,
+    "gnbv_ray_stride": 4,
+}
+SMOKE_BATCHES = {"render": [1, 2], "gain": [1, 4], "trials": "1"}
 
 
 def kernels(out, ctx, loaded, static, params) -> None:
@@ -111,7 +126,7 @@ def kernels(out, ctx, loaded, static, params) -> None:
 
 
 def one_view(ctx, s, key, vmap_, pose, params):
-    depth, dets, seen = trial.sense(key, ctx.static, ctx.detector, s, pose, params)
+    depth, dets, seen = sense.sense(key, ctx.static, ctx.detector, s, pose, params)
     cls, conf = detector.pixel_semantics(dets, params)
     return voxel_map.update_map(
         vmap_, depth, cls, conf, pose, ctx.static, params, ctx.plan.grid
@@ -214,13 +229,18 @@ def main() -> None:
         choices=config.KERNELS,
         help="StaticConfig.kernels: voxel walks as XLA loops or one Pallas kernel",
     )
+    ap.add_argument("--smoke", action="store_true", help="tiny sizes (tests only)")
     args = ap.parse_args()
+    args.quick = args.quick or args.smoke
     sections = [x for x in args.sections.split(",") if x]
     for name in sections:
         if name not in SECTIONS:
             ap.error(f"--sections: {name!r} is not one of {', '.join(SECTIONS)}")
     cfg = base.preset(
-        "quick" if args.quick else "paper", loop_unroll=args.loop_unroll, kernels=args.kernels
+        "quick" if args.quick else "paper",
+        loop_unroll=args.loop_unroll,
+        kernels=args.kernels,
+        **(SMOKE_STATIC if args.smoke else {}),
     )
     static, params = cfg.static, cfg.params
     loaded = scene.load_paper_scene(1)
@@ -250,20 +270,16 @@ def main() -> None:
         kernels(out, ctx, loaded, static, params)
         save()
     if "render" in sections:
-        render_batches(out, s, static, params, [1, 8] if args.quick else [1, 8, 64])
+        sizes = [1, 8] if args.quick else [1, 8, 64]
+        render_batches(out, s, static, params, SMOKE_BATCHES["render"] if args.smoke else sizes)
         save()
     if "gain" in sections:
-        gain_batches(
-            out,
-            ctx,
-            s,
-            static,
-            params,
-            [1, 4, 64, 1024] if args.quick else [1, 4, 64, 1024, 4096],
-            save,
-        )
+        sizes = [1, 4, 64, 1024] if args.quick else [1, 4, 64, 1024, 4096]
+        sizes = SMOKE_BATCHES["gain"] if args.smoke else sizes
+        gain_batches(out, ctx, s, static, params, sizes, save)
     if "trials" in sections:
-        spec = args.trial_batches or ("1,4" if args.quick else "1,64,256,max")
+        default = "1,4" if args.quick else "1,64,256,max"
+        spec = args.trial_batches or (SMOKE_BATCHES["trials"] if args.smoke else default)
         sizes = [
             runner.default_chunk_size(static, 10**6, jax.local_device_count())
             if b == "max"

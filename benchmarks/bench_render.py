@@ -8,6 +8,10 @@ results/perf-{cpu,gpu}/render_scaling.json:
 
 python benchmarks/bench_render.py --scaling --quick   # 320², 4 geom counts, ~3 min on 2 cores
 python benchmarks/bench_render.py --scaling           # 320² and 640² (the GPU run)
+
+``--smoke``: tiny sizes for tests/test_benchmarks_smoke.py (320² only, one timed call;
+with ``--scaling``: the quick sizes, 32 geoms, a 32-leaf canopy for the one-view rows,
+12 mm voxels); its numbers mean nothing.
 """
 
 from __future__ import annotations
@@ -18,7 +22,7 @@ import pathlib
 
 import jax
 import render_scaling
-from bench_perf import c_multiray_s, ring_poses  # noqa: E402
+from bench_perf import SMOKE_STATIC, c_multiray_s, ring_poses  # noqa: E402
 
 from gsnbv_jax import config
 from gsnbv_jax.planners import base
@@ -44,14 +48,21 @@ def main() -> None:
     ap.add_argument("--geoms", default="", help="--scaling: comma list of geom counts")
     ap.add_argument("--c-stride", type=int, default=16, help="C times every k-th ray")
     ap.add_argument("--mjx-stride", type=int, default=None, help="mjx.ray times every k-th ray")
+    ap.add_argument("--smoke", action="store_true", help="tiny sizes (tests only)")
     args = ap.parse_args()
     device = "cpu" if jax.default_backend() == "cpu" else "gpu"
     if args.scaling:
         cpu = device == "cpu"
+        if args.smoke:
+            args.quick, args.geoms = True, args.geoms or "32"
+            args.repeats, args.unculled_max = args.repeats or 1, args.unculled_max or 32
         args.repeats = args.repeats or (2 if cpu else 10)
         args.unculled_repeats = 1 if cpu else 5
         args.unculled_max = args.unculled_max or (400 if args.quick else 1024)
-        args.mjx_stride = args.mjx_stride or (32 if cpu else 1)
+        args.mjx_stride = args.mjx_stride or (256 if args.smoke else 32 if cpu else 1)
+        args.canopy_geoms = 32 if args.smoke else render_scaling.CANOPY_GEOMS
+        args.one_view_repeats = 1 if args.smoke else 5
+        args.static_changes = SMOKE_STATIC if args.smoke else {}
         root = pathlib.Path(__file__).resolve().parent.parent
         path = args.out or root / "results" / f"perf-{device}" / "render_scaling.json"
         path.parent.mkdir(parents=True, exist_ok=True)
@@ -64,7 +75,8 @@ def main() -> None:
     loaded = scene.load_paper_scene(1)
     s = loaded.scene
     out = {**io.environment(), "geoms": int(loaded.model.ngeom), "batch": args.batch}
-    for size in (320, 640):
+    one_repeats, many_repeats, c_calls = (1, 1, 1) if args.smoke else (5, 3, 3)
+    for size in (320,) if args.smoke else (320, 640):
         cfg = base.preset("paper")
         static = dataclasses.replace(cfg.static, image_size=size)
         params = cfg.params
@@ -72,10 +84,11 @@ def main() -> None:
         def view(pose, params, static=static):
             return render.render(s, pose, static, params)
 
-        one = timed(view, s.initial_pose, params).as_dict()
+        one = timed(view, s.initial_pose, params, repeats=one_repeats).as_dict()
         poses = ring_poses(s, args.batch)
-        many = timed(jax.vmap(view, in_axes=(0, None)), poses, params, repeats=3).as_dict()
-        c_s = min(c_multiray_s(loaded, s.initial_pose, static, params) for _ in range(3))
+        many = timed(jax.vmap(view, in_axes=(0, None)), poses, params, repeats=many_repeats)
+        many = many.as_dict()
+        c_s = min(c_multiray_s(loaded, s.initial_pose, static, params) for _ in range(c_calls))
         out[f"{size}"] = {
             "one_pose": one,
             "batch": many,

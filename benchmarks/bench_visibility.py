@@ -9,6 +9,9 @@ points (radius 0.21 m about the true fruit, azimuth 0-185 deg) looking at the fr
 Every figure is one jitted function, compile time apart, run time the median of
 ``--repeats`` calls. The GNBV peer is the plain formulation (trilinear, cumprod,
 reverse-mode autodiff) in the same process, so the ratio is per device.
+
+``--smoke``: tiny sizes for tests/test_benchmarks_smoke.py (12 mm voxels, candidate
+batches 1 and 4, GNBV at 80² only); its numbers mean nothing.
 """
 
 from __future__ import annotations
@@ -20,6 +23,7 @@ import time
 import jax
 import jax.numpy as jnp
 import numpy as np
+from bench_perf import SMOKE_STATIC
 
 from gsnbv_jax import geometry
 from gsnbv_jax.mapping import line_of_sight as vis
@@ -35,6 +39,7 @@ from gsnbv_jax.study.timing import timed
 BUILD_AZIMUTHS_DEG = (45.0, 135.0, 0.0, 180.0)
 CANDIDATE_BATCHES = (1, 4, 64, 1024)
 GNBV_WIDTHS = (160, 320)
+SMOKE = {"candidates": (1, 4), "gnbv_widths": (80,)}  # and bench_perf.SMOKE_STATIC
 UP = (0.0, 0.0, 1.0)
 
 
@@ -72,7 +77,7 @@ def naive_gnbv_loss(fields, grid, position, target, static, params, beta, thresh
     rays = march.gnbv_rays(static, params, stride) @ jax.lax.stop_gradient(pose.rotation).T
     s = static.gnbv_samples_per_ray
     depths = params.near + (params.far - params.near) * jnp.arange(s, dtype=jnp.float32) / (s - 1)
-    x = position + rays[:, None, :] * depths[None, :, None]
+    x = position[None, None, :] + rays[:, None, :] * depths[None, :, None]
     value, _ = march.trilinear(fields, grid, x.reshape(-1, 3), False)
     value = value.reshape(rays.shape[0], s, 2)
     alpha = jax.nn.sigmoid(beta * (value[..., 0] - threshold))
@@ -83,8 +88,8 @@ def naive_gnbv_loss(fields, grid, position, target, static, params, beta, thresh
     return -jnp.log(jnp.mean(t * entropy) + 1e-7)
 
 
-def bench_profile(name, repeats, group):
-    cfg = base.preset(name)
+def bench_profile(name, repeats, group, smoke=False):
+    cfg = base.preset(name, **(SMOKE_STATIC if smoke else {}))
     static, params = cfg.static, cfg.params
     loaded = scene.load_paper_scene(group)
     sc = loaded.scene
@@ -99,7 +104,8 @@ def bench_profile(name, repeats, group):
     }
 
     capacity = vis.target_capacity(static)
-    c_s, run_s, _, _ = timed(lambda m_: vis.semantic_targets(m_, grid, static), m, repeats=repeats)
+    t = timed(lambda m_: vis.semantic_targets(m_, grid, static), m, repeats=repeats)
+    c_s, run_s = t.compile_s, t.run_s
     targets = jax.jit(lambda m_: vis.semantic_targets(m_, grid, static))(m)
     occupied = vm.occupied(m)
     row.update(
@@ -117,10 +123,11 @@ def bench_profile(name, repeats, group):
         return info.gain, jnp.sum(info.visible, axis=1), jnp.sum(info.in_view, axis=1)
 
     batches = []
-    for b in CANDIDATE_BATCHES:
+    for b in SMOKE["candidates"] if smoke else CANDIDATE_BATCHES:
         poses = ring_poses(sc.fruit_position, np.linspace(0.0, 185.0, b))
         reps = repeats if b <= 64 else max(1, repeats // 3)
-        c_s, run_s, times, _ = timed(gains, targets, occupied, poses, repeats=reps)
+        t = timed(gains, targets, occupied, poses, repeats=reps)
+        c_s, run_s, times = t.compile_s, t.run_s, t.runs
         gain, visible, in_view = jax.jit(gains)(targets, occupied, poses)
         batches.append(
             {
@@ -145,12 +152,13 @@ def bench_profile(name, repeats, group):
     row["semantic_gain"] = batches
 
     fields = jax.jit(march.gnbv_fields)(m)
-    c_s, run_s, _, _ = timed(march.gnbv_fields, m, repeats=repeats)
+    t = timed(march.gnbv_fields, m, repeats=repeats)
+    c_s, run_s = t.compile_s, t.run_s
     row.update(gnbv_fields_compile_s=c_s, gnbv_fields_s=run_s)
     start = sc.initial_pose.position
     target = sc.fruit_position
     gnbv = []
-    for width in GNBV_WIDTHS:
+    for width in SMOKE["gnbv_widths"] if smoke else GNBV_WIDTHS:
         stride = static.image_size // width
         entry = {
             "width_px": width,
@@ -165,8 +173,10 @@ def bench_profile(name, repeats, group):
                 return fn(f, grid, p, target, static, params, *sigmoid, stride)
 
             value, grad = jax.jit(jax.value_and_grad(loss))(start)
-            c_v, t_v, all_v, _ = timed(loss, start, repeats=repeats)
-            c_g, t_g, all_g, _ = timed(jax.value_and_grad(loss), start, repeats=repeats)
+            tv = timed(loss, start, repeats=repeats)
+            tg = timed(jax.value_and_grad(loss), start, repeats=repeats)
+            c_v, t_v, all_v = tv.compile_s, tv.run_s, tv.runs
+            c_g, t_g, all_g = tg.compile_s, tg.run_s, tg.runs
             entry[label] = {
                 "value_s": t_v,
                 "value_and_grad_s": t_g,
@@ -194,8 +204,9 @@ def main() -> None:
     parser.add_argument("--profiles", nargs="+", default=["quick", "paper"])
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--group", type=int, default=1)
+    parser.add_argument("--smoke", action="store_true", help="tiny sizes (tests only)")
     args = parser.parse_args()
-    rows = [bench_profile(p, args.repeats, args.group) for p in args.profiles]
+    rows = [bench_profile(p, args.repeats, args.group, args.smoke) for p in args.profiles]
     payload = {
         "benchmark": "visibility",
         "environment": io.environment(),

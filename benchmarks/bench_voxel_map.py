@@ -73,7 +73,8 @@ def bench_profile(name, repeats):
         return vm.update_map(m, d, c, p, pose_, static, params_, grid)
 
     args = (vmap0, depth, label, conf, pose, params)
-    compile_s, run_s, times, _ = timed(update, *args, repeats=repeats)
+    t = timed(update, *args, repeats=repeats)
+    compile_s, run_s, times = t.compile_s, t.run_s, t.runs
 
     octomap_s = None
     try:

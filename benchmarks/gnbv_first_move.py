@@ -8,6 +8,9 @@ planning iterations of successful trials and the final axis error.
 ``ik_restarts`` = 8); 0 = every seed the arm has (the default since).
 
     python benchmarks/gnbv_first_move.py --quick --trials 10 --restarts 8,0
+
+``--smoke``: tiny sizes for tests/test_benchmarks_smoke.py (the quick preset with 12 mm
+voxels, 2 planning iterations, a short IK, GNBV's gain on every 4th pixel).
 """
 
 from __future__ import annotations
@@ -16,14 +19,16 @@ import argparse
 import json
 
 import numpy as np
+from bench_perf import SMOKE_STATIC
 
 from gsnbv_jax import runner, trial
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import scene as scene_mod
 
 
-def run(preset: str, restarts: int, group: int, trials: int) -> dict:
-    cfg = base.preset(preset, planner="gnbv", gnbv_ik_restarts=restarts)
+def run(preset: str, restarts: int, group: int, trials: int, smoke: bool = False) -> dict:
+    changes = SMOKE_STATIC if smoke else {}
+    cfg = base.preset(preset, planner="gnbv", gnbv_ik_restarts=restarts, **changes)
     loaded = scene_mod.load_paper_scene(group)
     ctx = trial.make_context(cfg.static, loaded.scene)
     items = [runner.BatchItem(seed=s, scene=0) for s in range(trials)]
@@ -64,12 +69,13 @@ def main() -> None:
     parser.add_argument("--groups", default="1,2")
     parser.add_argument("--restarts", default="8,0", help="gnbv_ik_restarts values")
     parser.add_argument("--out", default="", help="write the rows as JSON here")
+    parser.add_argument("--smoke", action="store_true", help="tiny sizes (tests only)")
     args = parser.parse_args()
-    preset = "quick" if args.quick else "paper"
+    preset = "quick" if args.quick or args.smoke else "paper"
     rows = []
     for restarts in (int(v) for v in args.restarts.split(",")):
         for group in (int(v) for v in args.groups.split(",")):
-            row = run(preset, restarts, group, args.trials)
+            row = run(preset, restarts, group, args.trials, args.smoke)
             print(json.dumps(row), flush=True)
             rows.append(row)
     if args.out:

@@ -7,6 +7,10 @@ views (initial + 3 ring views) and G_sem over ring candidates are bit-identical
 labels equal, depths to float32 rounding), and times G_sem both ways.
 
     python benchmarks/kernel_check.py --out results/perf-gpu/kernel_check.json
+
+``--smoke``: tiny sizes for tests/test_benchmarks_smoke.py (the quick preset with 12 mm
+voxels, 4 candidates, 2 rendered views; the key stays ``gain_batch_64``); on a CPU the
+kernels run interpreted.
 """
 
 from __future__ import annotations
@@ -29,15 +33,19 @@ from gsnbv_jax.study.timing import timed
 from gsnbv_jax.types import Pose  # noqa: E402
 
 CANDIDATES = 64
+RENDERED = 8  # views of the candidates ray-cast both ways
+SMOKE = {"candidates": 4, "rendered": 2}  # and bench_perf.SMOKE_STATIC
 
 
-def run(kernels: str, quick: bool) -> tuple[dict, dict]:
-    cfg = base.preset("quick" if quick else "paper", kernels=kernels)
+def run(kernels: str, quick: bool, smoke: bool = False) -> tuple[dict, dict]:
+    cfg = base.preset(
+        "quick" if quick else "paper", kernels=kernels, **(bench_perf.SMOKE_STATIC if smoke else {})
+    )
     loaded = scene.load_paper_scene(1)
     ctx = trial.make_context(cfg.static, loaded.scene)
     vmap_, targets = bench_perf.map_after_views(ctx, loaded.scene, cfg.params)
     occ = voxel_map.occupied(vmap_)
-    poses = bench_perf.ring_poses(loaded.scene, CANDIDATES)
+    poses = bench_perf.ring_poses(loaded.scene, SMOKE["candidates"] if smoke else CANDIDATES)
     gain = jax.vmap(
         lambda p, r, pa: visibility.semantic_gain_info(
             targets, occ, ctx.plan.grid, Pose(p, r), cfg.static, pa
@@ -49,7 +57,8 @@ def run(kernels: str, quick: bool) -> tuple[dict, dict]:
     view = jax.jit(
         jax.vmap(lambda p, r: render.render(loaded.scene, Pose(p, r), cfg.static, cfg.params))
     )
-    images = view(poses.position[:8], poses.rotation[:8])
+    n = SMOKE["rendered"] if smoke else RENDERED
+    images = view(poses.position[:n], poses.rotation[:n])
     arrays = {"map": jax.tree.leaves(vmap_), "gain": jax.tree.leaves(info), "render": images}
     return arrays, {"gain_batch_64": timing, "pallas": use_pallas(cfg.static)}
 
@@ -58,9 +67,11 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--out", type=pathlib.Path, required=True)
+    ap.add_argument("--smoke", action="store_true", help="tiny sizes (tests only)")
     args = ap.parse_args()
-    xla, xla_t = run("xla", args.quick)
-    pallas, pallas_t = run("pallas", args.quick)
+    args.quick = args.quick or args.smoke
+    xla, xla_t = run("xla", args.quick, args.smoke)
+    pallas, pallas_t = run("pallas", args.quick, args.smoke)
     same = {
         name: all(
             np.asarray(a).tobytes() == np.asarray(b).tobytes()

@@ -13,6 +13,9 @@ stage waits on launches and host round trips, not on the GPU's arithmetic or mem
 ``--loop-unroll 1,8`` and ``--kernels xla,pallas`` profile every stage at each
 ``StaticConfig.loop_unroll`` and ``kernels`` (all pairs).
 On the CPU the trace has no device plane, so only wall times are reported.
+
+``--smoke``: tiny sizes for tests/test_benchmarks_smoke.py (the quick preset with 12 mm
+voxels and a short IK, one traced call); its numbers mean nothing.
 """
 
 from __future__ import annotations
@@ -156,19 +159,18 @@ def summarise(events, calls: int, wall_s: float) -> dict:
     }
 
 
-def profile(fn, args, repeats: int) -> dict:
-    t = timed(fn, *args, repeats=repeats).as_dict()
-    compiled = jax.jit(fn).lower(*args).compile()
-    jax.block_until_ready(compiled(*args))
+def profile(fn, args, repeats: int, traced_calls: int = TRACED_CALLS) -> dict:
+    timing = timed(fn, *args, repeats=repeats)
+    t, compiled = timing.as_dict(), timing.compiled  # traced: the program just timed
     with tempfile.TemporaryDirectory() as trace_dir:
         jax.profiler.start_trace(trace_dir)
-        for _ in range(TRACED_CALLS):
+        for _ in range(traced_calls):
             jax.block_until_ready(compiled(*args))
         jax.profiler.stop_trace()
         events, lines = device_events(trace_dir)
     out = {"compile_s": t["compile_s"], "run_s": t["run_s"]}
     if events:
-        out |= summarise(events, TRACED_CALLS, t["run_s"])
+        out |= summarise(events, traced_calls, t["run_s"])
         out["trace_lines"] = lines[:12]
     return out
 
@@ -183,7 +185,10 @@ def main() -> None:
     )
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--out", type=pathlib.Path, default=None)
+    ap.add_argument("--smoke", action="store_true", help="tiny sizes (tests only)")
     args = ap.parse_args()
+    args.quick = args.quick or args.smoke
+    traced_calls = 1 if args.smoke else TRACED_CALLS
     stages = [x for x in args.stages.split(",") if x]
     for name in stages:
         if name not in STAGES:
@@ -204,13 +209,18 @@ def main() -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     out: dict = {
         "preset": "quick" if args.quick else "paper",
-        "traced_calls": TRACED_CALLS,
+        "traced_calls": traced_calls,
         **io.environment(),
         "runs": {},
     }
     loaded = scene.load_paper_scene(1)
     for walk, unroll in itertools.product(walks, unrolls):
-        cfg = base.preset("quick" if args.quick else "paper", loop_unroll=unroll, kernels=walk)
+        cfg = base.preset(
+            "quick" if args.quick else "paper",
+            loop_unroll=unroll,
+            kernels=walk,
+            **(bench_perf.SMOKE_STATIC if args.smoke else {}),
+        )
         ctx = trial.make_context(cfg.static, loaded.scene)
         calls = stage_calls(ctx, loaded, cfg.static, cfg.params)
         if "gnbv_value_and_grad" in stages:
@@ -218,7 +228,7 @@ def main() -> None:
         run = out["runs"].setdefault(f"kernels_{walk}_unroll_{unroll}", {})
         for name in stages:
             t0 = time.perf_counter()
-            run[name] = profile(*calls[name], repeats=args.repeats)
+            run[name] = profile(*calls[name], repeats=args.repeats, traced_calls=traced_calls)
             r = run[name]
             busy = (
                 f"busy {r['busy']:.2f}, {r['kernels_per_call']:.0f} kernels" if "busy" in r else ""

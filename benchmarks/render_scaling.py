@@ -26,9 +26,10 @@ import mujoco
 import numpy as np
 from bench_perf import one_view
 
-from gsnbv_jax import camera, config, trial
+from gsnbv_jax import camera, trial
 from gsnbv_jax.backend import use_pallas
 from gsnbv_jax.mapping import voxel_map
+from gsnbv_jax.planners import base
 from gsnbv_jax.sim import clutter, cull, render, scene
 from gsnbv_jax.study.timing import timed
 
@@ -128,7 +129,7 @@ def one_row(loaded, static, params, args) -> dict:
     return row
 
 
-def one_view_times(loaded, static, params) -> dict:
+def one_view_times(loaded, static, params, repeats: int = 5) -> dict:
     """Render + perception + map update at batch 1, culled and not."""
     out = {}
     s = loaded.scene
@@ -137,7 +138,8 @@ def one_view_times(loaded, static, params) -> dict:
         ctx = trial.make_context(st, s)
         vmap0 = voxel_map.init_map(ctx.plan.grid, s.fruit_position, params)
         fn = functools.partial(one_view, ctx)
-        out[name] = timed(fn, s, jax.random.key(0), vmap0, s.initial_pose, params).as_dict()
+        t = timed(fn, s, jax.random.key(0), vmap0, s.initial_pose, params, repeats=repeats)
+        out[name] = t.as_dict()
     return out
 
 
@@ -149,13 +151,17 @@ def scaling(args) -> dict:
     )
     out: dict = {"geom_counts": list(counts), "cull_capacity": CULL_CAPACITY, "sizes": {}}
     for size in sizes:
-        cfg = config.preset("quick" if size == 320 else "paper", kernels=args.kernels)
+        preset = "quick" if size == 320 else "paper"
+        cfg = base.preset(preset, kernels=args.kernels, **args.static_changes)
         static, params = cfg.static, cfg.params
         out["pallas"] = use_pallas(static)
-        canopy = scene.load_scene_xml(clutter.clutter_xml(CANOPY_GEOMS, seed=0), "canopy")
+        canopy = scene.load_scene_xml(clutter.clutter_xml(args.canopy_geoms, seed=0), "canopy")
+        paper = scene.load_paper_scene(1)
         out.setdefault("one_view", {})[str(size)] = {
-            f"canopy_{CANOPY_GEOMS}": one_view_times(canopy, static, params),
-            "paper_group1": one_view_times(scene.load_paper_scene(1), static, params),
+            f"canopy_{args.canopy_geoms}": one_view_times(
+                canopy, static, params, args.one_view_repeats
+            ),
+            "paper_group1": one_view_times(paper, static, params, args.one_view_repeats),
         }
         for name, v in out["one_view"][str(size)].items():
             print(

@@ -12,6 +12,8 @@ floats within 1e-5).
 
     python benchmarks/scaling.py --trials 100 --devices 1,2 --out OUT     # a 2-GPU host
     python benchmarks/scaling.py --cpu --quick --trials 1 --devices 1,2 --out /tmp/sc
+
+``--planners`` and ``--groups`` are passed on to ``gsnbv bench`` (default: all of each).
 """
 
 from __future__ import annotations
@@ -55,6 +57,10 @@ def run_one(devices: int, args, out: pathlib.Path) -> dict:
         cmd.append("--quick")
     if args.chunk:
         cmd += ["--chunk", str(args.chunk)]
+    if args.planners:
+        cmd += ["--planners", args.planners]
+    if args.groups:
+        cmd += ["--groups", args.groups]
     print(f"== {devices} device(s): {' '.join(cmd)}", flush=True)
     subprocess.run(cmd, env=env, cwd=ROOT, check=True)
     return json.loads((out / "manifest.json").read_text())
@@ -103,6 +109,8 @@ def main() -> None:
     ap.add_argument("--chunk", type=int, default=0, help="trials per compiled call (0 = automatic)")
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--cpu", action="store_true", help="forced host devices instead of GPUs")
+    ap.add_argument("--planners", default="", help="gsnbv bench --planners (default: all)")
+    ap.add_argument("--groups", default="", help="gsnbv bench --groups (default: both)")
     ap.add_argument("--out", type=pathlib.Path, required=True)
     args = ap.parse_args()
     sizes = [int(x) for x in args.devices.split(",") if x]

@@ -9,11 +9,15 @@ few kept scenes, chosen by a fixed rule (the first ``--per-stratum`` of each str
 in manifest order, or the last with ``--last``), and reports where this device agrees:
 the initial view's pickable verdict, the oracle's reachable and pickable ring points,
 the pickable fraction and the stratum. It writes ``recheck.json`` and prints one line a scene.
+
+``--scenes N`` keeps the first N chosen scenes; ``--ring-points N`` overrides the suite's
+ring points (the counts then differ from the manifest's: for tests/test_benchmarks_smoke.py).
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import pathlib
 import time
 
@@ -47,15 +51,22 @@ def main() -> None:
         help="the last scenes of each stratum (the latest-built: another device's, say)",
     )
     ap.add_argument("--out", type=pathlib.Path, required=True)
+    ap.add_argument("--scenes", type=int, default=0, help="at most N scenes (0 = every chosen)")
+    ap.add_argument(
+        "--ring-points", type=int, default=0, help="the oracle's ring points (0 = the suite's)"
+    )
     args = ap.parse_args()
     if args.per_stratum < 1:
         raise SystemExit(f"--per-stratum must be >= 1, got {args.per_stratum}")
     _, manifest = suite_mod.read_manifest(args.name)
     the_suite, _ = suite_mod.load(args.name)
+    if args.ring_points:
+        the_suite = dataclasses.replace(the_suite, ring_points=args.ring_points)
     out_dir = io.prepare_out_dir(args.out)
     arm = arm_mod.load_arm()
     rows = []
-    for entry in chosen(manifest, args.per_stratum, args.last):
+    entries = chosen(manifest, args.per_stratum, args.last)
+    for entry in entries[: args.scenes] if args.scenes else entries:
         t0 = time.perf_counter()
         here = suite_mod.scene_statistics(the_suite, entry["seed"], arm)
         fraction = here["oracle_pickable_fraction"]

@@ -2,6 +2,9 @@
 
     python benchmarks/sweep_throughput.py   # writes results/sweeps/throughput.md
 
+``--results DIR`` reads the manifests from another results folder and ``--out PATH``
+writes the table elsewhere (tests/test_benchmarks_smoke.py).
+
 For each sweep: trials/s of its batched run and its compile time apart. The
 one-bench-a-point figure is made from the study manifest of the same device and
 preset (results/paper-gpu/, results/paper-quick-cpu/, ...): each point would pay
@@ -10,6 +13,7 @@ that planner's compile once and run its trials at that study's trials/s.
 
 from __future__ import annotations
 
+import argparse
 import json
 import pathlib
 
@@ -22,8 +26,8 @@ STUDIES = {
 }
 
 
-def _study(backend: str, preset: str) -> dict | None:
-    path = ROOT / "results" / STUDIES[(backend, preset)] / "manifest.json"
+def _study(results: pathlib.Path, backend: str, preset: str) -> dict | None:
+    path = results / STUDIES[(backend, preset)] / "manifest.json"
     return json.loads(path.read_text()) if path.is_file() else None
 
 
@@ -41,6 +45,10 @@ def one_bench_per_point_s(sweep: dict, study: dict) -> float | None:
 
 
 def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--results", type=pathlib.Path, default=ROOT / "results")
+    ap.add_argument("--out", type=pathlib.Path, default=None, help="default RESULTS/sweeps/")
+    args = ap.parse_args()
     lines = [
         "# Sweep throughput",
         "",
@@ -48,15 +56,18 @@ def main() -> None:
         "| one bench a point (s, estimated) | sweep (s) | ratio |",
         "|---" * 11 + "|",
     ]
-    for path in sorted((ROOT / "results/sweeps").glob("*/manifest.json")):
+    for path in sorted((args.results / "sweeps").glob("*/manifest.json")):
         m = json.loads(path.read_text())
+        if m.get("kind", "sweep") != "sweep":
+            continue
         backend = m.get("backend", "gpu" if "NVIDIA" in m.get("device_kind", "") else "cpu")
-        study = _study(backend, m["preset"])
+        study = _study(args.results, backend, m["preset"])
         ours = m["compile_s"] + m["run_s"]
         alone = one_bench_per_point_s(m, study) if study else None
         ratio = f"{alone / ours:.1f}×" if alone else "—"
+        name = m.get("name", m.get("sweep"))  # older manifests call it "sweep"
         lines.append(
-            f"| {m['sweep']} | {m['device_kind']} | {m['preset']} | {m['trials']} | "
+            f"| {name} | {m['device_kind']} | {m['preset']} | {m['trials']} | "
             f"{m['compiles']} | {m['compile_s']:.1f} | {m['run_s']:.1f} | "
             f"{m['trials'] / m['run_s']:.1f} | {f'{alone:.0f}' if alone else '—'} | "
             f"{ours:.0f} | {ratio} |"
@@ -70,7 +81,8 @@ def main() -> None:
         "loads (benchmarks/gpu_sweeps.sh shares one cache).",
         "",
     ]
-    out = ROOT / "results/sweeps/throughput.md"
+    out = args.out or args.results / "sweeps" / "throughput.md"
+    out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text("\n".join(lines))
     print("\n".join(lines))
 

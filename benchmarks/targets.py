@@ -3,10 +3,13 @@
 python benchmarks/targets.py   # reads results/perf-gpu/*.json, results/paper-gpu/manifest.json,
                                # results/paper-quick-cpu/manifest.json
                                # writes results/perf-gpu/targets.md and targets.json
+
+``--out DIR`` writes targets.md and targets.json to DIR instead (tests/test_benchmarks_smoke.py).
 """
 
 from __future__ import annotations
 
+import argparse
 import json
 import pathlib
 
@@ -348,6 +351,9 @@ def before_after(old: dict, new: dict) -> list[str]:
 
 
 def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", type=pathlib.Path, default=ROOT / "results/perf-gpu")
+    args = ap.parse_args()
     perf = _load(ROOT / "results/perf-gpu/perf.json")
     study = _load(ROOT / "results/paper-gpu/manifest.json")
     files = {
@@ -393,9 +399,9 @@ def main() -> None:
     if work and perf:
         lines += work_lines(work, perf)
     lines += before_after(_load(ROOT / "results/perf-gpu/perf_xla_walk.json"), perf)
-    path = ROOT / "results/perf-gpu/targets.md"
-    path.write_text("\n".join(lines))
-    (ROOT / "results/perf-gpu/targets.json").write_text(json.dumps(targets, indent=1) + "\n")
+    args.out.mkdir(parents=True, exist_ok=True)
+    (args.out / "targets.md").write_text("\n".join(lines))
+    (args.out / "targets.json").write_text(json.dumps(targets, indent=1) + "\n")
     print("\n".join(lines))
 
 

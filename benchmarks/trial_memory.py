@@ -11,6 +11,9 @@ bound is ``0.5 * bytes_limit / slope`` trials a device (the budget
 
     python benchmarks/trial_memory.py --out results/perf-cpu/trial_memory.json
     python benchmarks/trial_memory.py --out results/perf-gpu/trial_memory.json
+
+``--smoke``: tiny sizes for tests/test_benchmarks_smoke.py (12 mm voxels, 2 planning
+iterations, a short IK; chunks of 1 and 2 unless ``--sizes``).
 """
 
 from __future__ import annotations
@@ -19,8 +22,10 @@ import argparse
 import pathlib
 
 import jax
+from bench_perf import SMOKE_STATIC
 
-from gsnbv_jax import config, runner, trial
+from gsnbv_jax import runner, trial
+from gsnbv_jax.planners import base
 from gsnbv_jax.sim import scene
 from gsnbv_jax.study import io
 
@@ -52,8 +57,10 @@ def hand_formula(static) -> float:
     return voxels * 80 + static.image_size**2 * 2000
 
 
-def measure(preset: str, planner: str, sizes: tuple[int, int], run: bool) -> dict:
-    cfg = config.preset(preset, planner=planner)
+def measure(
+    preset: str, planner: str, sizes: tuple[int, int], run: bool, smoke: bool = False
+) -> dict:
+    cfg = base.preset(preset, planner=planner, **(SMOKE_STATIC if smoke else {}))
     loaded = scene.load_paper_scene(1)
     ctx = trial.make_context(cfg.static, loaded.scene)
     scenes, params = runner.stack([loaded.scene]), runner.stack([cfg.params])
@@ -95,14 +102,16 @@ def main() -> None:
     ap.add_argument("--presets", default="quick,paper")
     ap.add_argument("--planners", default="gsnbv")
     ap.add_argument("--sizes", default="", help="two chunk sizes (default 1,4 CPU; 8,64 GPU)")
+    ap.add_argument("--smoke", action="store_true", help="tiny sizes (tests only)")
     args = ap.parse_args()
     gpu = jax.default_backend() != "cpu"
-    sizes = tuple(int(x) for x in (args.sizes or ("8,64" if gpu else "1,4")).split(","))
+    default = "1,2" if args.smoke else "8,64" if gpu else "1,4"
+    sizes = tuple(int(x) for x in (args.sizes or default).split(","))
     out: dict = {**io.environment(), "sizes": list(sizes), "results": {}}
     args.out.parent.mkdir(parents=True, exist_ok=True)
     for preset in args.presets.split(","):
         for planner in args.planners.split(","):
-            out["results"][f"{preset}/{planner}"] = measure(preset, planner, sizes, run=gpu)
+            out["results"][f"{preset}/{planner}"] = measure(preset, planner, sizes, gpu, args.smoke)
             io.write_json(args.out, out)
     for key, r in out["results"].items():
         print(

@@ -2,6 +2,9 @@
 
     python benchmarks/work_counts.py   # paper fidelity; writes results/perf-gpu/work.json
 
+``--quick``: the quick preset; ``--smoke``: tiny sizes for tests/test_benchmarks_smoke.py
+(the quick preset with 12 mm voxels); ``--out PATH``: write there instead.
+
 * render: rays x geoms, the ray-geom tests of one 640² view;
 * map update: voxel visits of the initial view's rays (the useful walk), and the
   steps the block walk executes (every ray of a chunk walks until the longest has
@@ -12,12 +15,13 @@
 
 from __future__ import annotations
 
+import argparse
 import pathlib
 
 import jax
 import jax.numpy as jnp
 import numpy as np
-from bench_perf import map_after_views, ring_poses  # noqa: E402
+from bench_perf import SMOKE_STATIC, map_after_views, ring_poses  # noqa: E402
 
 from gsnbv_jax import trial
 from gsnbv_jax.mapping import line_of_sight as vis  # noqa: E402
@@ -48,15 +52,24 @@ def _block_steps(lengths: np.ndarray, block: int) -> int:
     return len(lengths) * block * -(-longest // block)
 
 
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+
 def main() -> None:
-    cfg = base.preset("paper")
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="the quick preset")
+    ap.add_argument("--smoke", action="store_true", help="tiny sizes (tests only)")
+    ap.add_argument("--out", type=pathlib.Path, default=ROOT / "results/perf-gpu/work.json")
+    args = ap.parse_args()
+    preset = "quick" if args.quick or args.smoke else "paper"
+    cfg = base.preset(preset, **(SMOKE_STATIC if args.smoke else {}))
     static, params = cfg.static, cfg.params.replace(noise_on=0.0)
     loaded = scene.load_paper_scene(1)
     s = loaded.scene
     ctx = trial.make_context(static, s)
     grid = ctx.plan.grid
     pose = s.initial_pose
-    out: dict = {"preset": "paper", "computed_on": io.environment()["device_kind"]}
+    out: dict = {"preset": preset, "computed_on": io.environment()["device_kind"]}
 
     rays_n = static.image_size**2
     geoms = int(loaded.model.ngeom)
@@ -91,8 +104,8 @@ def main() -> None:
         "longest_segment": int(seg.max()) if len(seg) else 0,
         "block_walk_steps": _block_steps(seg, walks.LOS_STEPS_PER_CHUNK),
     }
-    path = pathlib.Path(__file__).resolve().parent.parent / "results/perf-gpu/work.json"
-    io.write_json(path, out)
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    io.write_json(args.out, out)
     print(out)
 
 
