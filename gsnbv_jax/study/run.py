@@ -3,9 +3,10 @@
 ``gsnbv bench`` (the paper study, a built-in spec: ``spec.study_spec``) and ``gsnbv
 sweep`` (a sweep file) both run here. Points that share their static values form one
 group and one compiled call, their traced values stacked on the runner's ``point``
-axis; the groups are traced in turn and compiled at once in threads. Every finished
-chunk is written to ``parts/`` (``folder``) before the next runs, so a killed run
-resumes where it stopped; once every trial is in, ``trials.csv``, ``views.csv``, the
+axis; the groups are traced in turn and compiled at once in threads. The runner's
+slots executor hands finished trials over as they end, about a slot count at a time,
+and each batch is written to ``parts/`` (``folder``) at once, so a killed run resumes
+where it stopped; once every trial is in, ``trials.csv``, ``views.csv``, the
 tables and ``manifest.json`` are made from the files. Figures are drawn by ``viz``
 from those files.
 """
@@ -481,6 +482,7 @@ def write_manifest(spec, out_dir, scenes, command: str, n_trials: int) -> dict:
         ),
         compiles=len(groups),
         batch=batch,
+        occupancy=occupancy_of(batch.values()),
         compile_s=sum(g["compile_s"] for g in groups),
         compile_wall_s=sum(s.get("compile_wall_s", 0.0) for s in sessions),
         run_s=sum(g["run_s"] for g in groups),
@@ -491,13 +493,27 @@ def write_manifest(spec, out_dir, scenes, command: str, n_trials: int) -> dict:
         compile_cache=sessions[-1].get("compile_cache") if sessions else None,
         sessions=sessions,
         figures=[],
-        chunking="points sharing static values run as one compiled call with the traced "
-        "values stacked on the batch axis; chunks of chunk_size trials, each written to "
-        "parts/ before the next; each chunk's batch axis is sharded over all local devices; "
-        "under jax.distributed process p runs items p, p + P, ...",
+        chunking="points sharing static values run as one context with the traced values "
+        "stacked on the batch axis; the runner's executor (batch[...].executor) is 'slots' "
+        "(continuous batching: chunk_size trial slots advanced one planning iteration a "
+        "call, a finished slot refilled from the queue) or 'chunks' (chunks of chunk_size "
+        "trials, each as long as its slowest); finished trials go to parts/ as they come; "
+        "the batch axis is sharded over all local devices; under jax.distributed process p "
+        "runs items p, p + P, ...; occupancy: busy / offered slot-iterations",
     )
     io.write_json(out_dir / "manifest.json", manifest)
     return manifest
+
+
+def occupancy_of(records) -> float | None:
+    """The share of slot-iterations doing work over batch records (runner.BatchTiming);
+    None where no record has the counts (folders from before the slots executor)."""
+    counted = [r for r in records if r.get("offered_slot_steps")]
+    if not counted:
+        return None
+    return sum(r["busy_slot_steps"] for r in counted) / sum(
+        r["offered_slot_steps"] for r in counted
+    )
 
 
 def report(out_dir: pathlib.Path) -> dict:

@@ -103,9 +103,10 @@ def table2(manifest: dict) -> str:
     ]
     for planner, t in manifest.get("batch", {}).items():
         n = t.get("trials", 0)
+        busy = f" ({t['occupancy']:.0%} busy)" if "occupancy" in t else ""
         lines.append(
             f"| {metrics.PLANNER_TITLES.get(planner, planner)} | {n} | "
-            f"{t['chunks']} × {t['chunk_size']} | {t['compile_s']:.1f} | "
+            f"{t['chunks']} × {t['chunk_size']}{busy} | {t['compile_s']:.1f} | "
             f"{t['run_s']:.1f} | {n / t['run_s'] if t['run_s'] else 0:.2f} |"
         )
     lines += [
