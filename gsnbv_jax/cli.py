@@ -36,6 +36,7 @@ from gsnbv_jax.study import (  # noqa: E402
     scene_stats,
     single,
     spec,
+    workers,
 )
 from gsnbv_jax.study import run as run_mod  # noqa: E402
 from gsnbv_jax.study import suite as suite_mod  # noqa: E402
@@ -253,28 +254,56 @@ def _csv_list(value: str, name: str, allowed=None) -> tuple[str, ...]:
 
 
 COMPILE_NOTE = "about a minute the first time on a CPU, loaded from the compile cache afterwards"
+COMPILE_HINT = "minutes on a CPU with a cold compile cache, seconds from a warm one"
 
 
-class _Progress:
-    """Says what compiles first, then a tqdm bar over trials (never before inputs are checked)."""
+class _Progress(run_mod.Status):
+    """What a run is doing, never silent for long: a count of the programs compiling
+    (its clock ticking), then a tqdm bar over the trials whose ETA counts running trials
+    only, then a line for each later step (never before the inputs are checked)."""
 
     def __init__(self, what: str):
         self.what = what
         self.initial = None
         self.bar = None
+        self.programs = None
 
-    def compiling(self, labels: list[str], trials: int) -> None:
-        print(
-            f"compiling {', '.join(labels)} for {trials} trials "
-            "(about a minute each on a CPU, compiled in parallel) ...",
-            flush=True,
+    def compiling(self, what: str, total: int, done: int = 0) -> None:
+        self.close()
+        print(f"{what} ({COMPILE_HINT}) ...", flush=True)
+        self.programs = tqdm(
+            total=total,
+            initial=done,
+            desc="compiling",
+            unit="program",
+            bar_format="{desc}: {n}/{total} programs [{elapsed}]",
+            dynamic_ncols=True,
         )
+        self.programs.refresh()  # shown now, not at the first tick
+
+    def compiled(self, key) -> None:
+        if self.programs is not None:
+            self.programs.update(1)
+
+    def tick(self) -> None:
+        if self.programs is not None:
+            self.programs.refresh()  # the elapsed time moves while a compile runs
+
+    def phase(self, message: str) -> None:
+        self.close()
+        print(message, flush=True)
+
+    def _close_programs(self) -> None:
+        if self.programs is not None:
+            self.programs.close()
+            self.programs = None
 
     def __call__(self, n: int, total: int, label: str) -> None:
         if self.initial is None:  # the trials already in the folder, before compiling
             self.initial = n
             return
-        if self.bar is None:
+        self._close_programs()
+        if self.bar is None:  # created as the first trial starts: its clock counts trials
             self.bar = tqdm(
                 total=total,
                 initial=self.initial,
@@ -287,11 +316,14 @@ class _Progress:
         self.bar.update(n)
 
     def write(self, line: str) -> None:
-        (self.bar.write if self.bar is not None else print)(line)
+        bar = self.bar or self.programs
+        (bar.write if bar is not None else print)(line)
 
     def close(self) -> None:
+        self._close_programs()
         if self.bar is not None:
             self.bar.close()
+            self.bar = None
 
 
 def _draw_figures(
@@ -321,7 +353,7 @@ def _run(run_spec, text: str, out_dir: pathlib.Path, force: bool, chunk: int, st
             time_stages=stages,
             progress=progress,
             log=progress.write,
-            on_compiling=progress.compiling,
+            status=progress,
         )
     finally:
         progress.close()
@@ -440,15 +472,18 @@ def bench(
         return
     manifest = outcome["manifest"]
     loaded = {s.loaded.name: s.loaded for s in run_mod.load_scenes(study, out_dir, print)}
+    if draw:
+        print("drawing the figures ...", flush=True)
     drawn = _draw_figures("study", out_dir, study, loaded) if draw else []
     print((out_dir / "table3.md").read_text())
     if outcome["ran"] == 0:
         print(f"nothing left to do: all {manifest['trials']} trials are in {out_dir}")
     print(
         f"{manifest['trials']} trials on {manifest['device_kind']}: "
-        f"compile {manifest['compile_wall_s']:.1f} s (traced in turn, compiled in parallel; "
+        f"compile {manifest['compile_wall_s']:.1f} s (traced and compiled in parallel threads; "
         f"{manifest['compile_s']:.1f} s of XLA compile summed), "
-        f"batched run {manifest['run_s']:.1f} s, wall {manifest['wall_s']:.1f} s"
+        f"batched run {manifest['run_s']:.1f} s, wall {manifest['wall_s']:.1f} s; "
+        f"compile cache {manifest.get('compile_cache_state') or 'unrecorded'}"
     )
     if suite is not None:
         print((out_dir / "suite_table.md").read_text())
@@ -680,6 +715,7 @@ def sweep(
             f"{out_dir}"
         )
         return
+    print("drawing the figures ...", flush=True)
     drawn = _draw_figures("sweep", out_dir, sweep_spec, {})
     print((out_dir / "summary.md").read_text())
     print(
@@ -768,13 +804,23 @@ def build_suite(
 INTERRUPTED = 130  # the shell's status for a process ended by SIGINT
 
 
+def _exit(status: int) -> None:
+    """Exit; at once (``os._exit``) where compiles were left running in threads: joining
+    them, as the interpreter's exit does, would wait out the compile (``workers``)."""
+    if workers.abandoned():
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(status)
+    sys.exit(status)
+
+
 def _interrupted() -> None:
     # Finished parts are on disk (each written atomically); the same command resumes.
     print(
         "gsnbv: interrupted (finished parts are kept; run the same command to resume)",
         file=sys.stderr,
     )
-    sys.exit(INTERRUPTED)
+    _exit(INTERRUPTED)
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -787,20 +833,20 @@ def main(argv: list[str] | None = None) -> None:
             print(ctx.get_help())
             sys.exit(0)
         print(f"gsnbv: error: {err.format_message()}", file=sys.stderr)
-        sys.exit(2)
+        _exit(2)
     except (typer.Abort, KeyboardInterrupt):
         _interrupted()
     except (UserError, SceneError, OutputError, folder.FolderStateError, ValueError) as err:
         print(f"gsnbv: error: {err}", file=sys.stderr)  # SweepFileError is a ValueError
-        sys.exit(2)
+        _exit(2)
     except RgbUnavailable as err:  # raised while drawing: the results are already written
         print(
             f"gsnbv: error: figures not drawn: {err}; the results files are written, and "
             "`gsnbv report DIR` draws the figures where MuJoCo can render",
             file=sys.stderr,
         )
-        sys.exit(2)
+        _exit(2)
     if status == INTERRUPTED:
         _interrupted()
     if isinstance(status, int) and status:
-        sys.exit(status)
+        _exit(status)

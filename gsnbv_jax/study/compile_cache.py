@@ -56,3 +56,24 @@ def enable(enabled: bool = True) -> None:
 def stats() -> dict:
     """What the cache did so far in this process (for manifests)."""
     return {**_state, **_counts}
+
+
+def state_of(stats: dict) -> str:
+    """A ``stats()`` record in a word, for manifests: ``cold`` (no compile was a disk
+    load), ``warm`` (every compile worth keeping was one), ``partly warm`` (some of
+    each), ``off``, or ``unused`` (nothing compiled long enough to be kept).
+
+    JAX counts a miss only where it writes the program (its compile took at least
+    ``jax_persistent_cache_min_compile_time_secs``, 1 s), so a warm run's small
+    programs, compiled again in milliseconds, do not count against it."""
+    if not stats.get("enabled", True):
+        return "off"
+    hits, misses = stats.get("hits", 0), stats.get("misses", 0)
+    if hits and misses:
+        return "partly warm"
+    return "warm" if hits else "cold" if misses else "unused"
+
+
+def state() -> str:
+    """This process's cache so far in a word (``state_of``)."""
+    return state_of(stats())

@@ -173,6 +173,9 @@ MANIFEST = Doc(
         "fixed_static": loader.optional(loader.OBJECT),
         "fixed_params": loader.optional(loader.OBJECT),
         "stage_times": loader.OBJECT,
+        "compile_cache_state": loader.optional(
+            loader.one_of("cold", "warm", "partly warm", "off", "unused")
+        ),
         "batch": loader.OBJECT,
         "scene_files": loader.OBJECT,
         "suite": loader.optional(

@@ -13,10 +13,10 @@ from those files.
 
 from __future__ import annotations
 
-import concurrent.futures
 import dataclasses
 import json
 import pathlib
+import threading
 import time
 from collections.abc import Callable
 
@@ -40,6 +40,7 @@ from gsnbv_jax.study import (
     records,
     tables,
     timing,
+    workers,
 )
 from gsnbv_jax.study.spec import SweepFileError, SweepSpec, parse, value_label
 
@@ -233,21 +234,90 @@ def make_groups(spec: SweepSpec, scenes: list[RunScene], todo: list[Item]) -> li
     return groups
 
 
-def compile_groups(groups: list[Group], scenes, chunk_size: int) -> dict[int, runner.Compiled]:
-    """{group index: compiled}: traced one after another, compiled at once in threads.
+class Status:
+    """What a run says as it goes (the CLI draws it); every method is a no-op here.
 
-    XLA's compile releases the GIL, so the groups' compiles overlap; the wall time is
-    the run's compile_wall_s. A multi-process run compiles inside run_trials instead.
-    """
-    if jax.process_count() > 1 or not groups:
-        return {}
-    lowered = {
-        g.index: runner.lower_trials(g.ctx, scenes, g.params, g.batch, chunk_size) for g in groups
+    ``compiling(what, total, done)`` opens a count of ``total`` programs of which ``done``
+    are compiled, ``compiled(key)`` comes as each compile ends, ``tick()`` about four
+    times a second while the main thread waits for compiles, and ``phase(message)`` ends
+    any count or bar and says what comes next."""
+
+    def compiling(self, what: str, total: int, done: int = 0) -> None:
+        pass
+
+    def compiled(self, key) -> None:
+        pass
+
+    def tick(self) -> None:
+        pass
+
+    def phase(self, message: str) -> None:
+        pass
+
+
+COMPILE_WORKERS = 4  # threads compiling at once (each compile holds its own memory)
+
+
+def _trial_job(group: Group, scenes, chunk_size: int, traced=None) -> Callable[[], runner.Compiled]:
+    """A group's trace and compile; ``traced`` (a threading.Event) is set between them."""
+
+    def job() -> runner.Compiled:
+        lowered = runner.lower_trials(group.ctx, scenes, group.params, group.batch, chunk_size)
+        if traced is not None:
+            traced.set()
+        return runner.compile_lowered(*lowered)
+
+    return job
+
+
+def submit_groups(
+    groups: list[Group], scenes, chunk_size: int, pool: workers.Pool, traced=None
+) -> list:
+    """Queue each group's trace and compile on ``pool``; the pool's keys of the jobs (none
+    in a multi-process run, which compiles inside run_trials). ``traced``: an Event a
+    group, set as its trace ends."""
+    if jax.process_count() > 1:
+        return []
+    traced = traced or [None] * len(groups)
+    jobs = {
+        ("trial", g.index): _trial_job(g, scenes, chunk_size, t)
+        for g, t in zip(groups, traced, strict=True)
     }
-    workers = min(len(lowered), 4)  # each compile holds its own memory
-    with concurrent.futures.ThreadPoolExecutor(max_workers=workers) as pool:
-        futures = {i: pool.submit(runner.compile_lowered, *lw) for i, lw in lowered.items()}
-        return {i: f.result() for i, f in futures.items()}
+    pool.submit(jobs)
+    return list(jobs)
+
+
+def wait_groups(
+    keys: list, pool: workers.Pool, status: Status, on_tick=None
+) -> dict[int, runner.Compiled]:
+    """{group index: compiled} once every group's compile is done (``submit_groups``);
+    ``on_tick`` instead of ``status.tick`` while waiting."""
+
+    def done(key) -> None:
+        if key[0] == "trial":
+            status.compiled(key)
+
+    waited = pool.wait(keys, done, on_tick or status.tick)
+    return {key[1]: value for key, value in waited.items()}
+
+
+def compile_groups(
+    groups: list[Group], scenes, chunk_size: int, status: Status | None = None
+) -> dict[int, runner.Compiled]:
+    """{group index: compiled}: each group traced and compiled in a thread of its own.
+
+    XLA's compile releases the GIL, so the groups' compiles overlap, with each other and
+    with the next group's trace; the main thread waits in short steps, so Ctrl-C acts at
+    once (``workers``). The wall time is the run's compile_wall_s. A multi-process run
+    compiles inside run_trials instead.
+    """
+    pool = workers.Pool(min(max(len(groups), 1), COMPILE_WORKERS))
+    try:
+        return wait_groups(
+            submit_groups(groups, scenes, chunk_size, pool), pool, status or Status()
+        )
+    finally:
+        pool.abandon()
 
 
 def run(
@@ -261,7 +331,7 @@ def run(
     time_stages: bool = False,
     progress: Progress | None = None,
     log: Callable[[str], None] = print,
-    on_compiling: Callable[[list[str], int], None] | None = None,
+    status: Status | None = None,
 ) -> dict:
     """Run what is left of ``spec`` in ``out_dir``; returns {"ran": n, "manifest": ...}.
 
@@ -297,8 +367,10 @@ def run(
             time_stages,
             len(items),
             progress,
-            on_compiling,
+            status or Status(),
         )
+    if jax.process_index() == 0:
+        (status or Status()).phase("assembling trials.csv, views.csv and the tables ...")
     manifest = assemble(spec, out_dir, items, scenes, command)
     return {"ran": len(todo), "manifest": manifest}
 
@@ -346,54 +418,120 @@ def read_parts(spec, out_dir, items, scenes, log=None):
     )
 
 
-def _run_todo(
-    spec, scenes, todo, out_dir, chunk_size, time_stages, total, progress, on_compiling
-) -> None:
+def _run_todo(spec, scenes, todo, out_dir, chunk_size, time_stages, total, progress, status):
+    """Compile, run every group, time Table II's stages (``time_stages``), then record the
+    session. Table II's programs are traced once the trials' are (tracing holds the GIL:
+    it would delay the trials' compiles) and compile in the same threads, beside the
+    trials' compiles and then the trials; they are timed once every trial is in, so that
+    the study's progress bar counts running trials only."""
     session = {"started": time.strftime("%Y-%m-%dT%H:%M:%S"), "trials": len(todo), "groups": []}
     t0 = time.perf_counter()
     stacked = stacked_scenes([s.loaded for s in scenes])
     groups = make_groups(spec, scenes, todo)
-    if on_compiling is not None:
-        on_compiling([g.label for g in groups], len(todo))
-    compiled = compile_groups(groups, stacked, chunk_size)
-    session["compile_wall_s"] = time.perf_counter() - t0
+    pool = workers.Pool(COMPILE_WORKERS)
+    try:
+        status.compiling(
+            f"compiling {', '.join(g.label for g in groups)} for {len(todo)} trials", len(groups)
+        )
+        traced = [threading.Event() for _ in groups]
+        keys = submit_groups(groups, stacked, chunk_size, pool, traced)
+        stages = time_stages and jax.process_index() == 0
+        queued = []
+
+        def tick() -> None:  # Table II's programs queue once the trials' traces are done
+            status.tick()
+            if stages and not queued and all(t.is_set() for t in traced):
+                queued.append(_submit_stages(groups, stacked, pool))
+
+        compiled = wait_groups(keys, pool, status, tick)
+        if stages and not queued:
+            _submit_stages(groups, stacked, pool)
+        session["compile_wall_s"] = time.perf_counter() - t0
+        for group in groups:
+            session["groups"].append(
+                _run_group(spec, scenes, stacked, group, out_dir, chunk_size, total, progress,
+                           compiled.get(group.index))
+            )  # fmt: skip
+        if stages:
+            stage_times = _time_stages(pool, status)
+            for group, record in zip(groups, session["groups"], strict=True):
+                record["stage_times"] = stage_times[group.label]
+    finally:
+        pool.abandon()  # a no-op once every job is done; else (an error) none is joined
+    _finish_session(spec, out_dir, session, t0)
+
+
+STAGE_SET = ("stages", "set")  # the pool's key of the job that lays out Table II's programs
+
+
+def _submit_stages(groups: list[Group], stacked, pool: workers.Pool) -> None:
+    """Queue Table II's programs for every group's planner on the first scene behind the
+    trials' compiles: a job that traces them (``timing.StageSet``) and queues their
+    compiles, so that the main thread goes on to wait (and to show the count)."""
+    first_scene = jax.tree.map(lambda a: a[0], stacked)
+    planners = {g.label: (g.ctx, jax.tree.map(lambda a: a[0], g.params)) for g in groups}
+
+    def lay_out():
+        stage_set = timing.StageSet(planners, first_scene)
+        jobs = {("stage", k): job for k, job in stage_set.jobs().items()}
+        pool.submit(jobs)
+        return stage_set, list(jobs)
+
+    pool.submit({STAGE_SET: lay_out})
+
+
+def _time_stages(pool: workers.Pool, status: Status) -> dict:
+    """{group label: its stage times}, once the stage programs are compiled."""
+    stage_set, keys = pool.wait([STAGE_SET])[STAGE_SET]
+    status.compiling("compiling Table II's stage programs", len(keys), pool.done(keys))
+    compiled = pool.wait(keys, on_done=status.compiled, on_tick=status.tick)
+    status.phase(
+        f"timing Table II's stages of {', '.join(stage_set.planners)} "
+        "(each program alone, 6 calls) ..."
+    )
+    return stage_set.time({k[1]: v for k, v in compiled.items()})
+
+
+def _run_group(spec, scenes, stacked, group, out_dir, chunk_size, total, progress, compiled):
+    """One group's trials through the runner, each finished batch written to parts/;
+    its session record."""
     fields = part_fields(spec)
     view_fields = ("item", *records.VIEW_FIELDS)
     single = jax.process_count() == 1
-    for group in groups:
 
-        def write_chunk(pos, result, vlog, group=group):
-            chunk_items = [group.items[int(k)] for k in pos]
-            trial_rows, view_rows = rows_of_chunk(spec, chunk_items, scenes, result, vlog)
-            folder.write_part(out_dir, group.index, trial_rows, fields, view_rows, view_fields)
+    def write_chunk(pos, result, vlog):
+        chunk_items = [group.items[int(k)] for k in pos]
+        trial_rows, view_rows = rows_of_chunk(spec, chunk_items, scenes, result, vlog)
+        folder.write_part(out_dir, group.index, trial_rows, fields, view_rows, view_fields)
 
-        result, vlog, batch_timing = runner.run_trials(
-            group.ctx,
-            stacked,
-            group.params,
-            group.batch,
-            chunk_size,
-            progress=None if progress is None else lambda n, g=group: progress(n, total, g.label),
-            on_chunk=write_chunk if single else None,
-            compiled=compiled.get(group.index),
-        )
-        if not single and jax.process_index() == 0:  # one writer, from the gathered results
-            write_chunk(np.arange(len(group.items)), result, vlog)
-        record = {
-            "label": group.label,
-            "planner": group.planner,
-            "static": group.static,
-            "points": len(group.point_ids),
-            **dataclasses.asdict(batch_timing),
-            "candidate_evaluations": int((np.asarray(vlog.candidates.status) != CAND_EMPTY).sum()),
-        }
-        if time_stages and jax.process_index() == 0:
-            first_scene = jax.tree.map(lambda a: a[0], stacked)
-            first_params = jax.tree.map(lambda a: a[0], group.params)
-            record["stage_times"] = timing.time_stages(group.ctx, first_scene, first_params)
-        session["groups"].append(record)
+    if progress is not None:
+        progress(0, total, group.label)  # the bar's clock starts with the first trial
+    result, vlog, batch_timing = runner.run_trials(
+        group.ctx,
+        stacked,
+        group.params,
+        group.batch,
+        chunk_size,
+        progress=None if progress is None else lambda n: progress(n, total, group.label),
+        on_chunk=write_chunk if single else None,
+        compiled=compiled,
+    )
+    if not single and jax.process_index() == 0:  # one writer, from the gathered results
+        write_chunk(np.arange(len(group.items)), result, vlog)
+    return {
+        "label": group.label,
+        "planner": group.planner,
+        "static": group.static,
+        "points": len(group.point_ids),
+        **dataclasses.asdict(batch_timing),
+        "candidate_evaluations": int((np.asarray(vlog.candidates.status) != CAND_EMPTY).sum()),
+    }
+
+
+def _finish_session(spec, out_dir, session: dict, t0: float) -> None:
     session["wall_s"] = time.perf_counter() - t0
     session["compile_cache"] = compile_cache.stats()  # hits: compiles that were disk loads
+    session["compile_cache_state"] = compile_cache.state()
     session["processes"] = jax.process_count()
     session["device_peak_bytes"] = [
         (d.memory_stats() or {}).get("peak_bytes_in_use") for d in jax.local_devices()
@@ -491,6 +629,7 @@ def write_manifest(spec, out_dir, scenes, command: str, n_trials: int) -> dict:
         processes=max([s.get("processes", 1) for s in sessions], default=1),
         device_peak_bytes=sessions[-1].get("device_peak_bytes") if sessions else None,
         compile_cache=sessions[-1].get("compile_cache") if sessions else None,
+        compile_cache_state=cache_state(sessions[-1]) if sessions else None,
         sessions=sessions,
         figures=[],
         chunking="points sharing static values run as one context with the traced values "
@@ -503,6 +642,13 @@ def write_manifest(spec, out_dir, scenes, command: str, n_trials: int) -> dict:
     )
     io.write_json(out_dir / "manifest.json", manifest)
     return manifest
+
+
+def cache_state(session: dict) -> str:
+    """A session's compile cache in a word (sessions from before it was recorded: from
+    their hit and miss counts)."""
+    recorded = session.get("compile_cache_state")
+    return recorded or compile_cache.state_of(session.get("compile_cache") or {})
 
 
 def occupancy_of(records) -> float | None:

@@ -109,14 +109,29 @@ def table2(manifest: dict) -> str:
             f"{t['chunks']} × {t['chunk_size']}{busy} | {t['compile_s']:.1f} | "
             f"{t['run_s']:.1f} | {n / t['run_s'] if t['run_s'] else 0:.2f} |"
         )
-    lines += [
-        "",
-        f"Study wall time {manifest.get('wall_s', 0):.1f} s, of which compile "
-        f"{manifest.get('compile_s', 0):.1f} s and batched run {manifest.get('run_s', 0):.1f}"
-        " s (stage micro-benchmarks take the rest).",
-        "",
-    ]
+    lines += ["", _study_times(manifest), ""]
     return "\n".join(lines)
+
+
+def _study_times(manifest: dict) -> str:
+    """Table II's last line: where the study's wall time went. Manifests that record the
+    compile cache's state come from studies that compile Table II's programs beside the
+    trials' (older ones compiled them one by one between the planners)."""
+    wall, run, summed = (manifest.get(k, 0) for k in ("wall_s", "run_s", "compile_s"))
+    state = manifest.get("compile_cache_state")
+    if state is None:
+        return (
+            f"Study wall time {wall:.1f} s, of which compile {summed:.1f} s and batched run "
+            f"{run:.1f} s (stage micro-benchmarks take the rest)."
+        )
+    return (
+        f"Study wall time {wall:.1f} s, compile cache {state}: compile "
+        f"{manifest.get('compile_wall_s', 0):.1f} s of wall ({summed:.1f} s of XLA compile "
+        f"summed over the threads that compile at once), batched run {run:.1f} s; the rest "
+        "is Table II's stages, whose programs compile in the same threads beside the trials' "
+        "(their compile times above are those of busy threads) and are timed alone once the "
+        "last trial is in."
+    )
 
 
 # view0_state (trial.VIEW0_STATES): a heading and a short row label each.

@@ -1,0 +1,179 @@
+"""Progress that is true on a cold cache (issue 25, item 6): what a run says and when.
+
+Compiles are stubbed (a compile is a minute on a CPU): the order of a run's messages,
+Ctrl-C during a compile, Table II's programs shared and compiled beside the trials',
+and the compile cache's state in a word.
+"""
+
+from __future__ import annotations
+
+import os
+import pathlib
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from gsnbv_jax import trial
+from gsnbv_jax.planners import base
+from gsnbv_jax.study import compile_cache, timing, workers
+from gsnbv_jax.study import run as run_mod
+from gsnbv_jax.study import spec as spec_mod
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+
+class Recorder(run_mod.Status):
+    def __init__(self):
+        self.events = []
+
+    def compiling(self, what, total, done=0):
+        self.events.append(("compiling", what))
+
+    def compiled(self, key):
+        self.events.append(("compiled", key))
+
+    def phase(self, message):
+        self.events.append(("phase", message))
+
+    def __call__(self, n, total, label):  # the trials' progress
+        self.events.append(("trials", n))
+
+
+class FakeStages:
+    """Stands in for timing.StageSet: two programs, timed by appending an event."""
+
+    def __init__(self, planners, scene_, events):
+        self.planners, self.events = planners, events
+
+    def jobs(self):
+        return {("first", "k"): lambda: ("p", 1.0), ("gsnbv", "planning_step"): lambda: ("q", 1.0)}
+
+    def time(self, compiled):
+        self.events.append(("timed", sorted(compiled)))
+        return {
+            label: {"planning_step": {"compile_s": 1.0, "run_s": 0.1}} for label in self.planners
+        }
+
+
+def test_a_run_says_compiling_then_counts_trials_then_times_the_stages(monkeypatch, tmp_path):
+    # Table II's micro-benchmarks sat inside the study bar, compiling at each planner
+    # boundary with a wrong ETA; now they are timed after the last trial.
+    study, _ = spec_mod.study_spec(
+        ["gsnbv", "gnbv"], spec_mod.SceneSpec(groups=(1,)), 1, "quick", True
+    )
+    scenes = run_mod.load_scenes(study, tmp_path, print)
+    todo = run_mod.items_of(study, len(scenes))
+    rec = Recorder()
+
+    def run_group(spec, scenes_, stacked, group, *args):
+        rec(0, len(todo), group.label)
+        rec(1, len(todo), group.label)
+        return {"label": group.label, "planner": group.planner}
+
+    def trial_job(group, scenes_, chunk, traced):
+        def job():
+            traced.set()
+            return f"compiled {group.label}"
+
+        return job
+
+    monkeypatch.setattr(run_mod, "_trial_job", trial_job)
+    monkeypatch.setattr(run_mod, "_run_group", run_group)
+    monkeypatch.setattr(run_mod, "_finish_session", lambda *a: None)
+    monkeypatch.setattr(timing, "StageSet", lambda p, s: FakeStages(p, s, rec.events))
+    run_mod._run_todo(study, scenes, todo, tmp_path, 0, True, len(todo), rec, rec)
+    kinds = [e[0] for e in rec.events]
+    assert kinds[0] == "compiling" and "gsnbv, gnbv for 2 trials" in rec.events[0][1]
+    first_trial = kinds.index("trials")
+    assert kinds[1:first_trial].count("compiled") >= 2  # both planners' programs first
+    last_trial = len(kinds) - 1 - kinds[::-1].index("trials")
+    table2 = rec.events[last_trial + 1 :]
+    assert table2[0] == ("compiling", "compiling Table II's stage programs")
+    assert [e for e in table2 if e[0] == "phase"][0][1].startswith("timing Table II's stages")
+    assert table2[-1][0] == "timed"
+
+
+SLOW_COMPILE = """
+import sys, time
+from gsnbv_jax import cli
+from gsnbv_jax.study import run as run_mod
+
+def slow(group, scenes, chunk, traced=None):
+    return lambda: time.sleep(600)  # a compile that never ends in time, the GIL released
+
+run_mod._trial_job = slow
+cli.main(sys.argv[1:])
+"""
+
+
+def test_ctrl_c_during_a_compile_acts_within_seconds(tmp_path):
+    # Ctrl-C took about 50 s to act, waiting out the compile in flight.
+    out = tmp_path / "out"
+    argv = ["bench", "--quick", "--planners", "gsnbv", "--groups", "1", "--trials", "1"]
+    argv += ["--no-stages", "--no-figures", "--out", str(out)]
+    proc = subprocess.Popen(
+        [sys.executable, "-c", SLOW_COMPILE, *argv],
+        cwd=ROOT,
+        env={**os.environ, "JAX_PLATFORMS": "cpu"},
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        # A background job inherits SIGINT ignored (POSIX): restore it (test_bad_input).
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
+    )
+    line = proc.stdout.readline()  # "compiling gsnbv for 1 trials ..."
+    assert line.startswith("compiling gsnbv"), line
+    time.sleep(1.0)  # inside the stubbed compile
+    sent = time.monotonic()
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    took = time.monotonic() - sent
+    assert proc.returncode == 130, err[-2000:]
+    assert "interrupted" in err and "Traceback" not in err, err[-2000:]
+    assert took < 5, f"Ctrl-C took {took:.1f} s"
+    assert (out / "state.json").is_file()  # the folder stays the run's, to resume
+
+
+def test_the_pool_hands_back_results_and_raises_a_jobs_error():
+    pool = workers.Pool(2)
+    pool.submit({"a": lambda: 1, "b": lambda: 2})
+    assert pool.wait(["b", "a"]) == {"b": 2, "a": 1}
+    pool.submit({"c": lambda: 1 / 0})
+    with pytest.raises(ZeroDivisionError):
+        pool.wait(["c"])
+    assert not workers.abandoned()
+
+
+def test_table2_programs_share_the_first_view_where_shapes_and_knobs_agree(paper_scenes):
+    loaded = paper_scenes[1]
+    planners = {}
+    for name in ("gsnbv", "scnbvp", "gnbv"):
+        cfg = base.preset("quick", planner=name)
+        planners[name] = (trial.make_context(cfg.static, loaded.scene), cfg.params)
+    stage_set = timing.StageSet(planners, loaded.scene)  # traces, compiles nothing
+    firsts = [k for k in stage_set.jobs() if k[0] == "first"]
+    # GS-NBV and SC-NBVP see the same first view; GNBV's own knobs (fruit_update_gain,
+    # semantic_kappa) change its map, so it keeps its own.
+    assert len(firsts) == 2
+    assert stage_set.planners["gsnbv"].first == stage_set.planners["scnbvp"].first
+    gnbv = {k[1] for k in stage_set.jobs() if k[0] == "gnbv"}
+    assert gnbv == {"start", "one_evaluation", "selection", "planning_step"}  # "all" = "one"
+
+
+@pytest.mark.parametrize(
+    "stats, word",
+    [
+        ({"enabled": False, "hits": 0, "misses": 0}, "off"),
+        ({"enabled": True, "hits": 0, "misses": 9}, "cold"),
+        ({"enabled": True, "hits": 9, "misses": 0}, "warm"),
+        ({"enabled": True, "hits": 3, "misses": 2}, "partly warm"),
+        ({"enabled": True, "hits": 0, "misses": 0}, "unused"),
+    ],
+)
+def test_the_manifest_says_cold_or_warm_in_a_word(stats, word):
+    assert compile_cache.state_of(stats) == word
+    assert run_mod.cache_state({"compile_cache": stats}) == word  # an older session
+    assert run_mod.cache_state({"compile_cache_state": "warm", "compile_cache": stats}) == "warm"
