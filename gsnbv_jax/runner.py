@@ -84,9 +84,9 @@ def _pick(tree, index: np.ndarray):
 def default_chunk_size(static, n_items: int, n_devices: int) -> int:
     """Trials per compiled call: bounded by map memory (~9 B a voxel and a trial).
 
-    On the CPU one trial a call: a vmapped ``while_loop`` runs every trial of a chunk
-    until the slowest is done, and a CPU gains nothing from the wider batch, so the
-    cost would be the chunk size times the longest trial instead of the sum.
+    On the CPU one trial a device: a CPU gains nothing from a wider batch, which
+    costs about its width in time. Chunks would also run every trial as long as the
+    slowest; slots would reset a quarter of them (``default_width``) at each refill.
     """
     if jax.default_backend() == "cpu":
         return n_devices
