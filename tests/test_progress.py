@@ -163,6 +163,19 @@ def test_table2_programs_share_the_first_view_where_shapes_and_knobs_agree(paper
     assert gnbv == {"start", "one_evaluation", "selection", "planning_step"}  # "all" = "one"
 
 
+def test_a_groups_streams_add_up_to_one_record():
+    # On a CPU a group's trials run in one stream a core (item k in stream k mod S), each
+    # with the same slots and programs; the record adds the counts and keeps the rest.
+    a = {"compile_s": 9.0, "run_s": 5.0, "chunks": 3, "chunk_size": 1, "trials": 3,
+         "busy_slot_steps": 6, "offered_slot_steps": 8, "occupancy": 0.75}  # fmt: skip
+    b = {**a, "run_s": 4.0, "chunks": 2, "trials": 2, "busy_slot_steps": 4}
+    merged = run_mod._merged([a, b], run_s=5.5)
+    assert merged["trials"] == 5 and merged["chunks"] == 5 and merged["chunk_size"] == 1
+    assert merged["run_s"] == 5.5 and merged["compile_s"] == 9.0
+    assert merged["occupancy"] == 10 / 16
+    assert 1 <= run_mod.trial_streams() <= 4
+
+
 @pytest.mark.parametrize(
     "stats, word",
     [

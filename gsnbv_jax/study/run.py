@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import os
 import pathlib
 import threading
 import time
@@ -492,39 +493,91 @@ def _time_stages(pool: workers.Pool, status: Status) -> dict:
     return stage_set.time({k[1]: v for k, v in compiled.items()})
 
 
+def trial_streams() -> int:
+    """Trial streams a group's items run in side by side: on a CPU one a core, up to 4 (a
+    trial's program keeps about one core busy, XLA's own threads not much more), else one
+    (a device's slots are its batch; a multi-process run gathers one stream's results).
+    Each stream has the same slots and the same compiled programs, so a trial's result
+    does not depend on the stream it ran in."""
+    if jax.default_backend() != "cpu" or jax.process_count() > 1:
+        return 1
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    return max(1, min(cores or 1, 4))
+
+
+# BatchTiming counts that add up over a group's streams; its other fields are the same
+# in every stream (run_s is the group's wall time, occupancy is recomputed).
+_SUMMED = ("chunks", "trials", "busy_slot_steps", "offered_slot_steps", "advance_calls",
+           "refill_calls")  # fmt: skip
+
+
+def _merged(timings: list[dict], run_s: float) -> dict:
+    out = dict(timings[0], run_s=run_s)
+    for key in _SUMMED:
+        if key in out:
+            out[key] = sum(t[key] for t in timings)
+    if out.get("offered_slot_steps"):
+        out["occupancy"] = out["busy_slot_steps"] / out["offered_slot_steps"]
+    return out
+
+
 def _run_group(spec, scenes, stacked, group, out_dir, chunk_size, total, progress, compiled):
-    """One group's trials through the runner, each finished batch written to parts/;
-    its session record."""
+    """One group's trials through the runner in ``trial_streams()`` streams (item k in
+    stream k mod S), each finished batch written to parts/; its session record."""
     fields = part_fields(spec)
     view_fields = ("item", *records.VIEW_FIELDS)
     single = jax.process_count() == 1
+    lock = threading.Lock()
 
-    def write_chunk(pos, result, vlog):
-        chunk_items = [group.items[int(k)] for k in pos]
-        trial_rows, view_rows = rows_of_chunk(spec, chunk_items, scenes, result, vlog)
-        folder.write_part(out_dir, group.index, trial_rows, fields, view_rows, view_fields)
+    def told(n: int) -> None:
+        with lock:
+            progress(n, total, group.label)
+
+    def stream(idx: np.ndarray):
+        def write_chunk(pos, result, vlog):
+            chunk_items = [group.items[int(k)] for k in idx[pos]]
+            trial_rows, view_rows = rows_of_chunk(spec, chunk_items, scenes, result, vlog)
+            folder.write_part(out_dir, group.index, trial_rows, fields, view_rows, view_fields)
+
+        result, vlog, timing_ = runner.run_trials(
+            group.ctx,
+            stacked,
+            group.params,
+            [group.batch[int(k)] for k in idx],
+            chunk_size,
+            progress=None if progress is None else told,
+            on_chunk=write_chunk if single else None,
+            compiled=compiled,
+        )
+        if not single and jax.process_index() == 0:  # one writer, from the gathered results
+            write_chunk(np.arange(len(idx)), result, vlog)
+        evaluations = int((np.asarray(vlog.candidates.status) != CAND_EMPTY).sum())
+        return dataclasses.asdict(timing_), evaluations
 
     if progress is not None:
-        progress(0, total, group.label)  # the bar's clock starts with the first trial
-    result, vlog, batch_timing = runner.run_trials(
-        group.ctx,
-        stacked,
-        group.params,
-        group.batch,
-        chunk_size,
-        progress=None if progress is None else lambda n: progress(n, total, group.label),
-        on_chunk=write_chunk if single else None,
-        compiled=compiled,
-    )
-    if not single and jax.process_index() == 0:  # one writer, from the gathered results
-        write_chunk(np.arange(len(group.items)), result, vlog)
+        told(0)  # the bar's clock starts with the first trial
+    n = len(group.items)
+    parts = [np.arange(k, n, trial_streams()) for k in range(min(trial_streams(), n))]
+    t0 = time.perf_counter()
+    if len(parts) == 1:
+        done = [stream(parts[0])]
+    else:  # daemon threads, waited for in short steps: Ctrl-C acts at once
+        pool = workers.Pool(len(parts))
+        try:
+            pool.submit({k: (lambda idx=idx: stream(idx)) for k, idx in enumerate(parts)})
+            done = list(pool.wait(range(len(parts))).values())
+        finally:
+            pool.abandon()
+    timings = [t for t, _ in done]
+    run_s = time.perf_counter() - t0 if len(parts) > 1 else timings[0]["run_s"]
     return {
         "label": group.label,
         "planner": group.planner,
         "static": group.static,
         "points": len(group.point_ids),
-        **dataclasses.asdict(batch_timing),
-        "candidate_evaluations": int((np.asarray(vlog.candidates.status) != CAND_EMPTY).sum()),
+        **_merged(timings, run_s),
+        "streams": len(parts),
+        "candidate_evaluations": sum(e for _, e in done),
     }
 
 
