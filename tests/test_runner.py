@@ -98,7 +98,12 @@ def test_noise_off_makes_gsnbv_trials_identical(setup):
     params = runner.stack([cfg.params.replace(noise_on=0.0)])
     result, log, _ = runner.run_trials(ctx, scenes, params, items, chunk_size=3)
     trials, views = _rows(result, log, "gsnbv", items, names)
-    strip = lambda r: {k: v for k, v in r.items() if k != "seed"}  # noqa: E731
+    # The no-detection prior is a draw of the trial's key, noise or not (it is the
+    # operator's aim, not sensor noise); the first view here detects the fruit, so the
+    # prior is unused and only its logged distance differs.
+    unused = {"seed", "prior_error_m"}
+    assert all(t["view0_state"] == "detected" for t in trials)
+    strip = lambda r: {k: v for k, v in r.items() if k not in unused}  # noqa: E731
     assert all(strip(t) == strip(trials[0]) for t in trials)
     per_seed = [[strip(v) for v in views if v["seed"] == s] for s in range(3)]
     assert per_seed[0] == per_seed[1] == per_seed[2]
