@@ -154,6 +154,14 @@ def scene(
         typer.Option(help="output folder (default runs/scene-<name>[-quick])"),
     ] = None,
     quick: Annotated[bool, typer.Option(help="the quick preset (320 px)")] = False,
+    oracle: Annotated[
+        bool | None,
+        typer.Option(
+            "--oracle/--no-oracle",
+            help="score every view of the true picking ring (oracle_views.csv; default: "
+            "on at the quick preset, off at the paper's, where it takes minutes)",
+        ),
+    ] = None,
     force: Annotated[bool, typer.Option(help="discard other results in --out")] = False,
 ) -> None:
     """Render a scene's initial view; write stats.json, its arrays and depth/label/RGB PNGs."""
@@ -161,25 +169,75 @@ def scene(
         group = 1
     loaded, path = _scene_arg(group, scene_file)
     preset = "quick" if quick else "paper"
+    oracle_on = quick if oracle is None else oracle
     stem = f"scene-{loaded.name}{'-quick' if quick else ''}"
     out_dir = _claim(out or pathlib.Path("runs") / stem, "scene", loaded.name, preset, force, path)
-    print(
-        f"compiling the renderer, the perception and the ring oracle for {loaded.name} "
-        f"({preset} preset): {COMPILE_NOTE} ...",
-        flush=True,
+    what = (
+        "the renderer, the perception and the ring oracle"
+        if oracle_on
+        else "the renderer and the perception"
     )
+    print(f"compiling {what} for {loaded.name} ({preset} preset): {COMPILE_NOTE} ...", flush=True)
+    if not oracle_on:
+        ring = config.preset_static(preset).ring_points
+        print(
+            f"the ring oracle is off ({ring} ring views, "
+            f"{estimate.oracle_estimate(preset, ring)}); --oracle computes it",
+            flush=True,
+        )
+    bar = _OracleBar(preset)
     t0 = time.perf_counter()
-    stats = scene_stats.write_scene_record(
-        loaded, path, out_dir, preset, " ".join(["gsnbv", *sys.argv[1:]])
-    )
-    print(f"computed in {time.perf_counter() - t0:.1f} s (compile and run)", flush=True)
+    try:
+        stats = scene_stats.write_scene_record(
+            loaded,
+            path,
+            out_dir,
+            preset,
+            " ".join(["gsnbv", *sys.argv[1:]]),
+            oracle_on,
+            on_reachable=bar.start,
+            progress=bar.update,
+        )
+    finally:
+        bar.close()
+    took = time.perf_counter() - t0
+    if oracle_on:
+        estimate.record_oracle(preset, bar.views, bar.seconds())
+    print(f"computed in {took:.1f} s (compile and run)", flush=True)
     for key, value in stats.items():
         if not isinstance(value, list | dict):
             print(f"{key}: {value}")
+    print("drawing the images ...", flush=True)
     drawn = [*scene_figures.write_scene_figures(out_dir), html.write_index(out_dir)]
-    print(
-        f"wrote {out_dir}/stats.json, oracle_views.csv, scene.json, scene.npz, {', '.join(drawn)}"
-    )
+    files = ["stats.json", *(["oracle_views.csv"] if oracle_on else []), "scene.json", "scene.npz"]
+    print(f"wrote {out_dir}/{', '.join(files + drawn)}")
+
+
+class _OracleBar:
+    """The ring oracle's estimate, then a bar over its views (``gsnbv scene``)."""
+
+    def __init__(self, preset: str):
+        self.preset, self.views, self.bar, self.t0 = preset, 0, None, None
+
+    def start(self, views: int) -> None:
+        self.views, self.t0 = views, time.perf_counter()
+        print(
+            f"ring oracle: {views} reachable views to render and score, "
+            f"{estimate.oracle_estimate(self.preset, views)} ...",
+            flush=True,
+        )
+        self.bar = tqdm(total=views, unit="view", desc="ring oracle", dynamic_ncols=True)
+
+    def update(self, k: int) -> None:
+        if self.bar is not None:
+            self.bar.update(k)
+
+    def seconds(self) -> float:
+        return time.perf_counter() - self.t0 if self.t0 is not None else 0.0
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
 
 
 @app.command()

@@ -2,7 +2,7 @@
 
 Compiles are stubbed (a compile is a minute on a CPU): the order of a run's messages,
 Ctrl-C during a compile, Table II's programs shared and compiled beside the trials',
-and the compile cache's state in a word.
+the compile cache's state in a word, and ``gsnbv scene``'s ring oracle on request.
 """
 
 from __future__ import annotations
@@ -14,11 +14,12 @@ import subprocess
 import sys
 import time
 
+import jax
 import pytest
 
-from gsnbv_jax import trial
+from gsnbv_jax import cli, trial
 from gsnbv_jax.planners import base
-from gsnbv_jax.study import compile_cache, timing, workers
+from gsnbv_jax.study import compile_cache, estimate, scene_stats, timing, workers
 from gsnbv_jax.study import run as run_mod
 from gsnbv_jax.study import spec as spec_mod
 
@@ -190,3 +191,42 @@ def test_the_manifest_says_cold_or_warm_in_a_word(stats, word):
     assert compile_cache.state_of(stats) == word
     assert run_mod.cache_state({"compile_cache": stats}) == word  # an older session
     assert run_mod.cache_state({"compile_cache_state": "warm", "compile_cache": stats}) == "warm"
+
+
+def test_the_oracle_estimate_comes_from_the_last_oracle_here(monkeypatch, tmp_path):
+    monkeypatch.setenv("JAX_COMPILATION_CACHE_DIR", str(tmp_path))
+    assert "no earlier oracle" in estimate.oracle_estimate("quick", 300)
+    if jax.default_backend() == "cpu":
+        assert "13 min" in estimate.oracle_estimate("paper", 440)  # the measured figure
+    estimate.record_oracle("quick", 200, 100.0)
+    assert estimate.oracle_estimate("quick", 300).startswith("about 2.5 min (0.50 s a view")
+
+
+@pytest.mark.parametrize(
+    "argv, oracle_on",
+    [([], False), (["--oracle"], True), (["--quick"], True), (["--quick", "--no-oracle"], False)],
+)
+def test_gsnbv_scene_runs_the_ring_oracle_only_at_quick_or_asked(
+    argv, oracle_on, monkeypatch, tmp_path, capsys
+):
+    # At paper fidelity the 440-view oracle took over 13 minutes on the CPU, unasked.
+    monkeypatch.setenv("JAX_COMPILATION_CACHE_DIR", str(tmp_path / "cache"))
+    seen = {}
+
+    def record(loaded, path, out_dir, preset, command, oracle_on, on_reachable, progress):
+        seen["oracle"] = oracle_on
+        if oracle_on:
+            on_reachable(16)
+            progress(16)
+        return {"scene": loaded.name, "oracle": oracle_on}
+
+    monkeypatch.setattr(scene_stats, "write_scene_record", record)
+    monkeypatch.setattr(cli.scene_figures, "write_scene_figures", lambda out: [])
+    monkeypatch.setattr(cli.html, "write_index", lambda out: "index.html")
+    cli.main(["scene", *argv, "--out", str(tmp_path / "o")])
+    said = capsys.readouterr().out
+    assert seen["oracle"] is oracle_on
+    if oracle_on:
+        assert "ring oracle: 16 reachable views to render and score" in said
+    else:
+        assert "the ring oracle is off (440 ring views" in said and "--oracle" in said

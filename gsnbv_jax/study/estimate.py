@@ -62,6 +62,40 @@ def record(preset: str, groups: list[dict]) -> None:
     io.write_json(path / RATES_FILE, rates)
 
 
+ORACLE = "ring oracle"  # its rates' key (no planner's name has a space)
+# Measured (issue 25): the paper preset's ring oracle of ``gsnbv scene`` on 2 CPU cores,
+# about 13 minutes for the 440 views (the arm reaches most), compile included.
+CPU_PAPER_ORACLE_S_PER_VIEW = 1.8
+
+
+def record_oracle(preset: str, views: int, seconds: float) -> None:
+    """Store a ring oracle's time a view (compile included) for ``oracle_estimate``."""
+    if views <= 0:
+        return
+    rates = read_rates()
+    rates[_key(device_kind(), preset, ORACLE)] = {"s_per_view": seconds / views, "views": views}
+    path = compile_cache.cache_dir()
+    path.mkdir(parents=True, exist_ok=True)
+    io.write_json(path / RATES_FILE, rates)
+
+
+def oracle_estimate(preset: str, views: int) -> str:
+    """How long ``views`` ring oracle views should take here, in words: from the rate an
+    earlier oracle recorded on this device, else the measured 2-core CPU figure at the
+    paper preset, else no figure (the progress bar's ETA tells after its first batch)."""
+    device = device_kind()
+    rate = read_rates().get(_key(device, preset, ORACLE), {}).get("s_per_view")
+    where = f"from an earlier oracle on {device}"
+    if rate is None and preset == "paper" and jax.default_backend() == "cpu":
+        rate, where = CPU_PAPER_ORACLE_S_PER_VIEW, "as measured on 2 CPU cores"
+    if rate is None:
+        return f"no earlier oracle on {device} at preset {preset} to estimate from"
+    seconds = rate * views
+    minutes = seconds / 60
+    took = f"{seconds:.0f} s" if seconds < 90 else f"{minutes:.{1 if minutes < 10 else 0}f} min"
+    return f"about {took} ({rate:.2f} s a view, {where})"
+
+
 @dataclasses.dataclass(frozen=True)
 class Plan:
     trials: int

@@ -83,11 +83,14 @@ def ring_oracle(
     params: Params,
     progress=None,
     ring_radius: float = TRUE_RING_RADIUS_M,
+    on_reachable=None,
 ) -> OracleResult:
     """Evaluate every true-ring point (host loop over batches of ``oracle_batch()`` views).
 
     ``static.ring_points`` points on the ring of ``ring_radius`` m around the true fruit;
     ``params`` needs only the shared knobs (``config.Params()``): no planner group.
+    ``on_reachable(n)`` learns how many views will be rendered (once the IK is done),
+    ``progress(k)`` of every ``k`` views just scored.
     """
     params = params.replace(noise_on=0.0)
     n = static.ring_points
@@ -109,6 +112,8 @@ def ring_oracle(
     position, rotation = np.asarray(ik.pose.position), np.asarray(ik.pose.rotation)
     s_pick, unoccluded, pickable = np.zeros(n), np.zeros(n), np.zeros(n, bool)
     todo = np.flatnonzero(reachable)
+    if on_reachable is not None:
+        on_reachable(len(todo))
     batch = oracle_batch()
     for lo in range(0, len(todo), batch):
         idx = todo[lo : lo + batch]

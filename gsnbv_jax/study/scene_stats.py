@@ -53,6 +53,9 @@ FIELDS = {
     "pickable": "s_pick above the pick threshold (0.9): the initial view already suffices",
     "fruit_position_m": "the fruit position estimated from this view (world, m)",
     "fruit_axis": "the fruit axis estimated from this view (world, unit)",
+    "oracle": "whether the ring oracle was computed (gsnbv scene: at the quick preset, or "
+    "with --oracle); without it the oracle_* entries are null and oracle_views.csv is not "
+    "written",
     "oracle_reachable_views": "views on the true picking ring (around the true fruit) the "
     "arm reaches, of the ring's samples",
     "oracle_reachable_theta_deg_range": "[min, max] ring azimuth of those reachable views, deg",
@@ -63,6 +66,16 @@ FIELDS = {
     "oracle_best_theta_deg": "azimuth of the best pickable ring view, deg (null: none)",
     "oracle_best_s_pick": "its s_pick (null: none)",
 }
+
+
+ORACLE_KEYS = (
+    "oracle_reachable_views",
+    "oracle_reachable_theta_deg_range",
+    "oracle_pickable_views",
+    "oracle_pickable_arcs_deg",
+    "oracle_best_theta_deg",
+    "oracle_best_s_pick",
+)
 
 
 def without_occluders(scene: Scene) -> Scene:
@@ -116,12 +129,46 @@ def geom_ids(scene: Scene, pose, static, params) -> np.ndarray:
     return jnp.where((geom < 0) | (depth > params.far), -1, geom).astype(jnp.int32)
 
 
-def scene_record(loaded: LoadedScene, preset_name: str) -> tuple[dict, dict[str, np.ndarray]]:
+def oracle_stats(loaded: LoadedScene, static, params, on_reachable=None, progress=None):
+    """The ring oracle's entries of stats.json and its rows of oracle_views.csv;
+    ``on_reachable``/``progress``: ``oracle.ring_oracle``'s."""
+    arm = arm_mod.load_arm(base=tuple(float(v) for v in np.asarray(loaded.scene.arm_base)))
+    result = oracle.ring_oracle(
+        loaded.scene, arm, static, params, progress=progress, on_reachable=on_reachable
+    )
+    theta, best = result.theta_deg, result.best
+    stats = {
+        "oracle_reachable_views": int(result.reachable.sum()),
+        "oracle_reachable_theta_deg_range": value_range(theta[result.reachable]),
+        "oracle_pickable_views": int(result.pickable.sum()),
+        "oracle_pickable_arcs_deg": pickable_arcs(theta, result.pickable),
+        "oracle_best_theta_deg": round(float(theta[best]), 2) if best >= 0 else None,
+        "oracle_best_s_pick": float(result.s_pick[best]) if best >= 0 else None,
+    }
+    views = [
+        {
+            "theta_deg": round(float(t), 3),
+            "reachable": int(r),
+            "s_pick": round(float(sp), 4),
+            "unoccluded": round(float(u), 4),
+            "pickable": int(pk),
+        }
+        for t, r, sp, u, pk in zip(
+            theta, result.reachable, result.s_pick, result.unoccluded, result.pickable, strict=True
+        )
+    ]
+    return stats, views
+
+
+def scene_record(
+    loaded: LoadedScene, preset_name: str, oracle_on: bool = True, on_reachable=None, progress=None
+) -> tuple[dict, dict[str, np.ndarray]]:
     """The initial view's statistics and arrays, noise off, plus the ring oracle (SPEC §1,
-    §8): (stats, arrays), arrays the (H, W) ``depth`` (float32), ``labels`` (uint8),
-    ``geom`` (int32, -1 = no return) and bool ``contour``, ``ring``, ``occluding`` (the ring
-    pixels nearer than the fruit front + occlusion offset), and stats["oracle_views"]
-    every ring view (popped into oracle_views.csv by ``write_scene_record``)."""
+    §8) where ``oracle_on``: (stats, arrays), arrays the (H, W) ``depth`` (float32),
+    ``labels`` (uint8), ``geom`` (int32, -1 = no return) and bool ``contour``, ``ring``,
+    ``occluding`` (the ring pixels nearer than the fruit front + occlusion offset), and
+    stats["oracle_views"] every ring view (popped into oracle_views.csv by
+    ``write_scene_record``; none without the oracle, whose entries are then null)."""
     static, params = config.preset_static(preset_name), config.Params()
     pose = loaded.scene.initial_pose
     render_fn = jax.jit(render.render, static_argnums=2)
@@ -137,10 +184,10 @@ def scene_record(loaded: LoadedScene, preset_name: str) -> tuple[dict, dict[str,
     valid = np.asarray(scores.valid_depth(depth, params))
     near = np.where(valid, depth, np.inf) < float(seen.d_fmin) + float(params.occlusion_offset)
     occluding = np.asarray(seen.ring) & valid & near
-    arm = arm_mod.load_arm(base=tuple(float(v) for v in np.asarray(loaded.scene.arm_base)))
-    result = oracle.ring_oracle(loaded.scene, arm, static, params)
-    theta = result.theta_deg
-    best = result.best
+    if oracle_on:
+        ring, views = oracle_stats(loaded, static, params, on_reachable, progress)
+    else:
+        ring, views = dict.fromkeys(ORACLE_KEYS), []
     stats = {
         "scene": loaded.name,
         "preset": preset_name,
@@ -155,30 +202,10 @@ def scene_record(loaded: LoadedScene, preset_name: str) -> tuple[dict, dict[str,
         "pickable": bool(seen.pickable),
         "fruit_position_m": [round(float(v), 4) for v in np.asarray(seen.fruit_position_new)],
         "fruit_axis": [round(float(v), 4) for v in np.asarray(seen.fruit_axis_new)],
-        "oracle_reachable_views": int(result.reachable.sum()),
-        "oracle_reachable_theta_deg_range": value_range(theta[result.reachable]),
-        "oracle_pickable_views": int(result.pickable.sum()),
-        "oracle_pickable_arcs_deg": pickable_arcs(theta, result.pickable),
-        "oracle_best_theta_deg": round(float(theta[best]), 2) if best >= 0 else None,
-        "oracle_best_s_pick": float(result.s_pick[best]) if best >= 0 else None,
+        "oracle": oracle_on,
+        **ring,
         "fields": FIELDS,
-        "oracle_views": [
-            {
-                "theta_deg": round(float(t), 3),
-                "reachable": int(r),
-                "s_pick": round(float(sp), 4),
-                "unoccluded": round(float(u), 4),
-                "pickable": int(pk),
-            }
-            for t, r, sp, u, pk in zip(
-                theta,
-                result.reachable,
-                result.s_pick,
-                result.unoccluded,
-                result.pickable,
-                strict=True,
-            )
-        ],
+        "oracle_views": views,
     }
     arrays = {
         "depth": depth.astype(np.float32),
@@ -197,11 +224,14 @@ def write_scene_record(
     out_dir: pathlib.Path,
     preset_name: str,
     command: str,
+    oracle_on: bool = True,
+    on_reachable=None,
+    progress=None,
 ) -> dict:
     """``gsnbv scene``'s computation: stats.json, scene.npz (the arrays) and scene.json
-    (the scene file, its sha256, the camera; what ``viz.scene`` needs) and oracle_views.csv.
-    Returns the stats."""
-    stats, arrays = scene_record(loaded, preset_name)
+    (the scene file, its sha256, the camera; what ``viz.scene`` needs) and, with the ring
+    oracle (``oracle_on``), oracle_views.csv. Returns the stats."""
+    stats, arrays = scene_record(loaded, preset_name, oracle_on, on_reachable, progress)
     oracle_views = stats.pop("oracle_views")
     static, params = config.preset_static(preset_name), config.Params()
     pose = loaded.scene.initial_pose
@@ -219,7 +249,10 @@ def write_scene_record(
         pick_threshold=float(params.pick_threshold),
     )
     io.write_npz(out_dir / ARRAYS_FILE, arrays)
-    io.atomic_write_text(out_dir / ORACLE_FILE, io.csv_text(oracle_views, ORACLE_FIELDS))
+    if oracle_on:
+        io.atomic_write_text(out_dir / ORACLE_FILE, io.csv_text(oracle_views, ORACLE_FIELDS))
+    else:
+        (out_dir / ORACLE_FILE).unlink(missing_ok=True)  # not this record's
     io.write_json(out_dir / STATS_FILE, stats)
     io.write_json(out_dir / SCENE_FILE, meta)
     return stats
