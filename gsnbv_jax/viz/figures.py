@@ -8,7 +8,7 @@ import numpy as np
 
 from gsnbv_jax.geometry import quat_to_mat
 from gsnbv_jax.study import loader, metrics, records
-from gsnbv_jax.viz.rgb import render_rgb
+from gsnbv_jax.viz.rgb import render_rgb, shared_renderers
 from gsnbv_jax.viz.style import planner_colour, planner_title, pyplot, save_figure
 
 
@@ -84,6 +84,15 @@ def views_figure(
         raise ValueError(f"no trial with seed {seed} in {out_dir} (seeds: {seeds})")
     keys = sorted(firsts)
     fig, axes = plt.subplots(len(keys), 2, figsize=(5, 2.5 * len(keys)), squeeze=False)
+    with shared_renderers():
+        _draw_views(axes, keys, views, firsts, scenes, size, focal)
+    fig.tight_layout()
+    save_figure(fig, out_dir / "fig_views.png")
+    plt.close(fig)
+
+
+def _draw_views(axes, keys, views, firsts, scenes, size, focal) -> None:
+    """Fig. 6's panels: each (planner, scene)'s first and last view of its trial."""
     for row_axes, (planner, scene) in zip(axes, keys, strict=True):
         seq = sorted(
             (
@@ -107,9 +116,6 @@ def views_figure(
                 fontsize=7,
             )
             ax.axis("off")
-    fig.tight_layout()
-    save_figure(fig, out_dir / "fig_views.png")
-    plt.close(fig)
 
 
 def suite_figure(out_dir: pathlib.Path) -> None:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 
 import mujoco
@@ -16,15 +17,39 @@ class RgbUnavailable(RuntimeError):
     """MuJoCo cannot open an OpenGL context here (no EGL/OSMesa, or MUJOCO_GL=disable)."""
 
 
-def _renderer(model: mujoco.MjModel, size: int) -> mujoco.Renderer:
+# Renderers kept for reuse inside ``shared_renderers()``: {(id(model), size): renderer}.
+_shared: dict | None = None
+
+
+@contextlib.contextmanager
+def shared_renderers():
+    """Within this block each (model, size) keeps one renderer: opening one (a GL
+    context) costs about 0.4 s on a CPU, as much as a figure panel's render."""
+    global _shared
+    outer, _shared = _shared, {} if _shared is None else _shared
     try:
-        return mujoco.Renderer(model, size, size)
+        yield
+    finally:
+        if outer is None:
+            for renderer, _model in _shared.values():
+                renderer.close()
+        _shared = outer
+
+
+def _renderer(model: mujoco.MjModel, size: int) -> mujoco.Renderer:
+    if _shared is not None and (id(model), size) in _shared:
+        return _shared[(id(model), size)][0]
+    try:
+        renderer = mujoco.Renderer(model, size, size)
     except Exception as err:  # noqa: BLE001 - MuJoCo raises several kinds for "no GL"
         backend = os.environ.get("MUJOCO_GL", "(unset)")
         raise RgbUnavailable(
             f"MuJoCo cannot render RGB images here (MUJOCO_GL={backend}: "
             f"{type(err).__name__}: {err}); set MUJOCO_GL=egl or osmesa"
         ) from None
+    if _shared is not None:  # the model is kept with it, so its id is not reused
+        _shared[(id(model), size)] = (renderer, model)
+    return renderer
 
 
 def render_rgb(
@@ -60,6 +85,7 @@ def render_rgb(
         renderer.update_scene(data, camera=cam, scene_option=option)
         return renderer.render().copy()
     finally:
-        renderer.close()
+        if _shared is None:
+            renderer.close()
         model.cam_pos[cam], model.cam_quat[cam], model.cam_fovy[cam] = saved[:3]
         model.vis.map.znear = saved[3]
