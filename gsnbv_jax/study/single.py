@@ -33,7 +33,7 @@ from gsnbv_jax.perception.sense import sense
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import render
 from gsnbv_jax.sim import scene as scene_mod
-from gsnbv_jax.study import io, records, timing
+from gsnbv_jax.study import io, records, timing, workers
 from gsnbv_jax.types import Pose
 
 TRIAL_FILE = "trial.json"
@@ -63,7 +63,17 @@ def run_one(loaded: scene_mod.LoadedScene, cfg: config_mod.Config, seed: int):
         return trial.run_trial(key, ctx, scene, params)
 
     key = trial.trial_key(seed, loaded.stream)
-    once = timing.timed(run, key, loaded.scene, cfg.params, repeats=1, warm=False)
+
+    def compile_and_run():
+        return timing.timed(run, key, loaded.scene, cfg.params, repeats=1, warm=False)
+
+    # In a pool thread, waited for in short steps: Ctrl-C acts during the compile too.
+    pool = workers.Pool(1)
+    pool.submit({"trial": compile_and_run})
+    try:
+        once = pool.wait(["trial"])["trial"]
+    finally:
+        pool.abandon()
     result, log = once.output
     return ctx, jax.device_get(result), jax.device_get(log), once.as_dict()
 
