@@ -52,9 +52,8 @@ def _bytes(compiled) -> dict:
 
 
 def hand_formula(static) -> float:
-    """runner.default_chunk_size's per-trial estimate (bytes), copied to compare."""
-    voxels = (0.42 * 0.45 * 0.84) / static.voxel_size**3
-    return voxels * 80 + static.image_size**2 * 2000
+    """runner.default_chunk_size's per-trial budget (bytes), to compare with the measure."""
+    return runner.bytes_per_trial(static)
 
 
 def measure(

@@ -81,8 +81,30 @@ def _pick(tree, index: np.ndarray):
     return jax.tree.map(lambda a: a[index], tree)
 
 
+# Device bytes a trial takes, measured: results/suite-hard-v2-realistic-gpu (one H100,
+# 640 px / 3 mm, realistic sensing, the three planners in chunks of 96) peaked at
+# 18.85 GB, 196 MB a trial. Other presets scale it by the work-size model below, and
+# MEMORY_MARGIN leaves room for what one study did not exercise.
+MEASURED_BYTES_PER_TRIAL = 18.85e9 / 96
+MEASURED_AT = (640, 0.003)  # (image size, voxel size) of that measurement
+MEMORY_MARGIN = 1.5
+
+
+def _work_size(image_size: int, voxel_size: float) -> float:
+    """Per-trial memory up to a constant: the map (~80 B a voxel with its per-frame
+    flags) plus the per-pixel temporaries of the render and map walk (~2 kB a pixel)."""
+    return (0.42 * 0.45 * 0.84) / voxel_size**3 * 80 + image_size**2 * 2000
+
+
+def bytes_per_trial(static) -> float:
+    """The device bytes budgeted for one trial of ``static``: the measured figure scaled
+    to its image and voxel size, times MEMORY_MARGIN."""
+    scale = _work_size(static.image_size, static.voxel_size) / _work_size(*MEASURED_AT)
+    return MEMORY_MARGIN * MEASURED_BYTES_PER_TRIAL * scale
+
+
 def default_chunk_size(static, n_items: int, n_devices: int) -> int:
-    """Trials per compiled call: bounded by map memory (~9 B a voxel and a trial).
+    """Trials in flight: half the device memory over ``bytes_per_trial`` (measured).
 
     On the CPU one trial a device: a CPU gains nothing from a wider batch, which
     costs about its width in time. Chunks would also run every trial as long as the
@@ -92,12 +114,7 @@ def default_chunk_size(static, n_items: int, n_devices: int) -> int:
         return n_devices
     stats = jax.local_devices()[0].memory_stats() or {}
     budget = 0.5 * stats.get("bytes_limit", 16e9) * n_devices
-    voxels = (0.42 * 0.45 * 0.84) / static.voxel_size**3
-    # Measured on an H100 (XLA's allocation at out-of-memory): ~200 MB a trial at
-    # 320 px / 6 mm and ~525 MB at 640 px / 3 mm, mostly per-pixel temporaries of the
-    # render and map walk. This bound is above both by 1.3-2.5x.
-    per_trial = voxels * 80 + static.image_size**2 * 2000
-    cap = max(1, int(budget // per_trial))
+    cap = max(1, int(budget // bytes_per_trial(static)))
     size = min(cap, n_items)
     return int(-(-size // n_devices) * n_devices)  # a multiple of the device count
 

@@ -425,7 +425,14 @@ def _run_todo(spec, scenes, todo, out_dir, chunk_size, time_stages, total, progr
     it would delay the trials' compiles) and compile in the same threads, beside the
     trials' compiles and then the trials; they are timed once every trial is in, so that
     the study's progress bar counts running trials only."""
-    session = {"started": time.strftime("%Y-%m-%dT%H:%M:%S"), "trials": len(todo), "groups": []}
+    # The commit of the code this process runs, read as it starts: the checkout may move
+    # on before the run ends (the manifest is written then).
+    session = {
+        "started": time.strftime("%Y-%m-%dT%H:%M:%S"),
+        "git_commit": io.git_commit(),
+        "trials": len(todo),
+        "groups": [],
+    }
     t0 = time.perf_counter()
     stacked = stacked_scenes([s.loaded for s in scenes])
     groups = make_groups(spec, scenes, todo)
@@ -631,6 +638,7 @@ def write_manifest(spec, out_dir, scenes, command: str, n_trials: int) -> dict:
     static = spec.static_for(spec.points[0])
     manifest = io.manifest(
         command,
+        **run_commit(sessions),
         kind=spec.kind,
         name=spec.name,
         spec_sha256=spec.text_hash,
@@ -681,6 +689,7 @@ def write_manifest(spec, out_dir, scenes, command: str, n_trials: int) -> dict:
         stage_times=stage_times,
         processes=max([s.get("processes", 1) for s in sessions], default=1),
         device_peak_bytes=sessions[-1].get("device_peak_bytes") if sessions else None,
+        memory=memory_of(static, batch, sessions),
         compile_cache=sessions[-1].get("compile_cache") if sessions else None,
         compile_cache_state=cache_state(sessions[-1]) if sessions else None,
         sessions=sessions,
@@ -695,6 +704,25 @@ def write_manifest(spec, out_dir, scenes, command: str, n_trials: int) -> dict:
     )
     io.write_json(out_dir / "manifest.json", manifest)
     return manifest
+
+
+def run_commit(sessions: list[dict]) -> dict:
+    """{"git_commit": the code the trials ran} where the sessions recorded it (all the
+    same: that commit; several: the first, and each session names its own)."""
+    commits = list(dict.fromkeys(s["git_commit"] for s in sessions if s.get("git_commit")))
+    return {"git_commit": commits[0]} if commits else {}
+
+
+def memory_of(static, batch: dict, sessions: list[dict]) -> dict:
+    """The device memory a trial was budgeted (runner.bytes_per_trial, from a measured
+    figure) and the peak this run reached per trial in flight, where the device says."""
+    peaks = [b for s in sessions for b in (s.get("device_peak_bytes") or []) if b]
+    slots = max((int(g.get("chunk_size", 0)) for g in batch.values()), default=0)
+    return {
+        "bytes_per_trial_budget": runner.bytes_per_trial(static),
+        "budget_measured_on": "results/suite-hard-v2-realistic-gpu (one H100, runner.py)",
+        "peak_bytes_per_trial": max(peaks) / slots if peaks and slots else None,
+    }
 
 
 def cache_state(session: dict) -> str:
