@@ -153,14 +153,17 @@ def test_grid_random_and_static_grouping():
 
 
 class _CompileLog(logging.Handler):
-    """Counts compilations of the batched trial function (jax.log_compiles)."""
+    """Counts compilations of a group's trial program (jax_log_compiles): the slots
+    executor's ``advance``, or the chunks executor's ``batched_trials``."""
 
     def __init__(self):
         super().__init__()
         self.count = 0
 
     def emit(self, record):
-        if record.getMessage().startswith("Compiling jit(batched_trials)"):
+        if record.getMessage().startswith(
+            ("Compiling jit(advance)", "Compiling jit(batched_trials)")
+        ):
             self.count += 1
 
 
@@ -170,10 +173,14 @@ def _run(spec, text, out, **kw):
     handler = _CompileLog()
     logger = logging.getLogger("jax")
     logger.addHandler(handler)
+    # Set for every thread (jax.log_compiles() is the calling thread's): the groups are
+    # traced and compiled in pool threads.
+    before = jax.config.jax_log_compiles
+    jax.config.update("jax_log_compiles", True)
     try:
-        with jax.log_compiles():
-            outcome = run_mod.run(spec, text, out, "test", log=lambda s: None, **kw)
+        outcome = run_mod.run(spec, text, out, "test", log=lambda s: None, **kw)
     finally:
+        jax.config.update("jax_log_compiles", before)
         logger.removeHandler(handler)
     return outcome, handler.count
 
