@@ -162,6 +162,7 @@ def _fake_log(views=3, capacity=4):
         fruit_position=fruit,
         fruit_axis=axes,
         moved=z(views, bool),
+        true_s_pick=z(views),
         q=z((views, 6)),
         candidates=info,
     )

@@ -28,6 +28,13 @@ def test_the_old_names_are_the_knobs_was_metadata():
     assert all("." in new and "." not in old for old, new in table.items())
 
 
+def _close(a: str, b: str) -> bool:
+    try:
+        return abs(float(a) - float(b)) <= 1e-6 + 1e-5 * abs(float(b))
+    except ValueError:
+        return a == b
+
+
 @pytest.mark.parametrize("name", FOLDERS)
 def test_report_redraws_each_committed_sweep_folder(name, tmp_path, capsys):
     given, out = SWEEPS / name, tmp_path / name
@@ -43,9 +50,13 @@ def test_report_redraws_each_committed_sweep_folder(name, tmp_path, capsys):
         {mapped.get(k, k): v for k, v in r.items()} for r in io.read_csv(given / "points.csv")
     ]
     after = io.read_csv(out / "points.csv")
-    assert [[r[k] for k in (*KEPT, *swept)] for r in after] == [
-        [r[k] for k in (*KEPT, *swept)] for r in before
-    ]
+    assert [[r[k] for k in KEPT] for r in after] == [[r[k] for k in KEPT] for r in before]
+    # A summary redrawn from trials.csv averages its 6-digit values, the first write the
+    # unrounded ones: they part by the rounding of a trial's value (a mean near zero, as
+    # a regret can be, keeps that absolute error), no further.
+    for got, want in zip(after, before, strict=True):
+        for k in swept:
+            assert _close(got[k], want[k]), (k, got[k], want[k])
     assert (out / "summary.md").stat().st_size > 0
     for new in mapped.values():  # each trial keeps its swept value, under today's name
         assert all(row[new] != "" for row in io.read_csv(out / "trials.csv"))

@@ -18,6 +18,7 @@ import pytest
 
 from gsnbv_jax import config, trial
 from gsnbv_jax.perception import detector, realistic, scores
+from gsnbv_jax.perception import sense as sense_mod
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import render, sensor
 from gsnbv_jax.study import spec as sweep_spec
@@ -67,19 +68,25 @@ def test_stereo_sigma_grows_with_depth_squared(z):
     np.testing.assert_allclose(float(sensor.stereo_sigma(jnp.float32(z), params)), expected, 1e-6)
 
 
-def test_min_range_and_far_give_no_return():
+def _no_data(depth) -> np.ndarray:
+    """Pixels the stereo matcher gave no depth for (0 on a D4xx, SPEC §3)."""
+    return np.asarray(depth) == sensor.INVALID_DEPTH
+
+
+def test_min_range_gives_no_data_and_far_no_return():
     params = PARAMS.replace(depth_dropout=0.0)
-    assert np.isinf(_stereo_many(_plane(0.08), params, 2)).all()  # below 0.11 m
+    assert _no_data(_stereo_many(_plane(0.08), params, 2)).all()  # below 0.11 m
     assert np.isinf(_stereo_many(_plane(0.75), params, 2)).all()  # beyond far = 0.72
     assert np.isinf(_stereo_many(_plane(jnp.inf), params, 2)).all()
-    assert np.isfinite(_stereo_many(_plane(0.3), params, 2)).all()
+    near = _stereo_many(_plane(0.3), params, 2)
+    assert np.isfinite(near).all() and not _no_data(near).any()
     off = params.replace(noise_on=0.0)
-    assert np.isinf(_stereo_many(_plane(0.1), off, 1)).all()
+    assert _no_data(_stereo_many(_plane(0.1), off, 1)).all()
 
 
 def test_dropout_share_matches_its_knob():
     p = 0.1
-    got = np.isinf(_stereo_many(_plane(0.3), QUIET.replace(depth_dropout=p), 4))
+    got = _no_data(_stereo_many(_plane(0.3), QUIET.replace(depth_dropout=p), 4))
     assert abs(got.mean() - p) < Z_TOLERANCE * np.sqrt(p * (1 - p) / got.size)
 
 
@@ -99,9 +106,10 @@ def test_band_only_touches_pixels_near_the_jump():
     band_cols[SIZE // 2 - 2 : SIZE // 2 + 2] = True
     assert not changed[:, :, ~band_cols].any()
     assert changed[:, :, band_cols].all()  # no share keeps its depth here
-    flying = got[:, :, band_cols][np.isfinite(got[:, :, band_cols])]
+    band = got[:, :, band_cols]
+    flying = band[~_no_data(band)]
     assert flying.size and flying.min() >= 0.3 and flying.max() <= 0.5
-    dropped = np.isinf(got[:, :, band_cols]).mean()
+    dropped = _no_data(band).mean()
     assert abs(dropped - 0.5) < Z_TOLERANCE * np.sqrt(0.25 / got[:, :, band_cols].size)
     # A jump below the threshold is no edge.
     small = QUIET.replace(edge_band_px_640=4.0, edge_dropout=1.0, edge_jump=0.3)
@@ -112,7 +120,7 @@ def test_band_radius_follows_the_knob():
     depth = _step_image()
     for k640, half in ((2.0, 1), (6.0, 3)):
         params = QUIET.replace(edge_band_px_640=k640, edge_dropout=1.0)
-        got = np.isinf(_stereo_many(depth, params, 1)[0])
+        got = _no_data(_stereo_many(depth, params, 1)[0])
         cols = np.flatnonzero(got.all(axis=0))
         assert list(cols) == list(range(SIZE // 2 - half, SIZE // 2 + half)), k640
 
@@ -124,7 +132,7 @@ def test_noise_off_sensor_is_deterministic():
     b = np.asarray(_stereo(jax.random.key(1), depth, STATIC, params))
     np.testing.assert_array_equal(a, b)
     # The likeliest band outcome at the defaults (drop 0.5, fly 0.25, keep 0.25): drop.
-    assert np.isinf(a[:, SIZE // 2 - 1 : SIZE // 2 + 1]).all()
+    assert _no_data(a[:, SIZE // 2 - 1 : SIZE // 2 + 1]).all()
     np.testing.assert_array_equal(a[:, :28], np.float32(0.3))
 
 
@@ -135,11 +143,11 @@ def test_ideal_sensor_and_label_detector_are_unchanged(paper_scenes):
     ideal = detector.get_detector("ideal")
     assert ideal is detector.get_detector("labels")
     assert STATIC.sensor == "ideal" and STATIC.detector == "ideal"
-    depth, dets, seen = jax.jit(trial.sense, static_argnums=(1, 2))(
+    depth, dets, seen = jax.jit(sense_mod.sense, static_argnums=(1, 2))(
         key, STATIC, ideal, scene, pose, PARAMS
     )
 
-    def before(key, scene, pose, params):  # trial.sense as it was
+    def before(key, scene, pose, params):  # sense as it was
         k_depth, k_detect = jax.random.split(key)
         depth, labels = render.render(scene, pose, STATIC, params)
         depth = render.add_depth_noise(k_depth, depth, params)
@@ -247,7 +255,7 @@ def test_realistic_sense_on_the_paper_scene(paper_scenes):
     scene = paper_scenes[1].scene
     ctx_detector = detector.get_detector("realistic")
     assert ctx_detector.needs_unoccluded
-    sense = jax.jit(trial.sense, static_argnums=(1, 2))
+    sense = jax.jit(sense_mod.sense, static_argnums=(1, 2))
     depth, dets, seen = sense(
         jax.random.key(0), REALISTIC, ctx_detector, scene, scene.initial_pose, PARAMS
     )
@@ -278,7 +286,7 @@ def test_sensing_knobs_sweep_without_recompiling(paper_scenes):
     @jax.jit
     def swept_sense(params):
         def one(p):
-            _, dets, seen = trial.sense(
+            _, dets, seen = sense_mod.sense(
                 jax.random.key(0), REALISTIC, det, scene, scene.initial_pose, p
             )
             return seen.s_dis, dets.fruit_confidence

@@ -2,12 +2,14 @@
 
 The scene's true fruit pose (``Scene.fruit_position``, ``fruit_axis``) is read only by the
 metrics, the oracle and scene statistics. A trial is run three times on one scene in one
-batch: with the truth as it is, replaced by NaN, and moved by 10 cm; every camera pose,
-joint configuration and view taken must be bit-identical. The scene's initial camera is
+compiled program: with the truth as it is, replaced by NaN, and moved by 10 cm; every
+camera pose, joint configuration and view taken must be bit-identical. (One call per
+truth, not one vmapped batch: XLA may vectorise a batch's rows unevenly, which moves a
+float by an ulp between rows without any leak.) The scene's initial camera is
 turned away from the fruit so that the first view sees no fruit: the trial then runs on
 the no-detection prior, the place where a leak sat before (the prior lay on the true
-line of sight). A control run with the authors' ``roi_at_truth`` flag, which reads the
-truth on purpose, shows that the check does see a leak.
+line of sight). A control run with that leak put back (the prior read from the truth)
+shows that the check does see one.
 """
 
 from __future__ import annotations
@@ -21,7 +23,6 @@ import pytest
 
 from gsnbv_jax import geometry, trial
 from gsnbv_jax.planners import base
-from gsnbv_jax.sim.stack import stack
 from gsnbv_jax.types import Pose
 
 TURN_DEG = 50.0  # past the 34.7 deg half field of view: the fruit is out of the first view
@@ -46,15 +47,13 @@ def with_truth(scene, position, axis):
 
 
 def three_truths(scene):
-    """(the scene, truth NaN, truth moved 10 cm and tilted) stacked on a batch axis."""
+    """The scene, its truth NaN, and its truth moved 10 cm and tilted."""
     moved_axis = geometry.normalize(jnp.asarray([0.3, 0.0, 1.0], jnp.float32))
-    return stack(
-        [
-            scene,
-            with_truth(scene, jnp.full(3, jnp.nan), jnp.full(3, jnp.nan)),
-            with_truth(scene, scene.fruit_position + jnp.asarray([0.1, 0.0, 0.0]), moved_axis),
-        ]
-    )
+    return [
+        scene,
+        with_truth(scene, jnp.full(3, jnp.nan), jnp.full(3, jnp.nan)),
+        with_truth(scene, scene.fruit_position + jnp.asarray([0.1, 0.0, 0.0]), moved_axis),
+    ]
 
 
 def run_three(scene, planner: str, sensor: str, **static):
@@ -69,9 +68,10 @@ def run_three(scene, planner: str, sensor: str, **static):
     )
     ctx = trial.make_context(cfg.static, scene)
     key = trial.trial_key(SEED, 0)
-    batched = jax.jit(jax.vmap(lambda s: trial.run_trial(key, ctx, s, cfg.params)))
-    result, log = batched(three_truths(scene))
-    return jax.tree.map(np.asarray, result), jax.tree.map(np.asarray, log)
+    run = jax.jit(lambda s: trial.run_trial(key, ctx, s, cfg.params))
+    runs = [jax.tree.map(np.asarray, run(s)) for s in three_truths(scene)]
+    result, log = jax.tree.map(lambda *rows: np.stack(rows), *runs)
+    return result, log
 
 
 def path_of(log, i: int) -> dict[str, np.ndarray]:
@@ -112,9 +112,17 @@ def test_camera_paths_do_not_read_the_truth(paper_scenes, planner, sensor):
     assert_same_paths(log)
 
 
-def test_the_check_sees_a_leak(paper_scenes):
-    """The authors' roi_at_truth puts the ROI at the true fruit, so GS-NBV's gains read the
-    truth: the same check must fail (the initial view detects the fruit here)."""
-    _, log = run_three(paper_scenes[1].scene, "gsnbv", "ideal", roi_at_truth=True)
+def test_the_check_sees_a_leak(paper_scenes, monkeypatch):
+    """The leak hard-v1 had, put back: the no-detection prior read from the true fruit.
+    The same check must fail."""
+    honest_reset = trial.reset
+
+    def leaky_reset(key, ctx, scene, params):
+        monkeypatch.setattr(trial, "no_detection_prior", lambda *_: scene.fruit_position)
+        return honest_reset(key, ctx, scene, params)
+
+    monkeypatch.setattr(trial, "reset", leaky_reset)
+    result, log = run_three(turned_away(paper_scenes[1].scene), "scnbvp", "ideal")
+    assert (result.view0_state != trial.VIEW0_DETECTED).all()
     with pytest.raises(AssertionError):
         assert_same_paths(log)
