@@ -130,6 +130,9 @@ SCRIPT = textwrap.dedent("""
 """)
 
 
+# The CI line runs the same check on the default (slots) executor in
+# test_continuous_batching.py; this one, the chunked executor's, is `slow`.
+@pytest.mark.slow
 def test_four_host_devices_give_the_same_trials(setup):
     cfg, ctx, scenes, names = setup
     items = [runner.BatchItem(seed=s, scene=g) for g in (0, 1) for s in (0, 1)]
@@ -180,6 +183,7 @@ DIST_SCRIPT = textwrap.dedent("""
 """)
 
 
+@pytest.mark.slow  # 140 s on 2 cores; test_continuous_batching.py runs the slots executor's
 def test_two_processes_joined_by_jax_distributed_give_the_same_trials(setup):
     import socket
 
