@@ -407,3 +407,44 @@ def test_a_sweep_on_a_suite_track_takes_its_scenes_and_prior():
     bad = path.read_text().replace('track = "discoverable"', 'track = "nope"')
     with pytest.raises(SweepFileError, match="track"):
         sweep_spec.parse(bad, str(path))
+
+
+def test_ranking_at_each_setting_of_a_shared_knob():
+    """Two settings of a knob both planners read: GS-NBV wins every scene x seed cell at the
+    first, the two tie cell by cell at the second. Ahead / tie by hand; a planner-owned
+    knob gives no section (its points do not pair across planners)."""
+    spec = _parse(
+        'planners = ["gsnbv", "scnbvp"]\n[scenes]\ngroups = [1]\n'
+        "[params]\nnoise_on = { values = [0.0, 1.0] }\n"
+    )
+    point = {(p.planner, dict(p.values)["noise_on"]): p.index for p in spec.points}
+    rows = []
+    for noise, wins in ((0.0, {"gsnbv": True, "scnbvp": False}), (1.0, None)):
+        for scene in ("a", "b", "c", "d"):
+            for seed in (0, 1):
+                for planner in ("gsnbv", "scnbvp"):
+                    hit = wins[planner] if wins else (seed == 0)
+                    rows.append(
+                        {
+                            "point": point[(planner, noise)],
+                            "planner": planner,
+                            "scene": scene,
+                            "seed": seed,
+                            "success": "true" if hit else "false",
+                            "believed_success": "true" if hit else "false",
+                            "failure_reason": "" if hit else "max_iterations",
+                            "iterations": 1,
+                            "pos_err_m": 0.01,
+                            "axis_err_deg": 5.0,
+                            "final_unoccluded": 0.5,
+                        }
+                    )
+    text = tables.ranking_by_setting(spec, rows)
+    lines = {line.split(" | ")[0]: line for line in text.splitlines() if line.startswith("| ")}
+    assert "GS-NBV 100 %, SC-NBVP 0 %" in lines["| 0"] and "+100.0" in lines["| 0"]
+    assert lines["| 0"].endswith("ahead |") and lines["| 1"].endswith("+0.0 to +0.0) tie |")
+    assert "GS-NBV − SC-NBVP: ahead at 1, behind at 0, not separated at 1." in text
+    owned = _parse(
+        'planners = ["gsnbv", "scnbvp"]\n[params]\ngsnbv.ring_radius = { values = [0.2, 0.3] }\n'
+    )
+    assert tables.ranking_by_setting(owned, rows) == ""

@@ -526,7 +526,8 @@ def write_sweep_tables(spec: SweepSpec, out_dir: pathlib.Path, trial_rows: list[
     """points.csv and summary.md of a sweep folder, from its trial rows."""
     points = point_rows(spec, trial_rows)
     io.atomic_write_text(out_dir / "points.csv", records.csv_text(points, point_fields(spec)))
-    io.atomic_write_text(out_dir / "summary.md", summary_markdown(spec, points))
+    text = summary_markdown(spec, points) + ranking_by_setting(spec, trial_rows)
+    io.atomic_write_text(out_dir / "summary.md", text)
 
 
 def point_rows(spec: SweepSpec, trial_rows: list[dict]) -> list[dict]:
@@ -637,6 +638,68 @@ def summary_markdown(spec: SweepSpec, points: list[dict], top: int = 10) -> str:
     return "\n".join(lines) + "\n"
 
 
+def ranking_by_setting(spec: SweepSpec, trial_rows: list[dict]) -> str:
+    """Does the planners' ranking hold across the sweep? For each setting of the swept
+    knobs that every planner reads (all axes shared), the planners ranked by true success
+    and each pair compared paired by scene and seed (PAIRED_NOTE): ahead, behind or not
+    separated. Empty for one planner, or where a swept knob is one planner's own."""
+    axes = [a.name for a in spec.axes]
+    if len(spec.planners) < 2 or not axes or any(owner_of(a) for a in axes):
+        return ""
+    setting_of = {p.index: tuple(value_label(v) for _, v in p.values) for p in spec.points}
+    settings: dict[tuple, list[dict]] = {}
+    for r in trial_rows:
+        settings.setdefault(setting_of[int(r["point"])], []).append(r)
+    pairs = list(itertools.combinations(spec.planners, 2))
+    what = "true" if all(metrics.true_known(r) for r in trial_rows) else "believed"
+    lines = [
+        "",
+        "## The ranking at each setting",
+        "",
+        f"Planners ranked by {what} success at each setting of the swept knobs; each pair's "
+        "difference in pp paired by scene and seed, with its 95 % two-way bootstrap "
+        "interval: the first is ahead or behind where the interval excludes 0, else the "
+        "two are not separated (tie).",
+        "",
+        "| "
+        + " | ".join(with_unit(a) for a in axes)
+        + f" | ranked by {what} success | "
+        + " | ".join(f"{_title(a)} − {_title(b)}" for a, b in pairs)
+        + " |",
+        "|---" * (len(axes) + 1 + len(pairs)) + "|",
+    ]
+    verdicts = {pair: {"ahead": 0, "behind": 0, "tie": 0} for pair in pairs}
+    for setting in sorted(settings, key=lambda v: [_sort_key(x) for x in v]):
+        rows = settings[setting]
+        present = [p for p in spec.planners if any(r["planner"] == p for r in rows)]
+        rate = {p: s["success_rate"] for p, s in _summaries(rows).items()}
+        ranked = ", ".join(f"{_title(p)} {100 * rate[p]:.0f} %" for p in _ranked(rows, present))
+        cells = []
+        for pair in pairs:
+            diffs = metrics.paired_cells(rows, *pair, verdict=what)
+            if not diffs:
+                cells.append("—")
+                continue
+            d = metrics.paired_two_way_difference(diffs)
+            word = "tie" if not d["separated"] else ("ahead" if d["difference"] > 0 else "behind")
+            verdicts[pair][word] += 1
+            cells.append(f"{_difference(d)} {word}")
+        lines.append(
+            "| "
+            + " | ".join(plain(v) for v in setting)
+            + f" | {ranked} | "
+            + " | ".join(cells)
+            + " |"
+        )
+    lines += ["", "Over the settings:"]
+    for (a, b), n in verdicts.items():
+        lines.append(
+            f"- {_title(a)} − {_title(b)}: ahead at {n['ahead']}, behind at {n['behind']}, "
+            f"not separated at {n['tie']}."
+        )
+    return "\n".join(lines) + "\n"
+
+
 # Parameters only one baseline reads (by name); every other parameter may matter to all.
 def uses(planner: str, name: str) -> bool:
     """False for a knob that belongs to another planner (shown as · in summaries)."""
@@ -656,6 +719,14 @@ def plain(value) -> str:
     if x == int(x) and abs(x) >= 1:
         return str(int(round(x)))
     return np.format_float_positional(x, precision=6, unique=False, fractional=False, trim="-")
+
+
+def _sort_key(value) -> tuple:
+    """Numbers in numeric order, then anything else by its text."""
+    try:
+        return (0, float(value), "")
+    except (TypeError, ValueError):
+        return (1, 0.0, str(value))
 
 
 def _nan_last(x: float) -> float:
