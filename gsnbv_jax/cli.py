@@ -444,7 +444,8 @@ def bench(
         typer.Option(help="with --suite: only the scenes of this track (docs/suites.md)"),
     ] = None,
     suites_dir: Annotated[
-        pathlib.Path, typer.Option(help="where suite files and built suites live")
+        pathlib.Path,
+        typer.Option(help="where suites are looked for first (then the package's suites/)"),
     ] = suite_mod.SUITES_DIR,
     out: Annotated[
         pathlib.Path | None,

@@ -156,6 +156,22 @@ def test_missing_suite_is_one_line(tmp_path):
         suite.read_manifest("nope", tmp_path)
 
 
+def test_built_suites_resolve_from_any_working_directory(tmp_path, monkeypatch):
+    """--suites-dir first, then the package's suites (a checkout's suites/), whatever the
+    working directory; a name in neither is one line naming the folder given."""
+    monkeypatch.chdir(tmp_path)  # no suites/ here
+    assert suite.SUITES_DIR == SUITES.resolve() == suite.PACKAGE_SUITES
+    study = suite.suite_study("hard-v2", 2)
+    assert len(study.files) == 2 and all(pathlib.Path(f).is_file() for f in study.files)
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    assert suite.suites_home("hard-v2", mine) == suite.PACKAGE_SUITES  # falls back
+    (mine / "hard-v2.toml").write_text("")  # one of mine shadows the package's
+    assert suite.suites_home("hard-v2", mine) == mine
+    with pytest.raises(suite.SuiteFileError, match=f"no suite file {mine}/nope.toml"):
+        suite.read_manifest("nope", mine)
+
+
 def test_hard_v1_suite_file_parses():
     s, _ = suite.load("hard-v1", SUITES)
     assert s.total >= 200 and s.preset == "quick"

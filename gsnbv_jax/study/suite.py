@@ -31,7 +31,11 @@ from gsnbv_jax.sim.scene import load_scene_xml
 from gsnbv_jax.study import canopy_stats, io, loader
 from gsnbv_jax.study.loader import BOOL, INT, NUMBER, OBJECT, STR, Doc
 
-SUITES_DIR = pathlib.Path("suites")
+# The suites that come with the package: a checkout's top-level suites/ (beside
+# gsnbv_jax/). A name is looked up in --suites-dir first, then there, so that
+# `gsnbv bench --suite hard-v2` works from any working directory.
+PACKAGE_SUITES = pathlib.Path(__file__).resolve().parents[2] / "suites"
+SUITES_DIR = PACKAGE_SUITES if PACKAGE_SUITES.is_dir() else pathlib.Path("suites")
 PROGRESS_FILE = "progress.jsonl"  # one record per drawn seed, appended as it is decided
 MANIFEST_FILE = "manifest.json"
 TOP_KEYS = (
@@ -349,11 +353,20 @@ def suite_path(name: str, suites_dir: pathlib.Path = SUITES_DIR) -> pathlib.Path
     return pathlib.Path(suites_dir) / f"{name}.toml"
 
 
+def suites_home(name: str, suites_dir: pathlib.Path = SUITES_DIR) -> pathlib.Path:
+    """Where suite ``name`` lives: ``suites_dir`` if it has the suite's file, else the
+    package's suites if they do, else ``suites_dir`` (whose absence the error names)."""
+    for home in (pathlib.Path(suites_dir), PACKAGE_SUITES):
+        if suite_path(name, home).is_file():
+            return home
+    return pathlib.Path(suites_dir)
+
+
 def load(name_or_path: str | pathlib.Path, suites_dir: pathlib.Path = SUITES_DIR):
     """(Suite, text) from a suite name (``suites/<name>.toml``) or a path to a .toml."""
     path = pathlib.Path(name_or_path)
     if path.suffix != ".toml":
-        path = suite_path(str(name_or_path), suites_dir)
+        path = suite_path(str(name_or_path), suites_home(str(name_or_path), suites_dir))
     if not path.is_file():
         raise SuiteFileError(f"{path}: no such suite file")
     try:
@@ -786,6 +799,7 @@ def _progress_fix(name: str) -> str:
 def read_manifest(name: str, suites_dir: pathlib.Path = SUITES_DIR) -> tuple[pathlib.Path, dict]:
     """(folder, manifest) of a built suite, every scene file present and unchanged; one
     line naming what is wrong otherwise."""
+    suites_dir = suites_home(name, suites_dir)
     folder = pathlib.Path(suites_dir) / name
     path = folder / MANIFEST_FILE
     if not suite_path(name, suites_dir).is_file():
@@ -828,6 +842,7 @@ def suite_study(
     of one ``track`` if given, with the oracle at ``preset`` where the suite stores one
     there (``statistics.study_preset``); checked first (``read_manifest``), so a bad name
     or a missing file is one line before any compile."""
+    suites_dir = suites_home(name, suites_dir)
     folder, manifest = read_manifest(name, suites_dir)
     suite_obj, _ = load(name, suites_dir)
     if manifest.get("suite_sha256") != suite_obj.text_sha256:
