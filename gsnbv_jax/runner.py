@@ -185,9 +185,13 @@ def run_trials(
     Under ``jax.distributed`` each process runs items p, p + P, p + 2P, ... on its
     local devices with the same executor and every process gets all results back (in
     item order).
+
+    Each scene is mapped at its own place (``trial.bind_scenes``): the items' scenes may
+    lie anywhere but must share the context's grid shape and arm base.
     """
     if executor not in EXECUTORS:
         raise ValueError(f"executor must be one of {EXECUTORS}, got {executor!r}")
+    scenes = _bound(ctx, scenes, items)
     count, index = jax.process_count(), jax.process_index()
     if count == 1:
         compiled = compiled or compile_trials(
@@ -265,12 +269,20 @@ def lower_trials(
     ``"slots"``: ``steps_per_call`` iterations an ``advance`` call (1: a slot waits at
     most for the rest of one iteration; more amortise the dispatch and the host's read
     of the done flags), ``refill_width`` slots a refill call (0: ``default_width``)."""
+    scenes = _bound(ctx, scenes, items)
     chunk = _chunk_size(ctx, len(items), chunk_size)
     if executor == "slots":
         width = refill_width or default_width(chunk, jax.local_device_count())
         return lower_slots(ctx, scenes, params, chunk, width, steps_per_call), chunk
     args = _chunk_args(scenes, params, items, np.arange(min(chunk, len(items))), chunk)
     return make_batched(ctx).lower(*args), chunk
+
+
+def _bound(ctx: trial.TrialContext, scenes: Scene, items: Sequence[BatchItem]) -> Scene:
+    """The stacked scenes with their map frames at the context's voxel size, the items'
+    scenes checked against the context (``trial.bind_scenes``): the place of each map is
+    data, so one compiled program serves scenes wherever their map boxes lie."""
+    return trial.bind_scenes(ctx, scenes, sorted({it.scene for it in items}))
 
 
 def compile_lowered(lowered: Any, chunk: int) -> Compiled:

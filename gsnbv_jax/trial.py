@@ -17,7 +17,7 @@ from jaxtyping import Array, Bool, Float, Int
 
 from gsnbv_jax import geometry
 from gsnbv_jax.config import Params, StaticConfig
-from gsnbv_jax.mapping import voxel_map
+from gsnbv_jax.mapping import traversal, voxel_map
 from gsnbv_jax.mapping.traversal import grid_spec
 from gsnbv_jax.perception import detector as detector_mod
 from gsnbv_jax.perception import scores as perception
@@ -39,7 +39,12 @@ VIEW0_STATES = ("detected", "visible_undetected", "not_visible")
 
 @dataclasses.dataclass(frozen=True)
 class TrialContext:
-    """Static for a batch: config, grid, arm, planner and detector."""
+    """Static for a batch: config, grid shape, arm, planner and detector.
+
+    The grid's place is not: a scene bound to the context (``bind_scenes``) carries its
+    own (``Scene.map_frame``), so scenes whose map boxes differ only in position share
+    the context and its compiled programs. Scenes of another grid shape or arm base need
+    a context of their own (``frame_key`` tells them apart)."""
 
     plan: base.PlanContext
     planner: base.Planner
@@ -70,6 +75,41 @@ def make_context(static: StaticConfig, scene: Scene, detector: str | None = None
         planner=base.make_planner(plan_ctx),
         detector=detector_mod.get_detector(name),
     )
+
+
+def frame_key(static: StaticConfig, scene: Scene) -> tuple:
+    """What a context fixes of a (host) scene: its grid's voxel counts at the voxel size
+    and its arm base (the arm's chain is built at it, as constants). Scenes of one key
+    share a context and its compiled programs, wherever their map boxes lie."""
+    grid = grid_spec(np.asarray(scene.map_min), np.asarray(scene.map_max), static.voxel_size)
+    return grid.dims, tuple(np.asarray(scene.arm_base, np.float32).tolist())
+
+
+def bind_scenes(ctx: TrialContext, scenes: Scene, used=None) -> Scene:
+    """Host side: ``scenes`` (one, or stacked on a leading axis) each with its map frame
+    at the context's voxel size (``Scene.map_frame``), snapped as ``make_context`` snaps
+    its grid, so that the trial maps every scene at its own place.
+
+    The scenes at ``used`` (indices into the stack; None: all) must have the context's
+    ``frame_key``; a ValueError names the first that does not.
+    """
+    single = np.ndim(scenes.map_min) == 1
+    boxes = (scenes.map_min, scenes.map_max, scenes.arm_base)
+    lo, hi, arm = (np.asarray(a).reshape(-1, 3) for a in boxes)
+    grids = [grid_spec(a, b, ctx.static.voxel_size) for a, b in zip(lo, hi, strict=True)]
+    want = (ctx.plan.grid.dims, tuple(np.asarray(ctx.plan.arm.base, np.float32).tolist()))
+    for i in range(len(grids)) if used is None else used:
+        got = (grids[i].dims, tuple(arm[i].astype(np.float32).tolist()))
+        if got != want:
+            raise ValueError(
+                f"scene {i}: its grid is {got[0]} voxels at {ctx.static.voxel_size} m with the "
+                f"arm base at {list(got[1])}, this context's {want[0]} at {list(want[1])}; "
+                "scenes of one compiled batch share the grid's voxel counts and the arm base "
+                "(make a context for each trial.frame_key)"
+            )
+    frames = [traversal.map_frame(g) for g in grids]
+    frame = jax.tree.map(lambda *xs: jnp.asarray(xs[0] if single else np.stack(xs)), *frames)
+    return dataclasses.replace(scenes, map_frame=frame)
 
 
 class ViewLog(NamedTuple):
@@ -195,10 +235,10 @@ def _empty_log(views: int, capacity: int) -> ViewLog:
     )
 
 
-def _map_update(ctx: TrialContext, vmap_, depth, detections, pose, params):
+def _map_update(ctx: TrialContext, grid, vmap_, depth, detections, pose, params):
     pixel_class, pixel_conf = detector_mod.pixel_semantics(detections, params)
     return voxel_map.update_map(
-        vmap_, depth, pixel_class, pixel_conf, pose, ctx.static, params, ctx.plan.grid
+        vmap_, depth, pixel_class, pixel_conf, pose, ctx.static, params, grid
     )
 
 
@@ -230,12 +270,13 @@ def reset(key, ctx: TrialContext, scene: Scene, params: Params) -> TrialState:
     prior = no_detection_prior(keys.prior, pose, params)
     roi_center = jnp.where(fruit.valid, fruit.position, prior)
     fruit = dataclasses.replace(fruit, position=roi_center)
+    grid = ctx.plan.grid_of(scene)
     if ctx.static.roi_at_truth:  # the authors' code (its one read of the truth): ROI at it
         roi_params = params.replace(roi_size=params.roi_size_truth)
-        vmap_ = voxel_map.init_map(ctx.plan.grid, scene.fruit_position, roi_params)
+        vmap_ = voxel_map.init_map(grid, scene.fruit_position, roi_params)
     else:
-        vmap_ = voxel_map.init_map(ctx.plan.grid, roi_center, params)
-    vmap_ = _map_update(ctx, vmap_, view.depth, view.detections, pose, params)
+        vmap_ = voxel_map.init_map(grid, roi_center, params)
+    vmap_ = _map_update(ctx, grid, vmap_, view.depth, view.detections, pose, params)
     obstacles = perception.append_obstacles(perception.init_obstacles(ctx.static), seen)
     log = _empty_log(ctx.static.views, ctx.planner.candidate_capacity)
     log = _log_view(
@@ -285,7 +326,8 @@ def step(ctx: TrialContext, scene: Scene, params: Params, state: TrialState) -> 
     if ctx.static.freeze_fruit_on_discovery:  # the authors' code: no update once s_dis = 1
         discovered = jnp.any(state.log.taken & (state.log.s_dis > 0.5))
         fruit = jax.tree.map(lambda old, new: jnp.where(discovered, old, new), state.fruit, fruit)
-    vmap_ = _map_update(ctx, state.vmap, sensed.depth, sensed.detections, pose, params)
+    grid = ctx.plan.grid_of(scene)
+    vmap_ = _map_update(ctx, grid, state.vmap, sensed.depth, sensed.detections, pose, params)
     obstacles = perception.append_obstacles(state.obstacles, seen)
     log = _log_view(state.log, view, pose, q, sensed, fruit, result.moved, result.info)
     new = state._replace(

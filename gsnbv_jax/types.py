@@ -35,6 +35,19 @@ class Pose:
 
 @jax.tree_util.register_dataclass
 @dataclasses.dataclass(frozen=True)
+class MapFrame:
+    """Where a scene's map grid lies at one voxel size: the absolute key of its min
+    corner and the grid box's world corners, snapped on the host (SPEC §4,
+    ``mapping.traversal.map_frame``). As data, not constants, so that scenes whose map
+    boxes differ in position but not in voxel counts share one compiled program."""
+
+    key_min: Int[Array, 3]  # int32
+    origin: Float[Array, 3]  # float32 of key_min * voxel_size (float64 on the host)
+    upper: Float[Array, 3]  # float32 of (key_min + dims) * voxel_size
+
+
+@jax.tree_util.register_dataclass
+@dataclasses.dataclass(frozen=True)
 class Scene:
     """One scene as fixed-capacity arrays (padding geoms have type NO_GEOM)."""
 
@@ -53,3 +66,6 @@ class Scene:
     canopy_min: Float[Array, 3]
     canopy_max: Float[Array, 3]
     arm_base: Float[Array, 3]
+    # The map grid's place at the context's voxel size (``trial.bind_scenes``); None: a
+    # scene as loaded, mapped on its context's grid (``trial.make_context``'s scene).
+    map_frame: MapFrame | None = None

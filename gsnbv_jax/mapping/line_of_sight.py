@@ -31,7 +31,7 @@ from gsnbv_jax import camera
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.mapping import voxel_map as vm
 from gsnbv_jax.mapping import walks
-from gsnbv_jax.mapping.traversal import GridSpec
+from gsnbv_jax.mapping.traversal import Grid
 from gsnbv_jax.types import AVOCADO, PEDUNCLE, Pose
 
 # TODO(config): StaticConfig.semantic_target_capacity (0 = this default per voxel size).
@@ -63,7 +63,7 @@ class Targets:
 
 
 def semantic_targets(
-    vmap_: vm.VoxelMap, grid: GridSpec, static: StaticConfig, capacity: int = 0
+    vmap_: vm.VoxelMap, grid: Grid, static: StaticConfig, capacity: int = 0
 ) -> Targets:
     """The K = ``capacity`` (0: ``target_capacity``) semantic ROI voxels of highest entropy.
 
@@ -115,7 +115,7 @@ class SemanticGain:
 def semantic_gain_info(
     targets: Targets,
     occupied: Bool[Array, "X Y Z"],
-    grid: GridSpec,
+    grid: Grid,
     pose: Pose,
     static: StaticConfig,
     params: Params,
@@ -139,7 +139,7 @@ def semantic_gain_info(
 def semantic_gain(
     targets: Targets,
     occupied: Bool[Array, "X Y Z"],
-    grid: GridSpec,
+    grid: Grid,
     pose: Pose,
     static: StaticConfig,
     params: Params,

@@ -22,7 +22,7 @@ from jaxtyping import Array, Float
 from gsnbv_jax import camera, geometry
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.mapping import voxel_map as vm
-from gsnbv_jax.mapping.traversal import GridSpec
+from gsnbv_jax.mapping.traversal import Grid
 
 _ENTROPY_EPS = 1e-7  # log2 arguments floor: H's slope is infinite at p_s = 0 and 1
 _LOSS_EPS = 1e-7  # SPEC §6: loss = -log(mean gain + 1e-7)
@@ -43,7 +43,7 @@ def gnbv_fields(vmap_: vm.VoxelMap) -> GnbvFields:
 
 
 def trilinear(
-    fields: GnbvFields, grid: GridSpec, x: Float[Array, "R 3"], with_gradient: bool
+    fields: GnbvFields, grid: Grid, x: Float[Array, "R 3"], with_gradient: bool
 ) -> tuple[Float[Array, "R 2"], Float[Array, "R 3 2"] | None]:
     """Trilinear (p_o, p_s) at world points and, optionally, their gradient (per metre).
 
@@ -51,10 +51,13 @@ def trilinear(
     index is (x - origin) / r + 0.5; clipping both corners into the padding gives 0
     anywhere outside the grid.
     """
+    return _trilinear(fields, jnp.asarray(grid.origin, x.dtype), grid.voxel_size, x, with_gradient)
+
+
+def _trilinear(fields: GnbvFields, origin, voxel_size: float, x, with_gradient: bool):
     dims = fields.values.shape[:3]
     flat = fields.values.reshape(-1, 2)
-    origin = jnp.asarray(grid.origin, x.dtype)
-    u = (x - origin[None]) / grid.voxel_size + 0.5
+    u = (x - origin[None]) / voxel_size + 0.5
     base = jnp.floor(u)
     frac = u - base
     base = base.astype(jnp.int32)
@@ -86,12 +89,13 @@ def trilinear(
         [cy[1] - cy[0], dy_a[0] + fx * (dy_a[1] - dy_a[0]), dz_a[0] + fx * (dz_a[1] - dz_a[0])],
         axis=1,
     )
-    return jax.lax.optimization_barrier((value, grad / grid.voxel_size))
+    return jax.lax.optimization_barrier((value, grad / voxel_size))
 
 
 def _march(
     fields: GnbvFields,
-    grid: GridSpec,
+    origin: Float[Array, " 3"],
+    voxel_size: float,
     position: Float[Array, " 3"],
     rays_world: Float[Array, "R 3"],
     depths: Float[Array, " S"],
@@ -112,7 +116,8 @@ def _march(
 
     def step(carry, depth):
         transmittance, gain, d_log_t, d_gain = carry
-        value, grad = trilinear(fields, grid, position[None] + rays_world * depth, with_gradient)
+        x = position[None] + rays_world * depth
+        value, grad = _trilinear(fields, origin, voxel_size, x, with_gradient)
         keep = 1.0 / (1.0 + jnp.exp(beta * (value[:, 0] - threshold)))  # 1 - alpha
         p_s = jnp.clip(value[:, 1], 0.0, 1.0)
         log_p = jnp.log2(jnp.maximum(p_s, _ENTROPY_EPS))
@@ -134,9 +139,12 @@ def _march(
     return mean, (jnp.sum(d_gain, axis=0) / count if with_gradient else None)
 
 
+# The grid's place (origin) is an argument, not part of the static one: it is a
+# scene's data under jit (traversal.PlacedGrid), and only the voxel size is static.
 @functools.partial(jax.custom_jvp, nondiff_argnums=(0,))
-def _march_loss(grid, fields, position, rays_world, depths, beta, threshold):
-    mean, _ = _march(fields, grid, position, rays_world, depths, beta, threshold, False)
+def _march_loss(voxel_size, origin, fields, position, rays_world, depths, beta, threshold):
+    mean, _ = _march(fields, origin, voxel_size, position, rays_world, depths, beta, threshold,
+                     False)  # fmt: skip
     return -jnp.log(mean + _LOSS_EPS)
 
 
@@ -148,19 +156,19 @@ def _is_symbolic_zero(tangent) -> bool:
     )
 
 
-def _march_loss_jvp(grid, primals, tangents):
-    fields, position, rays_world, depths, beta, threshold = primals
-    for name, t in zip(
-        ("fields", "rays", "depths", "beta", "threshold"), (tangents[0], *tangents[2:]), strict=True
-    ):
+def _march_loss_jvp(voxel_size, primals, tangents):
+    origin, fields, position, rays_world, depths, beta, threshold = primals
+    names = ("grid origin", "fields", "rays", "depths", "beta", "threshold")
+    for name, t in zip(names, (*tangents[:2], *tangents[3:]), strict=True):
         if not _is_symbolic_zero(t):
             raise NotImplementedError(
                 f"gnbv_gain is differentiable w.r.t. the camera position only, not {name}"
             )
-    mean, d_mean = _march(fields, grid, position, rays_world, depths, beta, threshold, True)
+    mean, d_mean = _march(fields, origin, voxel_size, position, rays_world, depths, beta,
+                          threshold, True)  # fmt: skip
     loss = -jnp.log(mean + _LOSS_EPS)
     d_loss = -d_mean / (mean + _LOSS_EPS)
-    t_pos = tangents[1]
+    t_pos = tangents[2]
     t_loss = jnp.zeros_like(loss) if _is_symbolic_zero(t_pos) else jnp.dot(d_loss, t_pos)
     return loss, t_loss
 
@@ -181,7 +189,7 @@ def gnbv_rays(static: StaticConfig, params: Params, ray_stride: int = 0) -> Floa
 
 def gnbv_loss_from_rays(
     fields: GnbvFields,
-    grid: GridSpec,
+    grid: Grid,
     position: Float[Array, " 3"],
     rotation: Float[Array, "3 3"],
     rays_cam: Float[Array, "R 3"],
@@ -196,12 +204,15 @@ def gnbv_loss_from_rays(
         jnp.arange(s, dtype=jnp.float32) / max(s - 1, 1)
     )
     rays_world = rays_cam @ jax.lax.stop_gradient(rotation).T
-    return _march_loss(grid, fields, position, rays_world, depths, beta, opacity_threshold)
+    origin = jnp.asarray(grid.origin, jnp.result_type(position, rays_world, jnp.float32))
+    return _march_loss(
+        grid.voxel_size, origin, fields, position, rays_world, depths, beta, opacity_threshold
+    )
 
 
 def gnbv_gain(
     fields: GnbvFields,
-    grid: GridSpec,
+    grid: Grid,
     position: Float[Array, " 3"],
     target: Float[Array, " 3"],
     static: StaticConfig,

@@ -10,6 +10,14 @@ fixed step budget is spent inside the grid only.
 
 Everything is for one ray and written in jnp so it traces and vmaps; the float
 dtype follows the inputs (float32 normally; float64 under ``jax_enable_x64``).
+
+A grid is either a ``GridSpec`` (host side, static: its place folds into the program as
+constants) or a ``PlacedGrid``: a ``GridSpec``'s shape, static, at a place given as data
+(a scene's ``MapFrame``), so that scenes whose map boxes differ only in position share a
+compiled program. Every function here reads the place through ``key_min``, ``origin``
+and ``upper`` and the shape through ``dims``, ``voxel_size`` and ``num_voxels``, so
+either will do; a ``MapFrame`` holds the same float32 numbers the constants would be,
+so both give the same voxels and the same bits.
 """
 
 from __future__ import annotations
@@ -19,7 +27,10 @@ import math
 
 import jax
 import jax.numpy as jnp
+import numpy as np
 from jaxtyping import Array, Bool, Float, Int
+
+from gsnbv_jax.types import MapFrame
 
 # Snapping tolerance in voxels: a map-box coordinate within this of a voxel boundary
 # is on it (-0.21 / 0.003 is -70.00000000000001 in binary floating point).
@@ -77,24 +88,72 @@ def grid_spec(map_min, map_max, voxel_size: float) -> GridSpec:
     return GridSpec(origin=tuple(k * r for k in lo), dims=dims, voxel_size=r)
 
 
+@jax.tree_util.register_dataclass
+@dataclasses.dataclass(frozen=True)
+class PlacedGrid:
+    """A grid's shape (static) at a place given as data: what a trial maps on.
+
+    ``key_min``, ``origin`` and ``upper`` are a ``MapFrame``'s arrays (traced under jit);
+    ``dims`` and ``voxel_size`` are static, as every array shape depends on them.
+    """
+
+    key_min: Int[Array, " 3"]
+    origin: Float[Array, " 3"]
+    upper: Float[Array, " 3"]
+    dims: tuple[int, int, int] = dataclasses.field(metadata={"static": True})
+    voxel_size: float = dataclasses.field(metadata={"static": True})
+
+    @property
+    def num_voxels(self) -> int:
+        return self.dims[0] * self.dims[1] * self.dims[2]
+
+
+def map_frame(grid: GridSpec) -> MapFrame:
+    """A host grid's place as data (numpy): the float32 numbers its constants become.
+
+    ``jnp.asarray(grid.origin, float32)`` rounds the float64 ``k * r`` once; so does
+    ``np.float32`` here. ``float32(k) * float32(r)`` would round twice and can differ in
+    the last bit, which is why the place is computed here, not from the key in a trace.
+    """
+    return MapFrame(
+        key_min=np.asarray(grid.key_min, np.int32),
+        origin=np.asarray(grid.origin, np.float32),
+        upper=np.asarray(grid.upper, np.float32),
+    )
+
+
+def place(grid: GridSpec, frame: MapFrame) -> PlacedGrid:
+    """``grid``'s shape at ``frame``'s place (arrays as given: traced inside a trace)."""
+    return PlacedGrid(
+        key_min=frame.key_min,
+        origin=frame.origin,
+        upper=frame.upper,
+        dims=grid.dims,
+        voxel_size=grid.voxel_size,
+    )
+
+
+Grid = GridSpec | PlacedGrid  # what the functions below take
+
+
 def _trailing(vector: Array, ndim: int) -> Array:
     """A per-axis vector shaped to broadcast against (..., 3) of rank ``ndim``."""
     return vector.reshape((1,) * (ndim - 1) + vector.shape)
 
 
-def point_keys(grid: GridSpec, points: Float[Array, "... 3"]) -> Int[Array, "... 3"]:
+def point_keys(grid: Grid, points: Float[Array, "... 3"]) -> Int[Array, "... 3"]:
     """Grid-relative voxel index of world points (may lie outside [0, dims))."""
     inv_r = 1.0 / grid.voxel_size
     absolute = jnp.floor(points * jnp.asarray(inv_r, points.dtype)).astype(jnp.int32)
     return absolute - _trailing(jnp.asarray(grid.key_min, jnp.int32), absolute.ndim)
 
 
-def in_grid(grid: GridSpec, keys: Int[Array, "... 3"]) -> Bool[Array, " ..."]:
+def in_grid(grid: Grid, keys: Int[Array, "... 3"]) -> Bool[Array, " ..."]:
     dims = _trailing(jnp.asarray(grid.dims, jnp.int32), keys.ndim)
     return jnp.all((keys >= 0) & (keys < dims), axis=-1)
 
 
-def linear_index(grid: GridSpec, keys: Int[Array, "... 3"]) -> Int[Array, " ..."]:
+def linear_index(grid: Grid, keys: Int[Array, "... 3"]) -> Int[Array, " ..."]:
     """Row-major (x, y, z) linear index; ``grid.num_voxels`` (out of bounds) outside."""
     x, y, z = keys[..., 0], keys[..., 1], keys[..., 2]
     lin = (x * grid.dims[1] + y) * grid.dims[2] + z
@@ -121,7 +180,7 @@ class RayWalk:
     active: Bool[Array, ""]  # the current voxel belongs to the ray
 
 
-def ray_start(grid: GridSpec, start: Float[Array, " 3"], end: Float[Array, " 3"]) -> RayWalk:
+def ray_start(grid: Grid, start: Float[Array, " 3"], end: Float[Array, " 3"]) -> RayWalk:
     """Set up the DDA for the segment start -> end, positioned at its first grid voxel."""
     dtype = jnp.result_type(start, end, jnp.float32)
     start, end = jnp.asarray(start, dtype), jnp.asarray(end, dtype)
@@ -172,12 +231,12 @@ def ray_start(grid: GridSpec, start: Float[Array, " 3"], end: Float[Array, " 3"]
     )
 
 
-def start_walks(grid: GridSpec, starts: Float[Array, "R 3"], ends: Float[Array, "R 3"]) -> RayWalk:
+def start_walks(grid: Grid, starts: Float[Array, "R 3"], ends: Float[Array, "R 3"]) -> RayWalk:
     """``ray_start`` of every segment: a batch of walks, fields of shape (R,)."""
     return jax.vmap(lambda s, e: ray_start(grid, s, e))(starts, ends)
 
 
-def ray_advance(grid: GridSpec, walk: RayWalk) -> RayWalk:
+def ray_advance(grid: Grid, walk: RayWalk) -> RayWalk:
     """Step into the next voxel along the axis whose wall is nearest (OctoMap's order)."""
     tx, ty, tz = walk.t_max
     # OctoMap: tMax[0] < tMax[1] ? (tMax[0] < tMax[2] ? 0 : 2) : (tMax[1] < tMax[2] ? 1 : 2)
@@ -200,7 +259,7 @@ def ray_advance(grid: GridSpec, walk: RayWalk) -> RayWalk:
 
 
 def ray_voxels(
-    grid: GridSpec, start: Float[Array, " 3"], end: Float[Array, " 3"], max_steps: int
+    grid: Grid, start: Float[Array, " 3"], end: Float[Array, " 3"], max_steps: int
 ) -> tuple[Int[Array, "S 3"], Bool[Array, " S"]]:
     """Grid voxels the segment start -> end passes through, in order (S = max_steps).
 
@@ -217,7 +276,7 @@ def ray_voxels(
 
 
 def ray_linear_indices(
-    grid: GridSpec, start: Float[Array, " 3"], end: Float[Array, " 3"], max_steps: int
+    grid: Grid, start: Float[Array, " 3"], end: Float[Array, " 3"], max_steps: int
 ) -> Int[Array, " S"]:
     """``ray_voxels`` as linear indices, ``grid.num_voxels`` where invalid (for mode='drop')."""
     keys, valid = ray_voxels(grid, start, end, max_steps)

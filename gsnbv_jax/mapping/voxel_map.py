@@ -1,6 +1,7 @@
 """The semantic voxel map of SPEC §4: init, the per-frame update, entropy, ROI.
 
-A dense grid on OctoMap's keying (``traversal.GridSpec``), stored as a struct of
+A dense grid on OctoMap's keying (``traversal.GridSpec`` or, placed by a scene's
+``MapFrame``, ``traversal.PlacedGrid``), stored as a struct of
 arrays: occupancy log-odds (float32), semantic class (uint8) and semantic
 confidence (float32) per voxel; ≈ 9 bytes a voxel, 54 MB at 3 mm. The ROI is kept
 as its box, and membership is derived from the voxel centres.
@@ -24,7 +25,7 @@ from jaxtyping import Array, Bool, Float, Int, UInt8
 from gsnbv_jax import camera
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.mapping import walks
-from gsnbv_jax.mapping.traversal import GridSpec, linear_index, point_keys
+from gsnbv_jax.mapping.traversal import Grid, linear_index, point_keys
 from gsnbv_jax.types import AVOCADO, BACKGROUND, PEDUNCLE, UNKNOWN, Pose
 
 # Observation code of a hit: (quantised confidence << CLASS_BITS) | class, compared
@@ -51,36 +52,36 @@ class VoxelMap:
 
 
 def axis_centers(
-    grid: GridSpec,
+    grid: Grid,
 ) -> tuple[Float[Array, " X"], Float[Array, " Y"], Float[Array, " Z"]]:
     """World coordinate of the voxel centres along each axis."""
     r = grid.voxel_size
-    return tuple(
-        (jnp.arange(n, dtype=jnp.float32) + (k + 0.5)) * r
-        for k, n in zip(grid.key_min, grid.dims, strict=True)
-    )
+    # float32(k) + 0.5 is exact for |k| < 2**22, as float32(k + 0.5) is: the same
+    # numbers whether the key is a constant (GridSpec) or data (PlacedGrid).
+    first = jnp.asarray(grid.key_min, jnp.int32).astype(jnp.float32) + 0.5
+    return tuple((jnp.arange(n, dtype=jnp.float32) + first[i]) * r for i, n in enumerate(grid.dims))
 
 
-def voxel_centers(grid: GridSpec) -> Float[Array, "X Y Z 3"]:
+def voxel_centers(grid: Grid) -> Float[Array, "X Y Z 3"]:
     """World centre of every voxel (12 bytes a voxel: for small grids and tests)."""
     cx, cy, cz = axis_centers(grid)
     return jnp.stack(jnp.meshgrid(cx, cy, cz, indexing="ij"), axis=-1)
 
 
 def _roi_mask(
-    grid: GridSpec, center: Float[Array, " 3"], size: Float[Array, " 3"]
+    grid: Grid, center: Float[Array, " 3"], size: Float[Array, " 3"]
 ) -> Bool[Array, "X Y Z"]:
     # Per axis, then an outer AND: no (X, Y, Z, 3) temporary.
     inside = [jnp.abs(c - center[i]) <= 0.5 * size[i] for i, c in enumerate(axis_centers(grid))]
     return inside[0][:, None, None] & inside[1][None, :, None] & inside[2][None, None, :]
 
 
-def in_roi(grid: GridSpec, vmap_: VoxelMap) -> Bool[Array, "X Y Z"]:
+def in_roi(grid: Grid, vmap_: VoxelMap) -> Bool[Array, "X Y Z"]:
     """Voxels whose centre lies in the ROI box (closed box)."""
     return _roi_mask(grid, vmap_.roi_center, vmap_.roi_size)
 
 
-def init_map(grid: GridSpec, roi_center: Float[Array, " 3"], params: Params) -> VoxelMap:
+def init_map(grid: Grid, roi_center: Float[Array, " 3"], params: Params) -> VoxelMap:
     """An unobserved map: log-odds 0, class unknown, ROI confidence 0.5, elsewhere 1e-7."""
     roi_center = jnp.asarray(roi_center, jnp.float32)
     roi_size = jnp.broadcast_to(jnp.asarray(params.roi_size, jnp.float32), (3,))
@@ -134,7 +135,7 @@ def ray_segments(
 
 
 def frame_observations(
-    grid: GridSpec,
+    grid: Grid,
     depth: Float[Array, "H W"],
     pixel_class: Int[Array, "H W"],
     pixel_confidence: Float[Array, "H W"],
@@ -175,7 +176,7 @@ def update_map(
     pose: Pose,
     static: StaticConfig,
     params: Params,
-    grid: GridSpec,
+    grid: Grid,
 ) -> VoxelMap:
     """Integrate one frame: occupancy log-odds and semantic max-fusion, once per voxel.
 

@@ -17,7 +17,7 @@ from jaxtyping import Array, Bool, Float
 from gsnbv_jax.backend import use_pallas
 from gsnbv_jax.config import StaticConfig
 from gsnbv_jax.mapping import walks_pallas
-from gsnbv_jax.mapping.traversal import GridSpec, ray_advance, ray_start, start_walks
+from gsnbv_jax.mapping.traversal import Grid, ray_advance, ray_start, start_walks
 
 STEP_BLOCK = 32  # voxels walked between checks for rays still running (speed only)
 # TODO(config): StaticConfig.los_steps_per_chunk. The line-of-sight walk checks after
@@ -25,7 +25,7 @@ STEP_BLOCK = 32  # voxels walked between checks for rays still running (speed on
 LOS_STEPS_PER_CHUNK = 32
 
 
-def los_max_steps(grid: GridSpec) -> int:
+def los_max_steps(grid: Grid) -> int:
     """Voxels a segment can visit inside the grid: a staircase visits <= X + Y + Z - 2.
 
     The traversal clips segments to the grid, so this bound holds for any camera and
@@ -35,7 +35,7 @@ def los_max_steps(grid: GridSpec) -> int:
 
 
 def mark_missed(
-    grid: GridSpec,
+    grid: Grid,
     starts: Float[Array, "R 3"],
     ends: Float[Array, "R 3"],
     static: StaticConfig,
@@ -87,7 +87,7 @@ def mark_missed(
 
 def segment_clear(
     occupied_flat: Bool[Array, " N"],
-    grid: GridSpec,
+    grid: Grid,
     start: Float[Array, " 3"],
     end: Float[Array, " 3"],
     max_steps: int,
@@ -128,7 +128,7 @@ def segment_clear(
 
 def segments_clear(
     occupied_flat: Bool[Array, " N"],
-    grid: GridSpec,
+    grid: Grid,
     start: Float[Array, " 3"],
     ends: Float[Array, "R 3"],
     static: StaticConfig,

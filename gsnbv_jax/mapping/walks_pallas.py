@@ -30,7 +30,7 @@ from jax.experimental.pallas import triton as plgpu
 from jaxtyping import Array, Bool
 
 from gsnbv_jax.backend import interpret_default
-from gsnbv_jax.mapping.traversal import GridSpec, RayWalk, ray_advance
+from gsnbv_jax.mapping.traversal import Grid, RayWalk, ray_advance
 
 BLOCK = 128  # rays per program: one per thread of 4 warps
 
@@ -57,12 +57,12 @@ def _any(mask) -> Array:
     return jnp.max(mask.astype(jnp.int32)) > 0
 
 
-def _linear(grid: GridSpec, key) -> Array:
+def _linear(grid: Grid, key) -> Array:
     return (key[0] * grid.dims[1] + key[1]) * grid.dims[2] + key[2]
 
 
 def mark_missed(
-    grid: GridSpec, walks: RayWalk, max_steps: int, interpret: bool | None = None
+    grid: Grid, walks: RayWalk, max_steps: int, interpret: bool | None = None
 ) -> Bool[Array, " N"]:
     """Voxels any walk passes through (at most ``max_steps`` each), as a flat mask.
 
@@ -102,7 +102,7 @@ def mark_missed(
 
 def segments_clear(
     occupied_flat: Bool[Array, " N"],
-    grid: GridSpec,
+    grid: Grid,
     walks: RayWalk,
     max_steps: int,
     interpret: bool | None = None,

@@ -26,6 +26,7 @@ from jaxtyping import Array, Bool, Float, Int
 
 from gsnbv_jax import config, geometry
 from gsnbv_jax.config import Config, Params, StaticConfig
+from gsnbv_jax.mapping import traversal
 from gsnbv_jax.mapping.traversal import GridSpec
 from gsnbv_jax.mapping.voxel_map import VoxelMap
 from gsnbv_jax.perception import detector
@@ -51,11 +52,22 @@ CANDIDATE_STATUS = ("empty", "queued", "chosen", "unreachable", "similar", "low_
 
 @dataclasses.dataclass(frozen=True)
 class PlanContext:
-    """What every planner call shares and that never changes within a batch."""
+    """What every planner call shares and that never changes within a batch.
+
+    ``grid`` is the batch's grid shape (voxel counts and size) at the place of the scene
+    the context was made from; the scenes of a batch may lie elsewhere (their
+    ``map_frame``), so a planner reads the grid of the scene at hand with ``grid_of``."""
 
     static: StaticConfig
     grid: GridSpec
     arm: Arm
+
+    def grid_of(self, scene: Scene) -> traversal.Grid:
+        """The grid ``scene`` is mapped on: this shape at the scene's place (its
+        ``map_frame``: data under jit), or ``grid`` itself for a scene as loaded."""
+        if scene.map_frame is None:
+            return self.grid
+        return traversal.place(self.grid, scene.map_frame)
 
 
 class Observation(NamedTuple):

@@ -91,11 +91,12 @@ def make(ctx: base.PlanContext) -> base.Planner:
         first = obs.first_fruit.position
         target = clamp_target(obs.fruit.position, first, params)
         fields = march.gnbv_fields(vmap_)
+        grid = ctx.grid_of(obs.scene)
 
         def loss(p):
             return march.gnbv_gain(
                 fields,
-                ctx.grid,
+                grid,
                 p,
                 target,
                 static,

@@ -236,7 +236,8 @@ def make(ctx: base.PlanContext) -> base.Planner:
     ):
         del key  # GS-NBV is deterministic given the observation
         ring = ring_samples(ctx, obs, params)
-        targets = visibility.semantic_targets(vmap_, ctx.grid, static)
+        grid = ctx.grid_of(obs.scene)
+        targets = visibility.semantic_targets(vmap_, grid, static)
         blocking = voxel_map.occupied(vmap_)
         current = obs.pose.position
         # The current camera joins the history (visited viewpoints count as sampled).
@@ -272,7 +273,7 @@ def make(ctx: base.PlanContext) -> base.Planner:
             )
             gains = jax.vmap(
                 lambda p, r: visibility.semantic_gain(
-                    targets, blocking, ctx.grid, Pose(p, r), static, params
+                    targets, blocking, grid, Pose(p, r), static, params
                 )
             )(positions, rotations)
             # The paper discards nothing for its gain; the authors' code keeps G > g_min

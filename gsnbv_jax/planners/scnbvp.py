@@ -61,9 +61,11 @@ def background_blocking(vmap_: VoxelMap) -> Bool[Array, " N"]:
     return (voxel_map.occupied(vmap_) & (vmap_.semantic_class == BACKGROUND)).reshape(-1)
 
 
-def shielding(blocking_flat, ctx, targets, position) -> Float[Array, ""]:
-    """SC(v): fraction of ROI points whose line of sight from v is blocked."""
-    clear = walks.segments_clear(blocking_flat, ctx.grid, position, targets, ctx.static)
+def shielding(blocking_flat, ctx, targets, position, grid=None) -> Float[Array, ""]:
+    """SC(v): fraction of ROI points whose line of sight from v is blocked, on ``grid``
+    (the scene's: ``ctx.grid_of``; None: the context's own)."""
+    grid = ctx.grid if grid is None else grid
+    clear = walks.segments_clear(blocking_flat, grid, position, targets, ctx.static)
     return 1.0 - jnp.mean(clear.astype(jnp.float32))
 
 
@@ -194,8 +196,9 @@ def make(ctx: base.PlanContext) -> base.Planner:
         cand_l, ok_l = first_reachable(ctx, pool_l, obs, q_point, per_sphere, params)
         positions = jnp.concatenate([cand_g, cand_l])
         ok = jnp.concatenate([ok_g, ok_l])
-        sc_now = shielding(blocking, ctx, targets, obs.pose.position)
-        sc = jax.vmap(lambda p: shielding(blocking, ctx, targets, p))(positions)
+        grid = ctx.grid_of(obs.scene)
+        sc_now = shielding(blocking, ctx, targets, obs.pose.position, grid)
+        sc = jax.vmap(lambda p: shielding(blocking, ctx, targets, p, grid))(positions)
         utility = (sc_now - sc) * base.motion_factor(
             positions, obs.pose.position, params.scnbvp.motion_lambda
         )

@@ -29,7 +29,7 @@ from gsnbv_jax.mapping.traversal import grid_spec
 from gsnbv_jax.planners.base import CAND_EMPTY
 from gsnbv_jax.sim import scene as scene_mod
 from gsnbv_jax.sim.scene import LoadedScene
-from gsnbv_jax.sim.stack import check_same_frame, stacked_scenes
+from gsnbv_jax.sim.stack import stacked_scenes
 from gsnbv_jax.study import (
     compile_cache,
     estimate,
@@ -186,7 +186,8 @@ def rows_of_chunk(spec, items, scenes, result, log) -> tuple[list[dict], list[di
 
 @dataclasses.dataclass
 class Group:
-    """Points sharing their static values: one context, one compiled call."""
+    """Points sharing their static values and scenes sharing their grid's shape and arm
+    base (``trial.frame_key``): one context, one compiled call."""
 
     index: int
     label: str
@@ -197,42 +198,75 @@ class Group:
     params: object  # stacked Params, one row per point
     items: list[Item]  # this group's items still to run
     batch: list[runner.BatchItem]
+    scene_ids: list[int] = dataclasses.field(default_factory=list)  # its scenes, by index
+    frame: dict = dataclasses.field(default_factory=dict)  # their grid dims and arm base
+
+
+def frame_groups(static, scenes: list[RunScene]) -> list[tuple[dict, list[int]]]:
+    """The scenes by ``trial.frame_key`` at ``static``'s voxel size, in the order of their
+    first scene: ({"grid": voxel counts, "arm_base": ...}, scene indices) each. A group's
+    map boxes may lie anywhere: their place is data of one compiled program."""
+    by_key: dict[tuple, list[int]] = {}
+    for i, sc in enumerate(scenes):
+        by_key.setdefault(trial.frame_key(static, sc.loaded.scene), []).append(i)
+    return [({"grid": list(k[0]), "arm_base": list(k[1])}, ids) for k, ids in by_key.items()]
+
+
+def frame_label(frame: dict, frames: list[dict]) -> str:
+    """A scene group's name among ``frames``: its grid, and its arm base where theirs differ."""
+    label = "x".join(str(n) for n in frame["grid"])
+    if len({tuple(f["arm_base"]) for f in frames}) > 1:
+        label += " base (" + ", ".join(f"{v:.3f}" for v in frame["arm_base"]) + ")"
+    return f"grid {label}"
 
 
 def make_groups(spec: SweepSpec, scenes: list[RunScene], todo: list[Item]) -> list[Group]:
+    """One group a (static values, scene frame) pair with items to run, numbered over all
+    pairs, so that a group keeps its number when a resumed run has less to do."""
     by_key: dict[tuple, list[int]] = {}
     for point in spec.points:
         by_key.setdefault(spec.group_key(point), []).append(point.index)
-    groups = []
-    for gi, (key, point_ids) in enumerate(by_key.items()):
-        in_group = set(point_ids)
-        mine = [it for it in todo if it.point in in_group]
-        if not mine:
-            continue
-        local = {p: k for k, p in enumerate(point_ids)}
+    groups, index = [], 0
+    for key, point_ids in by_key.items():
         static = spec.static_for(spec.points[point_ids[0]])
-        planner = key[0]
-        same_planner = sum(k[0] == planner for k in by_key)
-        label = planner if same_planner == 1 else f"{planner} {dict(key[1])}"
-        groups.append(
-            Group(
-                index=gi,
-                label=label,
-                planner=planner,
-                point_ids=point_ids,
-                static=dict(key[1]),
-                ctx=trial.make_context(static, scenes[0].loaded.scene),
-                params=runner.stack([spec.params_for(spec.points[p]) for p in point_ids]),
-                items=mine,
-                batch=[
-                    runner.BatchItem(
-                        it.seed, it.scene, local[it.point], scenes[it.scene].loaded.stream
-                    )
-                    for it in mine
-                ],
-            )
-        )
+        same_planner = sum(k[0] == key[0] for k in by_key)
+        label = key[0] if same_planner == 1 else f"{key[0]} {dict(key[1])}"
+        frames = frame_groups(static, scenes)
+        for frame, scene_ids in frames:
+            if len(frames) > 1:
+                label_f = f"{label} [{frame_label(frame, [f for f, _ in frames])}]"
+            else:
+                label_f = label
+            group = _group(spec, scenes, todo, key, point_ids, scene_ids, index, label_f)
+            index += 1
+            if group is not None:
+                groups.append(dataclasses.replace(group, frame=frame))
     return groups
+
+
+def _group(spec, scenes, todo, key, point_ids, scene_ids, index, label) -> Group | None:
+    """The group of points ``point_ids`` on scenes ``scene_ids`` (None: nothing to run)."""
+    in_group, on_scenes = set(point_ids), set(scene_ids)
+    mine = [it for it in todo if it.point in in_group and it.scene in on_scenes]
+    if not mine:
+        return None
+    local = {p: k for k, p in enumerate(point_ids)}
+    static = spec.static_for(spec.points[point_ids[0]])
+    return Group(
+        index=index,
+        label=label,
+        planner=key[0],
+        point_ids=point_ids,
+        static=dict(key[1]),
+        ctx=trial.make_context(static, scenes[scene_ids[0]].loaded.scene),
+        params=runner.stack([spec.params_for(spec.points[p]) for p in point_ids]),
+        items=mine,
+        batch=[
+            runner.BatchItem(it.seed, it.scene, local[it.point], scenes[it.scene].loaded.stream)
+            for it in mine
+        ],
+        scene_ids=scene_ids,
+    )
 
 
 class Status:
@@ -336,16 +370,20 @@ def run(
 ) -> dict:
     """Run what is left of ``spec`` in ``out_dir``; returns {"ran": n, "manifest": ...}.
 
-    Every input is checked (scenes loaded, same frame) before the folder is claimed.
+    Every input is checked (scenes loaded, every map small enough) before the folder is
+    claimed. Scenes of different grid shapes or arm bases run in groups of their own
+    (``frame_groups``), each compiled once.
     """
     if chunk_size < 0:
         raise ValueError(f"--chunk must be >= 0 (0 = automatic), got {chunk_size}")
     out_dir = pathlib.Path(out_dir)
     scenes = load_scenes(spec, out_dir, log)
-    check_same_frame([s.loaded for s in scenes])
-    first = scenes[0].loaded.scene
     for voxel_size in {spec.static_for(p).voxel_size for p in spec.points}:
-        grid_spec(first.map_min, first.map_max, voxel_size)  # refuses a map too big to hold
+        for sc in scenes:  # refuses a map too big to hold
+            try:
+                grid_spec(sc.loaded.scene.map_min, sc.loaded.scene.map_max, voxel_size)
+            except ValueError as err:
+                raise ValueError(f"scene {sc.loaded.name}: {err}") from None
     spec_file = "sweep.toml" if spec.kind == "sweep" else "study.json"
     if jax.process_index() == 0:  # one writer
         folder.prepare_folder(spec, text, spec_file, out_dir, force)
@@ -463,7 +501,8 @@ def _run_todo(spec, scenes, todo, out_dir, chunk_size, time_stages, total, progr
         if stages:
             stage_times = _time_stages(pool, status)
             for group, record in zip(groups, session["groups"], strict=True):
-                record["stage_times"] = stage_times[group.label]
+                if group.label in stage_times:
+                    record["stage_times"] = stage_times[group.label]
     finally:
         pool.abandon()  # a no-op once every job is done; else (an error) none is joined
     _finish_session(spec, out_dir, session, t0)
@@ -475,9 +514,13 @@ STAGE_SET = ("stages", "set")  # the pool's key of the job that lays out Table I
 def _submit_stages(groups: list[Group], stacked, pool: workers.Pool) -> None:
     """Queue Table II's programs for every group's planner on the first scene behind the
     trials' compiles: a job that traces them (``timing.StageSet``) and queues their
-    compiles, so that the main thread goes on to wait (and to show the count)."""
+    compiles, so that the main thread goes on to wait (and to show the count). Only the
+    groups of the first scene's grid and arm are timed (the stage programs map on the
+    context's own grid; Table II is a planner's, not a scene's)."""
     first_scene = jax.tree.map(lambda a: a[0], stacked)
-    planners = {g.label: (g.ctx, jax.tree.map(lambda a: a[0], g.params)) for g in groups}
+    planners = {
+        g.label: (g.ctx, jax.tree.map(lambda a: a[0], g.params)) for g in groups if 0 in g.scene_ids
+    }
 
     def lay_out():
         stage_set = timing.StageSet(planners, first_scene)
@@ -581,6 +624,8 @@ def _run_group(spec, scenes, stacked, group, out_dir, chunk_size, total, progres
         "label": group.label,
         "planner": group.planner,
         "static": group.static,
+        **group.frame,  # the scenes' grid (voxel counts) and arm base
+        "scenes": [scenes[i].loaded.name for i in group.scene_ids],
         "points": len(group.point_ids),
         **_merged(timings, run_s),
         "streams": len(parts),
@@ -676,6 +721,7 @@ def write_manifest(spec, out_dir, scenes, command: str, n_trials: int) -> dict:
             if s.path is not None
         },
         trials=n_trials,
+        scene_groups=scene_groups_of(spec, scenes),
         static_groups=len(
             {(g["planner"], json.dumps(g["static"], sort_keys=True)) for g in groups}
         ),
@@ -704,6 +750,21 @@ def write_manifest(spec, out_dir, scenes, command: str, n_trials: int) -> dict:
     )
     io.write_json(out_dir / "manifest.json", manifest)
     return manifest
+
+
+def scene_groups_of(spec: SweepSpec, scenes: list[RunScene]) -> list[dict]:
+    """How the scenes were grouped: per voxel size of the run, each group of scenes that
+    share a grid shape and an arm base (one context and compile per planner group)."""
+    statics: dict[float, object] = {}
+    for point in spec.points:
+        static = spec.static_for(point)
+        statics.setdefault(static.voxel_size, static)
+    out = []
+    for voxel_size, static in statics.items():
+        for frame, ids in frame_groups(static, scenes):
+            names = [scenes[i].loaded.name for i in ids]
+            out.append({"voxel_size": voxel_size, **frame, "scenes": names})
+    return out
 
 
 def run_commit(sessions: list[dict]) -> dict:

@@ -1,0 +1,172 @@
+"""Scenes whose map boxes lie in different places share one compiled batch (issue 25 item 5).
+
+The scenes are paper group 1's MJCF with its map box and everything in it (tree, fruit,
+canopy box, first camera) moved by a few cm, the ground and the arm left where they are.
+The grid's place is data (``Scene.map_frame``), its voxel counts static: scenes of one
+shape run in one compile, each giving the bits it gives in a batch of its own; scenes of
+other voxel counts are grouped apart.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import pathlib
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+from gsnbv_jax import runner, trial
+from gsnbv_jax.mapping import line_of_sight as visibility
+from gsnbv_jax.mapping import march, traversal, voxel_map
+from gsnbv_jax.planners import base
+from gsnbv_jax.sim import scene as scene_mod
+from gsnbv_jax.sim.stack import stacked_scenes
+from gsnbv_jax.study import run as study_run
+from gsnbv_jax.types import AVOCADO, BACKGROUND, Pose
+
+SMALL = dict(max_iterations=2, ik_iterations=30, ik_restarts=4, scnbvp_pool=16)
+# Moves that keep the 6 mm grid at 71 x 76 x 141 voxels (none is a whole number of voxels
+# on every axis), so the three scenes share one shape at three places.
+MOVES = ((0.017, 0.023, 0.011), (-0.021, -0.013, 0.029), (-0.05, 0.02, -0.01))
+
+
+def moved_xml(dx: float, dy: float, dz: float, map_half: str | None = None) -> str:
+    """Paper group 1 with everything but the ground and the light inside a body at
+    (dx, dy, dz); ``map_half``: another half-size for the map box."""
+    text = scene_mod.paper_scene_path(1).read_text()
+    head, rest = text.split('    <geom name="pot"', 1)
+    inner, tail = rest.split("  </worldbody>", 1)
+    inner = '    <geom name="pot"' + inner
+    if map_half is not None:
+        inner = inner.replace('size="0.21 0.225 0.42"', f'size="{map_half}"', 1)
+    body = f'    <body name="moved" pos="{dx} {dy} {dz}">\n{inner}    </body>\n'
+    return head + body + "  </worldbody>" + tail
+
+
+def write_scene(folder: pathlib.Path, name: str, *args, **kwargs) -> pathlib.Path:
+    path = folder / f"{name}.xml"
+    path.write_text(moved_xml(*args, **kwargs))
+    return path
+
+
+@pytest.fixture(scope="module")
+def moved(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("moved")
+    return [scene_mod.load_scene(write_scene(folder, f"m{i}", *m)) for i, m in enumerate(MOVES)]
+
+
+def assert_same(a, b) -> None:
+    """Every leaf of two (TrialResult, ViewLog) pairs equal, NaN where NaN."""
+    paths = jax.tree_util.tree_flatten_with_path(a)[0]
+    for (path, x), y in zip(paths, jax.tree.leaves(b), strict=True):
+        np.testing.assert_array_equal(
+            np.asarray(x), np.asarray(y), err_msg=jax.tree_util.keystr(path)
+        )
+
+
+def test_moved_scenes_run_in_one_compile_each_as_it_runs_alone(moved, monkeypatch):
+    cfg = base.preset("quick", planner="gsnbv", **SMALL)
+    ctx = trial.make_context(cfg.static, moved[0].scene)
+    keys = {trial.frame_key(cfg.static, s.scene) for s in moved}
+    assert len(keys) == 1, keys  # one grid shape, one arm base ...
+    bound = trial.bind_scenes(ctx, stacked_scenes(moved))
+    assert len({tuple(k) for k in np.asarray(bound.map_frame.key_min)}) == len(
+        moved
+    )  # ... 3 places
+    compiles = []
+    real = runner.compile_lowered
+    monkeypatch.setattr(runner, "compile_lowered", lambda *a: compiles.append(1) or real(*a))
+    params = runner.stack([cfg.params])
+    items = [runner.BatchItem(0, i, 0, s.stream) for i, s in enumerate(moved)]
+    batch = runner.run_trials(ctx, stacked_scenes(moved), params, items, chunk_size=2)[:2]
+    assert len(compiles) == 1
+    # Alone: each scene the only one of its stack, on the same slots. One program serves
+    # the three (same shapes), which is the point: the place is data.
+    alone = [stacked_scenes([s]) for s in moved]
+    first = [runner.BatchItem(0, 0, 0, moved[0].stream)]
+    compiled = runner.compile_trials(ctx, alone[0], params, first, chunk_size=2)
+    for i, scene in enumerate(moved):
+        one = [runner.BatchItem(0, 0, 0, scene.stream)]
+        got = runner.run_trials(ctx, alone[i], params, one, chunk_size=2, compiled=compiled)
+        assert_same(jax.tree.map(lambda a, i=i: a[i : i + 1], batch), got[:2])
+    assert len(compiles) == 2
+    assert np.asarray(batch[1].taken).sum() > len(moved)  # the trials went past view 0
+
+
+def test_a_scene_of_another_shape_is_refused_by_the_batch(moved, tmp_path):
+    cfg = base.preset("quick", planner="gsnbv", **SMALL)
+    ctx = trial.make_context(cfg.static, moved[0].scene)
+    other = scene_mod.load_scene(write_scene(tmp_path, "wide", 0.0, 0.0, 0.0, "0.24 0.225 0.42"))
+    stacked = stacked_scenes([*moved, other])
+    trial.bind_scenes(ctx, stacked, used=[0, 1, 2])  # the others are not checked
+    with pytest.raises(ValueError, match=r"scene 3: its grid is \(80, 76, 141\) voxels"):
+        trial.bind_scenes(ctx, stacked, used=[0, 3])
+
+
+def test_scenes_are_grouped_by_voxel_counts_and_arm_base(moved, tmp_path):
+    cfg = base.preset("quick", planner="gsnbv")
+    paper = scene_mod.load_paper_scene(1)  # 70 voxels across: its box lies on voxel walls
+    wide = scene_mod.load_scene(write_scene(tmp_path, "wide", 0.0, 0.0, 0.0, "0.24 0.225 0.42"))
+    based = dataclasses.replace(
+        moved[1], scene=dataclasses.replace(moved[1].scene, arm_base=jnp.asarray([0.0, 0.1, 0.0]))
+    )
+    order = [moved[0], paper, moved[1], wide, moved[2], based]
+    scenes = [study_run.RunScene(s, None, None) for s in order]
+    groups = study_run.frame_groups(cfg.static, scenes)
+    assert [ids for _, ids in groups] == [[0, 2, 4], [1], [3], [5]]
+    assert [f["grid"] for f, _ in groups] == [[71, 76, 141], [70, 76, 141], [80, 76, 141]] + [
+        [71, 76, 141]
+    ]
+    assert groups[3][0]["arm_base"] == [0.0, pytest.approx(0.1), 0.0]
+    labels = [study_run.frame_label(f, [g for g, _ in groups]) for f, _ in groups]
+    assert len(set(labels)) == 4 and labels[0].startswith("grid 71x76x141 base (")
+
+
+def _segments(grid, seed: int):
+    """Random segments with ends in and around a grid."""
+    rng = np.random.default_rng(seed)
+    lo, hi = np.asarray(grid.origin), np.asarray(grid.upper)
+    pts = rng.uniform(lo - 0.05, hi + 0.05, size=(64, 3)).astype(np.float32)
+    return jnp.asarray(pts[:32]), jnp.asarray(pts[32:])
+
+
+@pytest.mark.parametrize("move", [MOVES[0], (0.0, 0.0, 0.0)], ids=["moved", "paper"])
+def test_a_placed_grid_gives_the_static_grids_bits(move, tmp_path):
+    """A frame's map update, its semantic targets and gain, and GNBV's march (value and
+    gradient) on a grid placed by data give the bits of the same grid as constants, each
+    jitted under vmap as in a trial: the place as data changes what is compiled only."""
+    loaded = scene_mod.load_scene(write_scene(tmp_path, "s", *move))
+    cfg = base.preset("quick")
+    static, params, scene = cfg.static, cfg.params, loaded.scene
+    spec = traversal.grid_spec(scene.map_min, scene.map_max, static.voxel_size)
+    frame = jax.tree.map(lambda a: jnp.asarray(a)[None], traversal.map_frame(spec))
+    starts, ends = _segments(spec, 0)
+    pose = scene.initial_pose
+    size = static.image_size
+    depth = jnp.full((size, size), 0.26, jnp.float32).at[:, : size // 4].set(jnp.inf)
+    cls = jnp.where(jnp.arange(size)[None, :] > size // 2, AVOCADO, BACKGROUND)
+    cls = jnp.broadcast_to(cls, (size, size)).astype(jnp.int32)
+    conf = jnp.full((size, size), 0.8, jnp.float32)
+
+    def work(grid):
+        walked = jax.vmap(lambda s, e: traversal.ray_linear_indices(grid, s, e, 64))(starts, ends)
+        vmap_ = voxel_map.init_map(grid, scene.fruit_position, params)
+        vmap_ = voxel_map.update_map(vmap_, depth, cls, conf, pose, static, params, grid)
+        occupied = voxel_map.occupied(vmap_)
+        targets = visibility.semantic_targets(vmap_, grid, static, capacity=64)
+        away = Pose(pose.position + jnp.asarray([0.0, -0.05, 0.02]), pose.rotation)
+        gain = visibility.semantic_gain(targets, occupied, grid, away, static, params)
+        fields = march.gnbv_fields(vmap_)
+        loss, grad = jax.value_and_grad(
+            lambda p: march.gnbv_gain(
+                fields, grid, p, scene.fruit_position, static, params, 20.0, 0.5, 8
+            )  # fmt: skip
+        )(away.position)
+        return walked, vmap_, targets, gain, loss, grad
+
+    constant = jax.jit(jax.vmap(lambda _: work(spec)))(jnp.zeros(1))
+    placed = jax.jit(jax.vmap(lambda f: work(traversal.place(spec, f))))(frame)
+    assert_same(constant, placed)
+    assert int(constant[2].count[0]) > 0 and float(constant[3][0]) > 0  # the gain saw targets
