@@ -10,6 +10,7 @@ other voxel counts are grouped apart.
 from __future__ import annotations
 
 import dataclasses
+import json
 import pathlib
 
 import jax
@@ -17,19 +18,24 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 
-from gsnbv_jax import runner, trial
+from gsnbv_jax import cli, runner, trial
 from gsnbv_jax.mapping import line_of_sight as visibility
 from gsnbv_jax.mapping import march, traversal, voxel_map
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import scene as scene_mod
 from gsnbv_jax.sim.stack import stacked_scenes
 from gsnbv_jax.study import run as study_run
+from gsnbv_jax.study import spec as study_spec
 from gsnbv_jax.types import AVOCADO, BACKGROUND, Pose
 
 SMALL = dict(max_iterations=2, ik_iterations=30, ik_restarts=4, scnbvp_pool=16)
 # Moves that keep the 6 mm grid at 71 x 76 x 141 voxels (none is a whole number of voxels
 # on every axis), so the three scenes share one shape at three places.
 MOVES = ((0.017, 0.023, 0.011), (-0.021, -0.013, 0.029), (-0.05, 0.02, -0.01))
+# Three more of the same kind: six hand-made scenes at six places, one shape (the issue's
+# acceptance: ``gsnbv bench --scene DIR`` on them runs with one compile).
+MOVES6 = (*MOVES, (0.031, -0.027, 0.007), (0.0085, 0.0415, -0.0235), (-0.0125, -0.0345, 0.0195))
+WIDE = "0.24 0.225 0.42"  # another map-box half-size: 80 voxels across at 6 mm
 
 
 def moved_xml(dx: float, dy: float, dz: float, map_half: str | None = None) -> str:
@@ -98,7 +104,7 @@ def test_moved_scenes_run_in_one_compile_each_as_it_runs_alone(moved, monkeypatc
 def test_a_scene_of_another_shape_is_refused_by_the_batch(moved, tmp_path):
     cfg = base.preset("quick", planner="gsnbv", **SMALL)
     ctx = trial.make_context(cfg.static, moved[0].scene)
-    other = scene_mod.load_scene(write_scene(tmp_path, "wide", 0.0, 0.0, 0.0, "0.24 0.225 0.42"))
+    other = scene_mod.load_scene(write_scene(tmp_path, "wide", 0.0, 0.0, 0.0, WIDE))
     stacked = stacked_scenes([*moved, other])
     trial.bind_scenes(ctx, stacked, used=[0, 1, 2])  # the others are not checked
     with pytest.raises(ValueError, match=r"scene 3: its grid is \(80, 76, 141\) voxels"):
@@ -108,7 +114,7 @@ def test_a_scene_of_another_shape_is_refused_by_the_batch(moved, tmp_path):
 def test_scenes_are_grouped_by_voxel_counts_and_arm_base(moved, tmp_path):
     cfg = base.preset("quick", planner="gsnbv")
     paper = scene_mod.load_paper_scene(1)  # 70 voxels across: its box lies on voxel walls
-    wide = scene_mod.load_scene(write_scene(tmp_path, "wide", 0.0, 0.0, 0.0, "0.24 0.225 0.42"))
+    wide = scene_mod.load_scene(write_scene(tmp_path, "wide", 0.0, 0.0, 0.0, WIDE))
     based = dataclasses.replace(
         moved[1], scene=dataclasses.replace(moved[1].scene, arm_base=jnp.asarray([0.0, 0.1, 0.0]))
     )
@@ -170,3 +176,71 @@ def test_a_placed_grid_gives_the_static_grids_bits(move, tmp_path):
     placed = jax.jit(jax.vmap(lambda f: work(traversal.place(spec, f))))(frame)
     assert_same(constant, placed)
     assert int(constant[2].count[0]) > 0 and float(constant[3][0]) > 0  # the gain saw targets
+
+
+def _count_compiles(monkeypatch) -> list[int]:
+    compiles: list[int] = []
+    real = runner.compile_lowered
+    monkeypatch.setattr(runner, "compile_lowered", lambda *a: compiles.append(1) or real(*a))
+    return compiles
+
+
+def test_bench_on_a_folder_of_six_moved_scenes_runs_with_one_compile(tmp_path, monkeypatch):
+    folder = tmp_path / "scenes"
+    folder.mkdir()
+    for i, move in enumerate(MOVES6):
+        write_scene(folder, f"moved{i}", *move)
+    out = tmp_path / "bench"
+    compiles = _count_compiles(monkeypatch)
+    argv = ["bench", "--quick", "--trials", "1", "--planners", "gsnbv", "--scene", str(folder)]
+    cli.main([*argv, "--no-stages", "--no-figures", "--out", str(out)])
+    assert len(compiles) == 1
+    manifest = json.loads((out / "manifest.json").read_text())
+    names = [f"moved{i}" for i in range(len(MOVES6))]
+    assert manifest["scenes"] == names and manifest["compiles"] == 1
+    assert manifest["scene_groups"] == [
+        {"voxel_size": 0.006, "grid": [71, 76, 141], "arm_base": [0.0, 0.0, 0.0], "scenes": names}
+    ]
+    boxes = {tuple(np.asarray(scene_mod.load_scene(f).scene.map_min)) for f in folder.glob("*")}
+    assert len(boxes) == len(MOVES6)  # six places
+    rows = (out / "trials.csv").read_text().splitlines()[1:]
+    assert len(rows) == len(MOVES6)
+
+
+def test_bench_refuses_a_folder_with_a_bad_scene_before_any_compile_or_write(
+    tmp_path, monkeypatch, capsys
+):
+    folder = tmp_path / "scenes"
+    folder.mkdir()
+    for i, move in enumerate(MOVES6[:2]):
+        write_scene(folder, f"moved{i}", *move)
+    (folder / "z_empty.xml").write_text("<mujoco><worldbody></worldbody></mujoco>")
+    out = tmp_path / "bench"
+    compiles = _count_compiles(monkeypatch)
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["bench", "--quick", "--trials", "1", "--scene", str(folder), "--out", str(out)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert exc.value.code == 2 and len(err) == 1, err
+    assert str(folder / "z_empty.xml") in err[0] and "no fruit" in err[0], err
+    assert not compiles and not out.exists()
+
+
+def test_a_run_groups_its_scenes_by_shape_and_names_the_groups(tmp_path):
+    folder = tmp_path / "scenes"
+    folder.mkdir()
+    files = [write_scene(folder, "a", *MOVES[0]), write_scene(folder, "b", 0.0, 0.0, 0.0, WIDE)]
+    files.append(write_scene(folder, "c", *MOVES[1]))
+    scenes_spec = study_spec.SceneSpec(files=tuple(str(f) for f in files))
+    spec, _ = study_spec.study_spec(("gsnbv",), scenes_spec, 2, "quick")
+    scenes = study_run.load_scenes(spec, tmp_path / "out", print)
+    items = study_run.items_of(spec, len(scenes))
+    groups = study_run.make_groups(spec, scenes, items)
+    assert [g.label for g in groups] == ["gsnbv [grid 71x76x141]", "gsnbv [grid 80x76x141]"]
+    assert [g.scene_ids for g in groups] == [[0, 2], [1]]
+    assert [sorted({b.scene for b in g.batch}) for g in groups] == [[0, 2], [1]]
+    assert sum(len(g.batch) for g in groups) == len(items) == 6
+    assert [g.ctx.plan.grid.dims for g in groups] == [(71, 76, 141), (80, 76, 141)]
+    assert [(g["grid"], g["scenes"]) for g in study_run.scene_groups_of(spec, scenes)] == [
+        ([71, 76, 141], ["a", "c"]),
+        ([80, 76, 141], ["b"]),
+    ]

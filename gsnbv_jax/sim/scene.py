@@ -130,7 +130,8 @@ def _check_finite(model: mujoco.MjModel, data: mujoco.MjData, path: str) -> None
         ("camera", mujoco.mjtObj.mjOBJ_CAMERA, (data.cam_xpos, data.cam_xmat)),
         ("body", mujoco.mjtObj.mjOBJ_BODY, (data.xpos, data.xmat)),
     ):
-        finite = [np.isfinite(a.reshape(len(a), -1)).all(axis=1) for a in arrays]
+        # Per object, over its other axes (a scene may have none of a kind: no reshape).
+        finite = [np.isfinite(a).all(axis=tuple(range(1, a.ndim))) for a in arrays]
         bad = np.flatnonzero(~np.all(finite, axis=0))
         if bad.size:
             name = mujoco.mj_id2name(model, obj, int(bad[0])) or f"{kind} {int(bad[0])}"
