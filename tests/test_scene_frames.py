@@ -244,3 +244,44 @@ def test_a_run_groups_its_scenes_by_shape_and_names_the_groups(tmp_path):
         ([71, 76, 141], ["a", "c"]),
         ([80, 76, 141], ["b"]),
     ]
+
+
+def test_the_pallas_walks_on_a_placed_grid_read_only_its_static_shape():
+    """The walk kernels (interpreted here; Triton on a GPU) under jit and vmap over two
+    places: the place enters only the walks' set-up outside the kernel (XLA), the kernel
+    reads the grid's static dims alone (a traced origin captured by a pallas_call kernel
+    would fail to trace), and each place gives the XLA walks' bits on its constant grid."""
+    from gsnbv_jax.mapping import walks as walk_ops
+    from gsnbv_jax.mapping import walks_pallas
+
+    shape = dict(dims=(20, 17, 23), voxel_size=0.006)
+    specs = [
+        traversal.GridSpec(origin=o, **shape) for o in ((-0.06, -0.03, 0.0), (0.012, -0.09, 0.03))
+    ]
+    frames = jax.tree.map(lambda *a: jnp.asarray(np.stack(a)), *map(traversal.map_frame, specs))
+    steps = walk_ops.los_max_steps(specs[0])
+    rng = np.random.default_rng(4)
+    lo, hi = np.asarray(specs[0].origin) - 0.03, np.asarray(specs[1].upper) + 0.03
+    starts, ends = (jnp.asarray(rng.uniform(lo, hi, (2, 200, 3)).astype(np.float32)) for _ in "se")
+    occupied = jnp.asarray(rng.uniform(size=(2, specs[0].num_voxels)) < 0.02)
+
+    def kernels(grid, s, e, occ):
+        walks = traversal.start_walks(grid, s, e)
+        missed = walks_pallas.mark_missed(grid, walks, steps, interpret=True)
+        return missed, walks_pallas.segments_clear(occ, grid, walks, steps, interpret=True)
+
+    placed = jax.jit(jax.vmap(lambda f, s, e, o: kernels(traversal.place(specs[0], f), s, e, o)))(
+        frames, starts, ends, occupied
+    )
+    for i, spec in enumerate(specs):
+        index = jax.vmap(lambda s, e, g=spec: traversal.ray_linear_indices(g, s, e, steps))(
+            starts[i], ends[i]
+        )
+        missed = np.zeros(spec.num_voxels + 1, bool)
+        missed[np.asarray(index).reshape(-1)] = True
+        clear = jax.vmap(
+            lambda s, e, g=spec, o=occupied[i]: walk_ops.segment_clear(o, g, s, e, steps)
+        )(starts[i], ends[i])
+        np.testing.assert_array_equal(np.asarray(placed[0][i]), missed[:-1])
+        np.testing.assert_array_equal(np.asarray(placed[1][i]), np.asarray(clear))
+        assert 100 < int(missed.sum()) and not bool(np.all(clear))
