@@ -94,7 +94,7 @@ def scripted(monkeypatch, paper_scenes):
         )
 
     monkeypatch.setattr(arm_mod, "solve_ik", fake_ik)
-    monkeypatch.setattr(trial, "_map_update", lambda ctx, vmap_, *a: vmap_)
+    monkeypatch.setattr(trial, "_map_update", lambda ctx, grid, vmap_, *a: vmap_)
 
     def run(script, max_iterations, failure_at=None, truth=None):
         table = jnp.asarray(script, jnp.float32)

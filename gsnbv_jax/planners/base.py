@@ -65,7 +65,7 @@ class PlanContext:
     def grid_of(self, scene: Scene) -> traversal.Grid:
         """The grid ``scene`` is mapped on: this shape at the scene's place (its
         ``map_frame``: data under jit), or ``grid`` itself for a scene as loaded."""
-        if scene.map_frame is None:
+        if scene is None or scene.map_frame is None:  # None: a planner tested on its own
             return self.grid
         return traversal.place(self.grid, scene.map_frame)
 
