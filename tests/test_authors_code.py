@@ -96,6 +96,7 @@ def test_rear_arc_hard_coded_in_world_azimuth():
         )
 
 
+@pytest.mark.slow  # CI time: 93 s cold
 def test_roi_at_truth_and_fruit_frozen_once_discovered(paper_scenes):
     cfg = base.preset("quick", max_iterations=2)
     loaded = paper_scenes[1]

@@ -106,6 +106,7 @@ def test_bench_arm(monkeypatch, tmp_path):
             assert rows[f"ik_{name}_{scene}"]["n"] == 8
 
 
+@pytest.mark.slow  # CI time: 54 s cold
 def test_bench_perf(monkeypatch, tmp_path, octomap):
     """Every section but the trials (test_bench_perf_trials)."""
     out = tmp_path / "perf.json"
@@ -134,6 +135,7 @@ def test_bench_render(monkeypatch, tmp_path):
     assert finite(row["one_pose"]["run_s"]) and finite(row["c_multiray_s"])
 
 
+@pytest.mark.slow  # CI time: 40 s cold
 def test_bench_render_scaling(monkeypatch, tmp_path):
     """bench_render.py --scaling, which runs render_scaling.py."""
     out = tmp_path / "render_scaling.json"

@@ -94,7 +94,13 @@ def ctx_max(batch) -> int:
 
 
 @pytest.mark.parametrize(
-    "options", [{}, {"refill_width": 3, "steps_per_call": 2}], ids=["default", "wide-k2"]
+    "options",
+    [
+        {},
+        # CI time: 56 s cold; the default slots run in CI
+        pytest.param({"refill_width": 3, "steps_per_call": 2}, marks=pytest.mark.slow),
+    ],
+    ids=["default", "wide-k2"],
 )
 def test_slots_give_the_chunks_trials_bit_for_bit(batch, options):
     ctx, scenes, params, items, chunks = batch
@@ -163,6 +169,7 @@ FOUR_DEVICES = textwrap.dedent("""
 """)
 
 
+@pytest.mark.slow  # CI time: 119 s cold; test_runner.py covers the device split
 def test_four_host_devices(batch):
     env = dict(
         os.environ, XLA_FLAGS="--xla_force_host_platform_device_count=4", JAX_PLATFORMS="cpu"
@@ -195,6 +202,7 @@ DISTRIBUTED = textwrap.dedent("""
 """)
 
 
+@pytest.mark.slow  # CI time: 89 s cold; run with -m slow
 def test_two_processes_joined_by_jax_distributed(batch, tmp_path):
     """Each process runs its share (items p, p + 2, ...) on three slots of its own; the
     gathered trials are the chunked runner's of this process, chunks of three."""

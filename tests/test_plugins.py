@@ -166,6 +166,7 @@ def test_unregistered_names_are_refused_naming_the_registry():
         sweep_spec.parse("planners = ['rnd']\n[params]\nnoise_on = { values = [1.0] }\n")
 
 
+@pytest.mark.slow  # CI time: 44 s cold; the CLI plugin test stays
 def test_registered_plugin_runs_through_the_runner(registered, paper_scenes):
     cfg = base.preset("quick", planner="random", max_iterations=2, ik_restarts=4)
     loaded = paper_scenes[1]

@@ -79,6 +79,7 @@ def test_batch_equals_one_at_a_time(setup):
     assert records.csv_text(v_a, records.VIEW_FIELDS) == records.csv_text(v_b, records.VIEW_FIELDS)
 
 
+@pytest.mark.slow  # CI time: 68 s cold
 def test_precompiled_runs_the_same_trials_without_compiling(setup):
     cfg, ctx, scenes, names = setup
     items = [runner.BatchItem(seed=s, scene=g) for g in (0, 1) for s in (0, 1)]
@@ -92,6 +93,7 @@ def test_precompiled_runs_the_same_trials_without_compiling(setup):
         np.testing.assert_array_equal(np.asarray(a), np.asarray(b))
 
 
+@pytest.mark.slow  # CI time: 58 s cold
 def test_noise_off_makes_gsnbv_trials_identical(setup):
     cfg, ctx, scenes, names = setup
     items = [runner.BatchItem(seed=s, scene=0) for s in range(3)]

@@ -185,6 +185,7 @@ def _count_compiles(monkeypatch) -> list[int]:
     return compiles
 
 
+@pytest.mark.slow  # CI time: 63 s cold; the runner-level one-compile test stays
 def test_bench_on_a_folder_of_six_moved_scenes_runs_with_one_compile(tmp_path, monkeypatch):
     folder = tmp_path / "scenes"
     folder.mkdir()

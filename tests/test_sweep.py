@@ -212,6 +212,7 @@ def test_eight_traced_values_compile_once(reference):
     assert again["ran"] == 0 and compiles == 0  # nothing left to do
 
 
+@pytest.mark.slow  # CI time: 109 s cold; test_eight_traced_values_compile_once stays
 def test_static_values_compile_once_each(reference, tmp_path):
     # Two values of a static field: two groups, one compile each. (On the CPU both
     # values mean 32-row render chunks, so the second is a persistent-cache hit.)
@@ -244,6 +245,7 @@ def _trial_parts(parts: pathlib.Path) -> list[pathlib.Path]:
     return [p for p in parts.glob("*.csv") if not p.name.endswith(folder.VIEW_PART_SUFFIX)]
 
 
+@pytest.mark.slow  # CI time: 68 s cold; the Ctrl-C resume of test_bad_input.py stays
 def test_killed_sweep_resumes_row_for_row(reference, tmp_path):
     ref_out, _, _ = reference
     sweep_file = tmp_path / "tiny.toml"

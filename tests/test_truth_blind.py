@@ -91,11 +91,12 @@ def assert_same_paths(log) -> None:
             np.testing.assert_array_equal(value, first[name], err_msg=f"{name}, truth {i}")
 
 
-# Every planner with each sensor; the CI line runs one per planner, the rest are `slow`.
+# Every planner with each sensor; the CI line runs one case and the leak control (about
+# 40 s each from a cold cache on 2 cores), the rest are `slow`.
 CASES = [
     ("gsnbv", "realistic"),
-    ("scnbvp", "ideal"),
-    ("gnbv", "realistic"),
+    pytest.param("scnbvp", "ideal", marks=pytest.mark.slow),
+    pytest.param("gnbv", "realistic", marks=pytest.mark.slow),
     pytest.param("gsnbv", "ideal", marks=pytest.mark.slow),
     pytest.param("scnbvp", "realistic", marks=pytest.mark.slow),
     pytest.param("gnbv", "ideal", marks=pytest.mark.slow),
