@@ -1,4 +1,5 @@
-"""The notebooks: they execute top to bottom in QUICK mode, and the committed ones were executed.
+"""The notebooks: they execute top to bottom in QUICK mode (``-m slow``), and the committed
+ones were executed (the CI line).
 
 The execution test runs all four through ``notebooks/run_all.py`` (two at once, as the
 documented regenerate command does) in fresh ``python3`` kernels of this interpreter,
@@ -104,6 +105,10 @@ def executed(tmp_path_factory):
                 os.environ[key] = value
 
 
+# Executing the four notebooks is about 280 s of a cold CI run on 2 cores (their kernels
+# compile apart from the test workers): `slow`. The CI line keeps the checks of the
+# committed notebooks (executed top to bottom, no error output, the QUICK switch).
+@pytest.mark.slow
 @pytest.mark.parametrize("name", RUN_ALL.NOTEBOOKS)
 def test_notebook_executes_in_quick_mode(executed, name):
     nb, outcome = executed[name]

@@ -461,3 +461,23 @@ def test_the_committed_suites_read_through_the_loader(name):
     assert len(suite.read_built_manifest(built / suite.MANIFEST_FILE, name)["scenes"]) == s.total
     assert suite._read_progress(built / suite.PROGRESS_FILE, s)
     loader.load_jsonl(built / "sessions.jsonl", suite.SESSION)
+
+
+STUDIES = [p for p in COMMITTED if "sweeps" not in p.relative_to(RESULTS).parts]
+
+
+# Sweep folders are redrawn in the CI line (tests/test_old_results.py); a study folder's
+# redraw draws its figures (a minute each for the large suites on 2 cores): `slow`.
+@pytest.mark.slow
+@pytest.mark.parametrize("where", STUDIES, ids=lambda p: str(p.relative_to(RESULTS)))
+def test_report_redraws_every_committed_study_folder(where, tmp_path, capsys):
+    out = tmp_path / where.name
+    shutil.copytree(where, out)
+    before = {p.name: p.read_bytes() for p in out.iterdir() if p.suffix in (".csv", ".json")}
+    cli.main(["report", str(out)])  # returns: no SystemExit, no refusal
+    assert "wrote" in capsys.readouterr().out
+    assert (out / "index.html").stat().st_size > 0
+    # A redraw writes tables and figures only: the trials and the manifest stay as run.
+    for name, data in before.items():
+        if name in ("trials.csv", "views.csv", "manifest.json"):
+            assert (out / name).read_bytes() == data, name
