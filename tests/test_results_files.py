@@ -473,11 +473,17 @@ STUDIES = [p for p in COMMITTED if "sweeps" not in p.relative_to(RESULTS).parts]
 def test_report_redraws_every_committed_study_folder(where, tmp_path, capsys):
     out = tmp_path / where.name
     shutil.copytree(where, out)
-    before = {p.name: p.read_bytes() for p in out.iterdir() if p.suffix in (".csv", ".json")}
+    before = {p.name: p.read_bytes() for p in out.iterdir() if p.suffix == ".csv"}
+    manifest = json.loads((out / "manifest.json").read_text())
     cli.main(["report", str(out)])  # returns: no SystemExit, no refusal
     assert "wrote" in capsys.readouterr().out
     assert (out / "index.html").stat().st_size > 0
-    # A redraw writes tables and figures only: the trials and the manifest stay as run.
-    for name, data in before.items():
-        if name in ("trials.csv", "views.csv", "manifest.json"):
-            assert (out / name).read_bytes() == data, name
+    # A redraw writes tables and figures: the trials stay as run, and the manifest keeps
+    # every entry it had but the list of figures, which now names those drawn.
+    for name in ("trials.csv", "views.csv"):
+        if name in before:
+            assert (out / name).read_bytes() == before[name], name
+    redrawn = json.loads((out / "manifest.json").read_text())
+    kept = {k: v for k, v in manifest.items() if k != "figures"}
+    assert {k: redrawn.get(k) for k in kept} == kept
+    assert set(redrawn) - set(manifest) <= {"figures"} and redrawn.get("figures")
