@@ -82,7 +82,11 @@ def frame_key(static: StaticConfig, scene: Scene) -> tuple:
     and its arm base (the arm's chain is built at it, as constants). Scenes of one key
     share a context and its compiled programs, wherever their map boxes lie."""
     grid = grid_spec(np.asarray(scene.map_min), np.asarray(scene.map_max), static.voxel_size)
-    return grid.dims, tuple(np.asarray(scene.arm_base, np.float32).tolist())
+    return _key_of(grid, scene.arm_base)
+
+
+def _key_of(grid, arm_base) -> tuple:
+    return grid.dims, tuple(np.asarray(arm_base, np.float32).tolist())
 
 
 def bind_scenes(ctx: TrialContext, scenes: Scene, used=None) -> Scene:
@@ -97,9 +101,9 @@ def bind_scenes(ctx: TrialContext, scenes: Scene, used=None) -> Scene:
     boxes = (scenes.map_min, scenes.map_max, scenes.arm_base)
     lo, hi, arm = (np.asarray(a).reshape(-1, 3) for a in boxes)
     grids = [grid_spec(a, b, ctx.static.voxel_size) for a, b in zip(lo, hi, strict=True)]
-    want = (ctx.plan.grid.dims, tuple(np.asarray(ctx.plan.arm.base, np.float32).tolist()))
+    want = _key_of(ctx.plan.grid, ctx.plan.arm.base)
     for i in range(len(grids)) if used is None else used:
-        got = (grids[i].dims, tuple(arm[i].astype(np.float32).tolist()))
+        got = _key_of(grids[i], arm[i])
         if got != want:
             raise ValueError(
                 f"scene {i}: its grid is {got[0]} voxels at {ctx.static.voxel_size} m with the "

@@ -129,7 +129,9 @@ def shielding_fn():
     vmap_ = hand_map()
     blocking = scnbvp.background_blocking(vmap_)
     targets = scnbvp.roi_lattice(vmap_, LATTICE)
-    return jax.jit(jax.vmap(lambda p: scnbvp.shielding(blocking, CTX, targets, p))), targets
+    return jax.jit(
+        jax.vmap(lambda p: scnbvp.shielding(blocking, CTX, CTX.grid, targets, p))
+    ), targets
 
 
 def test_roi_lattice_is_the_roi_cell_centres(shielding_fn):

@@ -61,10 +61,9 @@ def background_blocking(vmap_: VoxelMap) -> Bool[Array, " N"]:
     return (voxel_map.occupied(vmap_) & (vmap_.semantic_class == BACKGROUND)).reshape(-1)
 
 
-def shielding(blocking_flat, ctx, targets, position, grid=None) -> Float[Array, ""]:
+def shielding(blocking_flat, ctx, grid, targets, position) -> Float[Array, ""]:
     """SC(v): fraction of ROI points whose line of sight from v is blocked, on ``grid``
-    (the scene's: ``ctx.grid_of``; None: the context's own)."""
-    grid = ctx.grid if grid is None else grid
+    (the scene's: ``ctx.grid_of``)."""
     clear = walks.segments_clear(blocking_flat, grid, position, targets, ctx.static)
     return 1.0 - jnp.mean(clear.astype(jnp.float32))
 
@@ -197,8 +196,8 @@ def make(ctx: base.PlanContext) -> base.Planner:
         positions = jnp.concatenate([cand_g, cand_l])
         ok = jnp.concatenate([ok_g, ok_l])
         grid = ctx.grid_of(obs.scene)
-        sc_now = shielding(blocking, ctx, targets, obs.pose.position, grid)
-        sc = jax.vmap(lambda p: shielding(blocking, ctx, targets, p, grid))(positions)
+        sc_now = shielding(blocking, ctx, grid, targets, obs.pose.position)
+        sc = jax.vmap(lambda p: shielding(blocking, ctx, grid, targets, p))(positions)
         utility = (sc_now - sc) * base.motion_factor(
             positions, obs.pose.position, params.scnbvp.motion_lambda
         )

@@ -41,6 +41,12 @@ def read_rates() -> dict:
         return {}  # a damaged rates file only loses the estimate
 
 
+def _write_rates(rates: dict) -> None:
+    path = compile_cache.cache_dir()
+    path.mkdir(parents=True, exist_ok=True)
+    io.write_json(path / RATES_FILE, rates)
+
+
 def record(preset: str, groups: list[dict]) -> None:
     """Store each group's compile time (the slowest seen) and its latest run time a trial
     (a session's group records)."""
@@ -57,9 +63,7 @@ def record(preset: str, groups: list[dict]) -> None:
             "run_s_per_trial": float(g["run_s"]) / int(g["trials"]),
             "trials": int(g["trials"]),
         }
-    path = compile_cache.cache_dir()
-    path.mkdir(parents=True, exist_ok=True)
-    io.write_json(path / RATES_FILE, rates)
+    _write_rates(rates)
 
 
 ORACLE = "ring oracle"  # its rates' key (no planner's name has a space)
@@ -74,9 +78,7 @@ def record_oracle(preset: str, views: int, seconds: float) -> None:
         return
     rates = read_rates()
     rates[_key(device_kind(), preset, ORACLE)] = {"s_per_view": seconds / views, "views": views}
-    path = compile_cache.cache_dir()
-    path.mkdir(parents=True, exist_ok=True)
-    io.write_json(path / RATES_FILE, rates)
+    _write_rates(rates)
 
 
 def oracle_estimate(preset: str, views: int) -> str:

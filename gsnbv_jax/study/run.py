@@ -232,26 +232,38 @@ def make_groups(spec: SweepSpec, scenes: list[RunScene], todo: list[Item]) -> li
         same_planner = sum(k[0] == key[0] for k in by_key)
         label = key[0] if same_planner == 1 else f"{key[0]} {dict(key[1])}"
         frames = frame_groups(static, scenes)
+        in_key, params = set(point_ids), None
         for frame, scene_ids in frames:
-            if len(frames) > 1:
-                label_f = f"{label} [{frame_label(frame, [f for f, _ in frames])}]"
-            else:
-                label_f = label
-            group = _group(spec, scenes, todo, key, point_ids, scene_ids, index, label_f)
+            on_scenes = set(scene_ids)
+            mine = [it for it in todo if it.point in in_key and it.scene in on_scenes]
+            if mine:
+                if params is None:  # built once per static group, shared by its frames
+                    params = runner.stack([spec.params_for(spec.points[p]) for p in point_ids])
+                if len(frames) > 1:
+                    label_f = f"{label} [{frame_label(frame, [f for f, _ in frames])}]"
+                else:
+                    label_f = label
+                groups.append(
+                    _group(
+                        key,
+                        point_ids,
+                        static,
+                        params,
+                        scenes,
+                        scene_ids,
+                        frame,
+                        mine,
+                        index,
+                        label_f,
+                    )
+                )
             index += 1
-            if group is not None:
-                groups.append(dataclasses.replace(group, frame=frame))
     return groups
 
 
-def _group(spec, scenes, todo, key, point_ids, scene_ids, index, label) -> Group | None:
-    """The group of points ``point_ids`` on scenes ``scene_ids`` (None: nothing to run)."""
-    in_group, on_scenes = set(point_ids), set(scene_ids)
-    mine = [it for it in todo if it.point in in_group and it.scene in on_scenes]
-    if not mine:
-        return None
+def _group(key, point_ids, static, params, scenes, scene_ids, frame, mine, index, label) -> Group:
+    """The group of points ``point_ids`` (stacked ``params``) on scenes ``scene_ids``."""
     local = {p: k for k, p in enumerate(point_ids)}
-    static = spec.static_for(spec.points[point_ids[0]])
     return Group(
         index=index,
         label=label,
@@ -259,13 +271,14 @@ def _group(spec, scenes, todo, key, point_ids, scene_ids, index, label) -> Group
         point_ids=point_ids,
         static=dict(key[1]),
         ctx=trial.make_context(static, scenes[scene_ids[0]].loaded.scene),
-        params=runner.stack([spec.params_for(spec.points[p]) for p in point_ids]),
+        params=params,
         items=mine,
         batch=[
             runner.BatchItem(it.seed, it.scene, local[it.point], scenes[it.scene].loaded.stream)
             for it in mine
         ],
         scene_ids=scene_ids,
+        frame=frame,
     )
 
 

@@ -101,7 +101,9 @@ def _scnbvp_plan(ctx):
     def evaluate(vmap_, positions):
         blocking = scnbvp.background_blocking(vmap_)
         targets = scnbvp.roi_lattice(vmap_, static.scnbvp_roi_lattice)
-        return jax.vmap(lambda p: scnbvp.shielding(blocking, ctx.plan, targets, p))(positions)
+        return jax.vmap(lambda p: scnbvp.shielding(blocking, ctx.plan, ctx.plan.grid, targets, p))(
+            positions
+        )
 
     def extra(start, obs, params):  # five sphere views and the stages' keys
         positions = geometry.sphere_points(
