@@ -20,7 +20,7 @@
 #   v2-authors        bench --suite hard-v2 --planners gsnbv --variant authors-gsnbv, realistic
 #   v2-ideal          bench --suite hard-v2, ideal sensing
 #   v1-realistic      bench --suite hard-v1, realistic sensing (the fixes on unchanged scenes)
-#   detector          gsnbv sweep sweeps/detector.toml (the discoverable track)
+#   detector          gsnbv sweep sweeps/detector-gpu.toml (the discoverable track, one seed)
 # TRIALS (default 10) seeds a scene; CHUNK trials a compiled call (default automatic).
 # OUT/state.tgz holds suites/hard-v2 and every results folder made here, packed every
 # minute and at the end; OUT/log-*.txt the logs.
@@ -31,6 +31,9 @@ T0=$SECONDS
 left() { echo $((LIMIT - (SECONDS - T0))); }
 # The built suites travel as tracked files of the checkout, one folder up.
 [ -e suites ] || ln -s ../suites suites
+# A suite that travelled built is not packed again (the working tree's size is limited).
+built_here=suites/hard-v2
+[ -f suites/hard-v2/manifest.json ] && built_here=
 if [ -f ../.devcarry/state.tgz ]; then tar xzf ../.devcarry/state.tgz
 elif [ -f /tmp/gsnbv-state.tgz ]; then tar xzf /tmp/gsnbv-state.tgz; fi
 export XLA_PYTHON_CLIENT_MEM_FRACTION=${MEM_FRACTION:-0.9} PYTHONUNBUFFERED=1 MUJOCO_GL=disable
@@ -63,7 +66,7 @@ step() {
     v1-realistic) bench results/suite-hard-v1-realistic-gpu --suite hard-v1 --sensor realistic ;;
     detector)
         [ -f results/sweeps/detector-gpu/manifest.json ] && return 0
-        stop_in $(($(left) - 40)) python -m gsnbv_jax sweep sweeps/detector.toml \
+        stop_in $(($(left) - 40)) python -m gsnbv_jax sweep sweeps/detector-gpu.toml \
             --out results/sweeps/detector-gpu ;;
     *) echo "unknown step $1" ;;
     esac
@@ -72,7 +75,7 @@ step() {
 pack() {
     local tmp="$OUT/.state.$BASHPID.tgz"
     # shellcheck disable=SC2046  # the folders that exist yet, by name
-    tar czf "$tmp" $(ls -d suites/hard-v2 results/suite-hard-v*-gpu results/sweeps/detector-gpu \
+    tar czf "$tmp" $(ls -d $built_here results/suite-hard-v*-gpu results/sweeps/detector-gpu \
         2>/dev/null) 2>>"$OUT/log-device.txt" && mv "$tmp" "$OUT/state.tgz"
 }
 (while sleep 60; do pack; done) &
