@@ -173,6 +173,29 @@ def gain_batches(out, ctx, s, static, params, sizes, save) -> None:
         t["evaluations_per_s"] = n / t["run_s"]
         out[f"gain_batch_{n}"] = t
         save()
+    out[f"gain_loop_{LOOP}"] = gain_loop(targets, occ, grid, s, static, params)
+    save()
+
+
+LOOP = 100  # DESIGN.md's amortised candidate evaluation: one compiled loop of this many
+
+
+def gain_loop(targets, occ, grid, s, static, params) -> dict:
+    """G_sem of LOOP candidates one after another inside one compiled fori_loop: the
+    per-evaluation cost with no host round trip and no batch to share launches."""
+    poses = ring_poses(s, LOOP)
+
+    def loop(position, rotation, pa):
+        def body(i, acc):
+            pose = Pose(position[i], rotation[i])
+            return acc + visibility.semantic_gain(targets, occ, grid, pose, static, pa)
+
+        return jax.lax.fori_loop(0, LOOP, body, jnp.zeros((), jnp.float32))
+
+    t = timed(loop, poses.position, poses.rotation, params).as_dict()
+    t["evaluations"] = LOOP
+    t["per_evaluation_s"] = t["run_s"] / LOOP
+    return t
 
 
 def trial_batches(out, ctx, s, params, sizes, save) -> None:

@@ -84,6 +84,29 @@ def _row(what, target, measured, unit, met, source, d: dict, note="") -> dict:
     }
 
 
+# The hard-suite row's studies, newest first: the first complete one of >= 6,000 trials, else
+# the largest complete one (its row then says how many trials it had, and is not met).
+SUITE_STUDIES = (
+    "suite-hard-v1-gpu-all",
+    "suite-hard-v1-realistic-gpu",
+    "suite-hard-v2-realistic-gpu",
+    "suite-hard-v2-ideal-gpu",
+    "suite-hard-v1-gpu",
+)
+
+
+def hard_suite(root: pathlib.Path = ROOT) -> tuple[str, dict]:
+    found = []
+    for name in SUITE_STUDIES:
+        folder = root / "results" / name
+        if (folder / "manifest.json").is_file() and not (folder / "parts").is_dir():
+            found.append((name, _load(folder / "manifest.json")))
+    for name, d in found:
+        if d.get("trials", 0) >= 6000:
+            return name, d
+    return max(found, key=lambda x: x[1].get("trials", 0), default=("?", {}))
+
+
 def target_rows(files: dict[str, dict]) -> list[dict]:
     """Every target of DESIGN.md's performance table (round two) and issue 17, with the
     measurement where a results file has it."""
@@ -171,17 +194,17 @@ def target_rows(files: dict[str, dict]) -> list[dict]:
             study,
         )
     )
+    loop = perf.get("gain_loop_100", {}).get("per_evaluation_s")
     out.append(
         _row(
             "one candidate evaluation, amortised in a compiled loop of 100",
             0.05,
-            None,
+            None if loop is None else 1e3 * loop,
             "ms",
-            False,
-            None,
+            loop is not None and loop <= 0.05e-3,
+            "results/perf-gpu/perf.json gain_loop_100.per_evaluation_s",
             perf,
-            "not measured (perf.json gain_batch_1 is one call: "
-            f"{1e3 * perf.get('gain_batch_1', {}).get('run_s', float('nan')):.2f} ms)",
+            "G_sem of 100 ring candidates one after another in one fori_loop",
         )
     )
     best = max(
@@ -221,37 +244,56 @@ def target_rows(files: dict[str, dict]) -> list[dict]:
             run is not None and run + comp <= 30.0,
             "results/paper-gpu/manifest.json run_s + compile_wall_s",
             study,
+            _warm_note(study, files.get("study_warm", {})),
         )
     )
+    suite_name, suite = files["suite"]
+    run = suite.get("run_s")
     out.append(
         _row(
             "hard suite, ≥ 6,000 trials, paper fidelity, after compile",
             60.0,
-            None,
+            run,
             "s",
-            False,
-            None,
-            {},
-            "not measured (results/sweeps/families: 3,000 quick-preset trials, not the suite)",
+            run is not None and run <= 60.0 and suite.get("trials", 0) >= 6000,
+            f"results/{suite_name}/manifest.json run_s",
+            suite,
+            f"{suite.get('trials', 0):,} trials, {suite.get('suite', {}).get('name', '?')}, "
+            f"slot occupancy {suite.get('occupancy', 'not recorded')}"
+            if run is not None
+            else "not measured",
         )
     )
-    wall = quick_cpu.get("wall_s")
-    out.append(
-        _row(
-            "gsnbv bench --quick on 2 CPU cores, cold",
-            180.0,
-            wall,
-            "s",
-            wall is not None and wall <= 180.0,
-            "results/paper-quick-cpu/manifest.json wall_s",
-            quick_cpu,
-            "whether that run's compile cache was cold is not recorded",
+    for label, target, d, name in (
+        ("cold", 180.0, quick_cpu, "cold"),
+        ("warm cache", 60.0, files["quick_cpu_warm"], "warm"),
+    ):
+        wall = d.get("wall_s")
+        out.append(
+            _row(
+                f"gsnbv bench --quick on 2 CPU cores, {label}",
+                target,
+                wall,
+                "s",
+                wall is not None and wall <= target,
+                f"results/bench-quick-alone-cpu/{name}/manifest.json wall_s",
+                d,
+                f"compile cache {d.get('compile_cache_state', 'not recorded')}, from a fresh "
+                "clone, nothing else running",
+            )
         )
-    )
-    out.append(
-        _row("gsnbv bench --quick on 2 CPU cores, warm cache", 60.0, None, "s", False, None, {})
-    )
     return out
+
+
+def _warm_note(cold: dict, warm: dict) -> str:
+    state = f"compile cache {cold.get('compile_cache_state', 'not recorded')}"
+    if warm.get("run_s") is None:
+        return state
+    again = warm["run_s"] + warm.get("compile_wall_s", warm.get("compile_s", 0.0))
+    return (
+        f"{state}; again with the cache {warm.get('compile_cache_state', 'warm')} "
+        f"(results/paper-gpu-warm): {again:.2f} s"
+    )
 
 
 def _fmt(value, unit: str) -> str:
@@ -350,6 +392,11 @@ def before_after(old: dict, new: dict) -> list[str]:
     return lines
 
 
+def _peer_ms(perf: dict, key: str) -> str:
+    value = perf.get(key)
+    return "not run there" if value is None else f"{value * 1e3:.0f} ms"
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=pathlib.Path, default=ROOT / "results/perf-gpu")
@@ -359,8 +406,11 @@ def main() -> None:
     files = {
         "perf": perf,
         "study": study,
+        "study_warm": _load(ROOT / "results/paper-gpu-warm/manifest.json"),
         "scaling": _load(ROOT / "results/perf-gpu/render_scaling.json"),
-        "quick_cpu": _load(ROOT / "results/paper-quick-cpu/manifest.json"),
+        "quick_cpu": _load(ROOT / "results/bench-quick-alone-cpu/cold/manifest.json"),
+        "quick_cpu_warm": _load(ROOT / "results/bench-quick-alone-cpu/warm/manifest.json"),
+        "suite": hard_suite(),
     }
     targets = target_rows(files)
     device = perf.get("device_kind") or study.get("device_kind", "?")
@@ -372,8 +422,8 @@ def main() -> None:
         "Made by `python benchmarks/targets.py` from the files named in *from* "
         "(also written as `results/perf-gpu/targets.json`); a row without a measurement "
         "says so. Peers (C "
-        f"`mj_multiRay`: {perf.get('c_multiray_s', float('nan')) * 1e3:.0f} ms a view of the "
-        f"paper scene; OctoMap: {perf.get('octomap_insert_s', float('nan')) * 1e3:.0f} ms) "
+        f"`mj_multiRay`: {_peer_ms(perf, 'c_multiray_s')} a view of the "
+        f"paper scene; OctoMap: {_peer_ms(perf, 'octomap_insert_s')}) "
         "ran in the same process on that machine's CPU, one thread.",
         "",
         f"Kernels: `perf.json` {kernels_of(perf)}; the study "

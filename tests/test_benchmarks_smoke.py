@@ -117,6 +117,8 @@ def test_bench_perf(monkeypatch, tmp_path, octomap):
         assert finite(perf[key]["run_s"]), key
     assert finite(perf["c_multiray_s"]) and finite(perf["octomap_insert_s"])
     assert finite(perf["gain_batch_4"]["evaluations_per_s"])
+    loop = perf["gain_loop_100"]
+    assert loop["evaluations"] == 100 and finite(loop["per_evaluation_s"])
 
 
 @pytest.mark.slow
