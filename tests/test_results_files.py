@@ -7,6 +7,7 @@ No test here compiles a trial (the re-run of a dropped chunk is stubbed)."""
 
 from __future__ import annotations
 
+import gzip
 import json
 import pathlib
 import shutil
@@ -430,6 +431,25 @@ def test_a_dry_run_counts_a_damaged_chunk_as_not_run(tmp_path, monkeypatch, caps
     assert estimate._done(out) == 1
 
 
+def test_a_gzipped_results_file_reads_as_the_plain_one(tmp_path):
+    """views.csv.gz beside a missing views.csv (how the committed GPU studies are stored)
+    reads to the same rows; a damaged .gz names itself."""
+    name, header, row, read = CSV_KINDS["views.csv"]
+    plain = tmp_path / "plain" / name
+    plain.parent.mkdir()
+    plain.write_text(f"{header}\n{row}\n")
+    packed = tmp_path / "packed" / name
+    packed.parent.mkdir()
+    packed.with_name(name + ".gz").write_bytes(gzip.compress(plain.read_bytes(), mtime=0))
+    assert loader.present(packed) == packed.with_name(name + ".gz")
+    assert loader.present(plain) == plain and loader.present(tmp_path / name) is None
+    assert read(packed) == read(plain)
+    packed.with_name(name + ".gz").write_bytes(b"not gzip")
+    with pytest.raises(loader.ResultsFileError) as err:
+        read(packed)
+    _one_line(err.value, packed.with_name(name + ".gz"), "not a gzip file")
+
+
 # ---------------------------------------------------------------- every committed folder
 
 COMMITTED = sorted(p.parent for p in RESULTS.rglob("manifest.json"))
@@ -440,7 +460,7 @@ def test_every_committed_results_folder_reads_through_the_loader(where):
     manifest = loader.load_json(where / "manifest.json", records.MANIFEST)
     trials = records.read_trials(where / "trials.csv")
     assert manifest.get("trials", len(trials)) == len(trials)
-    if (where / "views.csv").is_file():
+    if loader.present(where / "views.csv"):
         assert records.read_views(where / "views.csv")
     state = folder.read_state(where)
     assert state is None or state["kind"] in ("study", "sweep")
@@ -473,14 +493,14 @@ STUDIES = [p for p in COMMITTED if "sweeps" not in p.relative_to(RESULTS).parts]
 def test_report_redraws_every_committed_study_folder(where, tmp_path, capsys):
     out = tmp_path / where.name
     shutil.copytree(where, out)
-    before = {p.name: p.read_bytes() for p in out.iterdir() if p.suffix == ".csv"}
+    before = {p.name: p.read_bytes() for p in out.iterdir() if p.name.endswith((".csv", ".gz"))}
     manifest = json.loads((out / "manifest.json").read_text())
     cli.main(["report", str(out)])  # returns: no SystemExit, no refusal
     assert "wrote" in capsys.readouterr().out
     assert (out / "index.html").stat().st_size > 0
     # A redraw writes tables and figures: the trials stay as run, and the manifest keeps
     # every entry it had but the list of figures, which now names those drawn.
-    for name in ("trials.csv", "views.csv"):
+    for name in ("trials.csv", "views.csv", "views.csv.gz"):
         if name in before:
             assert (out / name).read_bytes() == before[name], name
     redrawn = json.loads((out / "manifest.json").read_text())

@@ -17,7 +17,7 @@ import pathlib
 
 import jax
 
-from gsnbv_jax.study import compile_cache, families, folder, io, records
+from gsnbv_jax.study import compile_cache, families, folder, io, loader, records
 from gsnbv_jax.study.spec import SweepSpec, value_label
 
 RATES_FILE = "rates.json"
@@ -125,7 +125,7 @@ def _done(out_dir: pathlib.Path) -> int:
     if (out_dir / folder.PARTS).is_dir():
         # a damaged chunk counts as not run: the run drops it and runs its trials again
         return len(folder.read_parts(out_dir, on_damaged=lambda path, err: None)[0])
-    if (out_dir / "trials.csv").is_file():
+    if loader.present(out_dir / "trials.csv"):
         return len(records.read_trials(out_dir / "trials.csv"))
     return 0
 

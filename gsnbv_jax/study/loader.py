@@ -15,6 +15,10 @@ A CSV schema names every column it knows with its cell type. A column missing fr
 file is allowed only where the schema documents what readers do without it
 (``Table.optional``: files written before the column existed); an unknown column only
 where the schema says what such a column is (``Table.other``: a sweep's swept values).
+
+A results file may also be stored gzipped beside its name (``views.csv.gz`` for
+``views.csv``): the committed GPU studies are, so that the repository stays under the GPU
+machine's 64 MiB transfer limit. ``read_text`` reads either; ``present`` finds either.
 """
 
 from __future__ import annotations
@@ -23,6 +27,7 @@ import contextlib
 import contextvars
 import csv
 import dataclasses
+import gzip
 import io as _text_io
 import json
 import pathlib
@@ -48,13 +53,36 @@ class ResultsFileError(ValueError):
 # ---------------------------------------------------------------- text
 
 
+GZ = ".gz"  # a results file stored compressed: NAME.gz beside NAME
+
+
+def _gzipped(path: pathlib.Path) -> pathlib.Path:
+    return path.with_name(path.name + GZ)
+
+
+def present(path: pathlib.Path) -> pathlib.Path | None:
+    """The file that holds ``path``'s contents: itself, or NAME.gz beside it; None if neither."""
+    path = pathlib.Path(path)
+    for candidate in (path, _gzipped(path)):
+        if candidate.is_file():
+            return candidate
+    return None
+
+
 def read_text(path: pathlib.Path, fix: str) -> str:
-    """A file's text (UTF-8); a missing or undecodable file names itself and the line."""
+    """A file's text (UTF-8), read from NAME.gz when only that exists; a missing or
+    undecodable file names itself and the line."""
     path = pathlib.Path(path)
     try:
         data = path.read_bytes()
     except FileNotFoundError:
-        raise ResultsFileError(path, "", "missing", fix) from None
+        if not _gzipped(path).is_file():
+            raise ResultsFileError(path, "", "missing", fix) from None
+        try:
+            data = gzip.decompress(_gzipped(path).read_bytes())
+        except (OSError, EOFError) as err:
+            problem = f"not a gzip file ({err})"
+            raise ResultsFileError(_gzipped(path), "", problem, fix) from None
     except OSError as err:
         raise ResultsFileError(path, "", f"cannot be read ({err.strerror or err})", fix) from None
     try:

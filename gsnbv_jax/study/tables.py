@@ -461,7 +461,7 @@ def write_tables(out_dir: pathlib.Path) -> None:
         )
     io.atomic_write_text(out_dir / "table3.md", text)
     io.atomic_write_text(out_dir / "table2.md", table2(manifest))
-    if (out_dir / "views.csv").is_file():
+    if loader.present(out_dir / "views.csv"):
         views = records.read_views(out_dir / "views.csv")
         io.atomic_write_text(out_dir / "detection.md", detection_table(views, manifest))
     if rows and "stratum" in rows[0]:

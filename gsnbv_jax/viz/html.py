@@ -214,7 +214,8 @@ def figure(src: str, caption: str | None = None, alt: str | None = None) -> str:
 
 
 def files_list(folder: pathlib.Path, names: Iterable[str]) -> str:
-    present = [n for n in names if (folder / n).is_file()]
+    found = (loader.present(folder / n) for n in names)
+    present = [p.name for p in found if p is not None]
     if not present:
         return ""
     items = "".join(f"<li><a href='{link(n)}'>{esc(n)}</a></li>" for n in present)
