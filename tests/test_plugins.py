@@ -89,9 +89,13 @@ PLUGIN_SOURCE = textwrap.dedent('''
 
     def plugin():
         """The entry point's object: registers the planner."""
-        base.register("random", params=RandomParams, shared_defaults={"pick_threshold": 0.85})(
-            make
-        )
+        base.register(
+            "random",
+            params=RandomParams,
+            shared_defaults={"pick_threshold": 0.85},
+            title="Random view",
+            colour="tab:purple",
+        )(make)
 ''')
 
 
@@ -114,9 +118,13 @@ def _import_plugin(tmp_path: pathlib.Path):
 def registered(tmp_path):
     """The plugin registered with register() directly; removed again afterwards."""
     module = _import_plugin(tmp_path)
-    base.register("random", params=module.RandomParams, shared_defaults={"pick_threshold": 0.85})(
-        module.make
-    )
+    base.register(
+        "random",
+        params=module.RandomParams,
+        shared_defaults={"pick_threshold": 0.85},
+        title="Random view",
+        colour="tab:purple",
+    )(module.make)
     yield module
     base._REGISTRY.pop("random", None)
 
@@ -157,6 +165,19 @@ def test_registered_plugin_has_its_group_and_defaults(registered):
     assert sweep_spec.owner_of("random.radius") == "random"
     with pytest.raises(sweep_spec.SweepFileError, match="params.random.radius.values"):
         sweep_spec.parse("planners = ['random']\n[params]\nrandom.radius = { values = [9.0] }\n")
+
+
+def test_a_plugin_owns_how_tables_and_figures_show_it(registered):
+    """Its title and colour come from its registration; the paper has no numbers for it;
+    a name nothing registers (an old folder's plugin) is shown as it is."""
+    from gsnbv_jax.study import tables
+    from gsnbv_jax.viz import style
+
+    assert tables._title("random") == style.planner_title("random") == "Random view"
+    assert style.planner_colour("random") == "tab:purple"
+    assert base.paper_table3_of("random", 1) == {} and base.paper_table2_of("random") == {}
+    assert base.paper_table3_of("gsnbv", 1)["success"] == 1.0
+    assert style.planner_title("gone") == "gone" and style.planner_colour("gone", "k") == "k"
 
 
 def test_unregistered_names_are_refused_naming_the_registry():
@@ -253,3 +274,4 @@ def test_entry_point_plugin_runs_in_the_study(tmp_path):
     assert list(manifest["stage_times"]["random"]) == ["planning_step"]
     for name in ("trials.csv", "views.csv", "table3.md", "table2.md"):
         assert (out / name).is_file(), name
+    assert "Random view" in (out / "table3.md").read_text()

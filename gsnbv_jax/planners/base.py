@@ -122,6 +122,12 @@ class Registration:
     factory: Callable[[PlanContext], Planner]
     params: type | None  # its ``config.params_group`` class (None: no knobs of its own)
     shared_defaults: Mapping[str, float]  # its defaults of shared knobs, where they differ
+    title: str = ""  # how tables and figures name it (default: its name)
+    colour: str | None = None  # its matplotlib colour in figures (None: the cycle's)
+    # The paper's reported numbers, where it has them (SPEC §9): Table III by scene group
+    # (success, iterations, pos_err_m, axis_err_deg) and Table II by stage, in seconds.
+    paper_table3: Mapping[int, Mapping[str, float]] = MappingProxyType({})
+    paper_table2: Mapping[str, float] = MappingProxyType({})
 
 
 # The one list of planner names. Built-ins register when their modules import (the
@@ -135,12 +141,19 @@ def register(
     name: str,
     params: type | None = None,
     shared_defaults: Mapping[str, float] | None = None,
+    *,
+    title: str | None = None,
+    colour: str | None = None,
+    paper_table3: Mapping[int, Mapping[str, float]] | None = None,
+    paper_table2: Mapping[str, float] | None = None,
 ):
     """Decorator: register a planner factory under ``name``.
 
     ``params`` is the planner's own params group (``params.<name>`` in every
     preset); ``shared_defaults`` its defaults of shared knobs where they differ
-    from ``config.Params``'s (GNBV: ``semantic_kappa = 1``).
+    from ``config.Params``'s (GNBV: ``semantic_kappa = 1``). ``title`` and ``colour``
+    are how tables and figures show it; ``paper_table3`` / ``paper_table2`` the paper's
+    reported numbers, printed beside ours where a study has them.
     """
     if not name.isidentifier():
         raise ValueError(
@@ -159,7 +172,18 @@ def register(
         raise ValueError(f"register({name!r}): {unknown[0]} is not a shared knob")
 
     def wrap(factory: Callable[[PlanContext], Planner]):
-        _REGISTRY[name] = Registration(name, factory, params, MappingProxyType(shared))
+        _REGISTRY[name] = Registration(
+            name,
+            factory,
+            params,
+            MappingProxyType(shared),
+            title=title or name,
+            colour=colour,
+            paper_table3=MappingProxyType(
+                {g: MappingProxyType(dict(v)) for g, v in (paper_table3 or {}).items()}
+            ),
+            paper_table2=MappingProxyType(dict(paper_table2 or {})),
+        )
         return factory
 
     return wrap
@@ -194,6 +218,30 @@ def registry() -> Mapping[str, Registration]:
 
 def planner_names() -> tuple[str, ...]:
     return tuple(sorted(registry()))
+
+
+def title_of(name: str) -> str:
+    """A planner's title in tables and figures; an unregistered name (a results folder
+    from a plugin not installed here) is shown as it is."""
+    found = registry().get(name)
+    return found.title if found else name
+
+
+def colour_of(name: str, default: str | None = None) -> str | None:
+    found = registry().get(name)
+    return found.colour if found and found.colour else default
+
+
+def paper_table3_of(name: str, group: int | None) -> Mapping[str, float]:
+    """The paper's Table III row of a planner on a paper scene group ({} if none)."""
+    found = registry().get(name)
+    return found.paper_table3.get(group, {}) if found else {}
+
+
+def paper_table2_of(name: str) -> Mapping[str, float]:
+    """The paper's Table II stage times of a planner, seconds ({} if none)."""
+    found = registry().get(name)
+    return found.paper_table2 if found else {}
 
 
 def check_planner(name: str, field: str = "planner") -> None:

@@ -143,6 +143,22 @@ def make(ctx: base.PlanContext) -> base.Planner:
 
 
 # Re-estimated fruit, no smoothing; semantic kappa 1 (SPEC §4, §6).
+# The paper's numbers (SPEC §9): Table III, 10 trials a group; Table II, seconds.
 base.register(
-    "gnbv", params=GnbvParams, shared_defaults={"semantic_kappa": 1.0, "fruit_update_gain": 1.0}
+    "gnbv",
+    params=GnbvParams,
+    shared_defaults={"semantic_kappa": 1.0, "fruit_update_gain": 1.0},
+    title="GNBV",
+    colour="tab:green",
+    paper_table3={
+        1: dict(success=0.6, iterations=2.7, pos_err_m=0.15, axis_err_deg=30.0),
+        2: dict(success=0.5, iterations=2.6, pos_err_m=0.13, axis_err_deg=28.8),
+    },
+    paper_table2=dict(
+        sampling=0.0,
+        one_evaluation=0.130,
+        all_evaluations=0.130,
+        selection=0.328,
+        planning_step=0.461,
+    ),
 )(make)

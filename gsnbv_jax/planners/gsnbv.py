@@ -327,4 +327,22 @@ def make(ctx: base.PlanContext) -> base.Planner:
     return base.Planner(init=init, plan=plan, candidate_capacity=capacity)
 
 
-base.register("gsnbv", params=GsnbvParams)(make)
+# The paper's numbers (SPEC §9): Table III, 10 trials a group; Table II, seconds on an
+# i7-9750H + RTX 2070.
+base.register(
+    "gsnbv",
+    params=GsnbvParams,
+    title="GS-NBV",
+    colour="tab:red",
+    paper_table3={
+        1: dict(success=1.0, iterations=1.5, pos_err_m=0.04, axis_err_deg=22.6),
+        2: dict(success=1.0, iterations=1.2, pos_err_m=0.02, axis_err_deg=30.0),
+    },
+    paper_table2=dict(
+        sampling=0.017,
+        one_evaluation=0.199,
+        all_evaluations=1.473,
+        selection=0.000,
+        planning_step=1.576,
+    ),
+)(make)

@@ -234,4 +234,22 @@ def make(ctx: base.PlanContext) -> base.Planner:
     return base.Planner(init=init, plan=plan, candidate_capacity=capacity)
 
 
-base.register("scnbvp", params=ScnbvpParams, shared_defaults={"semantic_kappa": 0.9})(make)
+# The paper's numbers (SPEC §9): Table III, 10 trials a group; Table II, seconds.
+base.register(
+    "scnbvp",
+    params=ScnbvpParams,
+    shared_defaults={"semantic_kappa": 0.9},
+    title="SC-NBVP",
+    colour="tab:blue",
+    paper_table3={
+        1: dict(success=0.3, iterations=6.0, pos_err_m=0.07, axis_err_deg=22.5),
+        2: dict(success=0.6, iterations=4.5, pos_err_m=0.09, axis_err_deg=24.1),
+    },
+    paper_table2=dict(
+        sampling=0.040,
+        one_evaluation=0.645,
+        all_evaluations=3.765,
+        selection=0.072,
+        planning_step=4.054,
+    ),
+)(make)

@@ -7,41 +7,6 @@ from collections import defaultdict
 
 import numpy as np
 
-# SPEC §9: the paper's Table III (10 trials per planner and group).
-PAPER_TABLE3 = {
-    ("gsnbv", 1): dict(success=1.0, iterations=1.5, pos_err_m=0.04, axis_err_deg=22.6),
-    ("gsnbv", 2): dict(success=1.0, iterations=1.2, pos_err_m=0.02, axis_err_deg=30.0),
-    ("scnbvp", 1): dict(success=0.3, iterations=6.0, pos_err_m=0.07, axis_err_deg=22.5),
-    ("scnbvp", 2): dict(success=0.6, iterations=4.5, pos_err_m=0.09, axis_err_deg=24.1),
-    ("gnbv", 1): dict(success=0.6, iterations=2.7, pos_err_m=0.15, axis_err_deg=30.0),
-    ("gnbv", 2): dict(success=0.5, iterations=2.6, pos_err_m=0.13, axis_err_deg=28.8),
-}
-# SPEC §9: the paper's Table II, seconds (i7-9750H + RTX 2070).
-PAPER_TABLE2 = {
-    "gsnbv": dict(
-        sampling=0.017,
-        one_evaluation=0.199,
-        all_evaluations=1.473,
-        selection=0.000,
-        planning_step=1.576,
-    ),
-    "scnbvp": dict(
-        sampling=0.040,
-        one_evaluation=0.645,
-        all_evaluations=3.765,
-        selection=0.072,
-        planning_step=4.054,
-    ),
-    "gnbv": dict(
-        sampling=0.0,
-        one_evaluation=0.130,
-        all_evaluations=0.130,
-        selection=0.328,
-        planning_step=0.461,
-    ),
-}
-PLANNER_TITLES = {"gsnbv": "GS-NBV", "scnbvp": "SC-NBVP", "gnbv": "GNBV"}
-
 
 def truthy(value) -> bool:
     """A CSV cell's boolean: True or the text 'true' (any case)."""

@@ -1,5 +1,6 @@
-"""The figures' shared look: planner colours and titles, candidate styles, overlay colours,
-and the matplotlib setup and atomic save every figure writer uses."""
+"""The figures' shared look: planner colours and titles (each planner's registration holds
+its own), candidate styles, overlay colours, and the matplotlib setup and atomic save every
+figure writer uses."""
 
 from __future__ import annotations
 
@@ -9,12 +10,9 @@ import sys
 import numpy as np
 
 from gsnbv_jax.planners import base
-from gsnbv_jax.study.metrics import PLANNER_TITLES  # the tables' titles, the one copy
 
 __all__ = [
     "CONTOUR_RGB",
-    "PLANNER_COLOURS",
-    "PLANNER_TITLES",
     "RING_RGB",
     "STATUS_STYLE",
     "overlay_contour_ring",
@@ -24,7 +22,6 @@ __all__ = [
     "save_figure",
 ]
 
-PLANNER_COLOURS = {"gsnbv": "tab:red", "scnbvp": "tab:blue", "gnbv": "tab:green"}
 STATUS_STYLE = {  # candidate status -> (matplotlib colour, marker, legend label)
     base.CAND_CHOSEN: ("tab:red", "*", "chosen"),
     base.CAND_QUEUED: ("tab:green", "o", "queued"),
@@ -37,11 +34,12 @@ RING_RGB = (255, 40, 255)  # ring R over a view
 
 
 def planner_title(name: str) -> str:
-    return PLANNER_TITLES.get(name, name)
+    """The planner's registered title (planners/: each planner owns how it is shown)."""
+    return base.title_of(name)
 
 
 def planner_colour(name: str, default: str | None = None) -> str | None:
-    return PLANNER_COLOURS.get(name, default)
+    return base.colour_of(name, default)
 
 
 def overlay_contour_ring(rgb: np.ndarray, seen) -> np.ndarray:
