@@ -79,7 +79,7 @@ def stage_calls(ctx, loaded, static, params) -> dict:
 
     state = jax.jit(lambda k, sc, pa: trial.reset(k, ctx, sc, pa))(jax.random.key(0), s, params)
     obs = trial.observation(state, s)
-    gsnbv_stages = stage_timing._gsnbv_stages(ctx, obs, state, params)
+    gsnbv_stages = stage_timing.stage_calls(ctx, obs, state, params)
     calls = {
         "render": (lambda p, pa: render.render(s, p, static, pa), (pose, params)),
         "perception": (
@@ -113,7 +113,7 @@ def gnbv_call(static, params):
         jax.random.key(0), loaded.scene, params
     )
     obs = trial.observation(state, loaded.scene)
-    fn, args = stage_timing._gnbv_stages(ctx, obs, state, params)["one_evaluation"]
+    fn, args = stage_timing.stage_calls(ctx, obs, state, params)["one_evaluation"]
     return fn, args
 
 

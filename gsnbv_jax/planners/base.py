@@ -114,6 +114,20 @@ class Planner(NamedTuple):
 ENTRY_POINT_GROUP = "gsnbv_jax.planners"  # third-party planners register through it
 
 
+class Table2Stages(NamedTuple):
+    """A planner's Table II sub-processes (SPEC §8), each timed as its own program on the
+    state after the initial view (``study.timing``). ``stages``: {stage: (fn, args_of)},
+    ``args_of(start, obs, extra, params)`` giving ``fn``'s arguments from the start
+    (``.vmap``, ``.planner_state``), the observation and ``extra``: ``extra_of(start,
+    obs, params)``'s values (None: none) and the output of each stage named in ``feeds``,
+    by name. ``same``: {stage: the stage whose compiled program it reuses}."""
+
+    extra_of: Callable | None
+    stages: Mapping[str, tuple[Callable, Callable]]
+    feeds: tuple[str, ...] = ()
+    same: Mapping[str, str] = MappingProxyType({})
+
+
 @dataclasses.dataclass(frozen=True)
 class Registration:
     """A planner as registered: its factory, its params group and its shared defaults."""
@@ -122,6 +136,8 @@ class Registration:
     factory: Callable[[PlanContext], Planner]
     params: type | None  # its ``config.params_group`` class (None: no knobs of its own)
     shared_defaults: Mapping[str, float]  # its defaults of shared knobs, where they differ
+    # Its Table II stages (None: its planning step is timed whole, as a plugin's)
+    table2: Callable[[PlanContext], Table2Stages] | None = None
     title: str = ""  # how tables and figures name it (default: its name)
     colour: str | None = None  # its matplotlib colour in figures (None: the cycle's)
     # The paper's reported numbers, where it has them (SPEC §9): Table III by scene group
@@ -142,6 +158,7 @@ def register(
     params: type | None = None,
     shared_defaults: Mapping[str, float] | None = None,
     *,
+    table2: Callable[[PlanContext], Table2Stages] | None = None,
     title: str | None = None,
     colour: str | None = None,
     paper_table3: Mapping[int, Mapping[str, float]] | None = None,
@@ -151,7 +168,9 @@ def register(
 
     ``params`` is the planner's own params group (``params.<name>`` in every
     preset); ``shared_defaults`` its defaults of shared knobs where they differ
-    from ``config.Params``'s (GNBV: ``semantic_kappa = 1``). ``title`` and ``colour``
+    from ``config.Params``'s (GNBV: ``semantic_kappa = 1``). ``table2`` builds its Table II
+    stages (``Table2Stages``) for a context; without it only its planning step is timed.
+    ``title`` and ``colour``
     are how tables and figures show it; ``paper_table3`` / ``paper_table2`` the paper's
     reported numbers, printed beside ours where a study has them.
     """
@@ -177,6 +196,7 @@ def register(
             factory,
             params,
             MappingProxyType(shared),
+            table2=table2,
             title=title or name,
             colour=colour,
             paper_table3=MappingProxyType(

@@ -143,11 +143,59 @@ def make(ctx: base.PlanContext) -> base.Planner:
 
 
 # Re-estimated fruit, no smoothing; semantic kappa 1 (SPEC §4, §6).
+def table2_stages(ctx: base.PlanContext) -> base.Table2Stages:
+    """Table II's sub-processes of GNBV (SPEC §8): it samples nothing."""
+    static, grid = ctx.static, ctx.grid
+
+    def evaluate(vmap_, p, target, params):
+        fields = march.gnbv_fields(vmap_)
+        return jax.value_and_grad(
+            lambda x: march.gnbv_gain(
+                fields,
+                grid,
+                x,
+                target,
+                static,
+                params,
+                params.gnbv.beta,
+                params.gnbv.opacity_threshold,
+            )
+        )(p)
+
+    def select(grad, opt_state, p, first_fruit, params):
+        updates, opt_state = optimizer(params).update(grad, opt_state, p)
+        return clamp_position(optax.apply_updates(p, updates), first_fruit, p[1], params), opt_state
+
+    def evaluation(s, o, x, p):
+        return (s.vmap, o.pose.position, o.fruit.position, p)
+
+    # GNBV evaluates one view at a time: "all" is the same program (SPEC §8).
+    return base.Table2Stages(
+        None,
+        {
+            "one_evaluation": (evaluate, evaluation),
+            "all_evaluations": (evaluate, evaluation),
+            "selection": (
+                select,
+                lambda s, o, x, p: (
+                    jnp.ones(3),
+                    s.planner_state.opt_state,
+                    o.pose.position,
+                    o.first_fruit.position,
+                    p,
+                ),
+            ),
+        },
+        same={"all_evaluations": "one_evaluation"},  # one program, compiled once
+    )
+
+
 # The paper's numbers (SPEC §9): Table III, 10 trials a group; Table II, seconds.
 base.register(
     "gnbv",
     params=GnbvParams,
     shared_defaults={"semantic_kappa": 1.0, "fruit_update_gain": 1.0},
+    table2=table2_stages,
     title="GNBV",
     colour="tab:green",
     paper_table3={

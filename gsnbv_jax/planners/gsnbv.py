@@ -327,11 +327,50 @@ def make(ctx: base.PlanContext) -> base.Planner:
     return base.Planner(init=init, plan=plan, candidate_capacity=capacity)
 
 
+def table2_stages(ctx: base.PlanContext) -> base.Table2Stages:
+    """Table II's sub-processes of GS-NBV (SPEC §8), each its own program."""
+    static, grid = ctx.static, ctx.grid
+    n = static.samples_per_iteration
+
+    def sampling(obs, params):  # the ring's samples: their indices and poses
+        ring = ring_samples(ctx, obs, params)
+        idx = ring.order[sample_indices(ring.count, n, 0.0)]
+        return idx, Pose(ring.ik.pose.position[idx], ring.ik.pose.rotation[idx])
+
+    def evaluate(vmap_, poses, params):
+        targets = visibility.semantic_targets(vmap_, grid, static)
+        occ = voxel_map.occupied(vmap_)
+        return jax.vmap(
+            lambda p, r: visibility.semantic_gain(targets, occ, grid, Pose(p, r), static, params)
+        )(poses.position, poses.rotation)
+
+    def poses(x, k=None):  # the sampled poses (the first k)
+        idx, pose = x["sampling"]
+        return pose if k is None else Pose(pose.position[:k], pose.rotation[:k])
+
+    # The evaluations take the sampling stage's poses; the selection is the planner's own
+    # (positive gains first), on the queue after the initial view.
+    return base.Table2Stages(
+        None,
+        {
+            "sampling": (sampling, lambda s, o, x, p: (o, p)),
+            "one_evaluation": (evaluate, lambda s, o, x, p: (s.vmap, poses(x, 1), p)),
+            "all_evaluations": (evaluate, lambda s, o, x, p: (s.vmap, poses(x), p)),
+            "selection": (
+                select_best,
+                lambda s, o, x, p: (s.planner_state.queue, o.pose.position, p),
+            ),
+        },
+        feeds=("sampling",),  # the evaluations take its poses
+    )
+
+
 # The paper's numbers (SPEC §9): Table III, 10 trials a group; Table II, seconds on an
 # i7-9750H + RTX 2070.
 base.register(
     "gsnbv",
     params=GsnbvParams,
+    table2=table2_stages,
     title="GS-NBV",
     colour="tab:red",
     paper_table3={

@@ -234,11 +234,71 @@ def make(ctx: base.PlanContext) -> base.Planner:
     return base.Planner(init=init, plan=plan, candidate_capacity=capacity)
 
 
+def table2_stages(ctx: base.PlanContext) -> base.Table2Stages:
+    """Table II's sub-processes of SC-NBVP (SPEC §8), each its own program."""
+    static = ctx.static
+
+    def sampling(key, q_point, obs, params):
+        kg, kl = jax.random.split(key)
+        pg = global_candidates(
+            kg, q_point, obs.scene.arm_base, static.scnbvp_pool, static.scnbvp_rear_wedge, params
+        )
+        pl = local_candidates(kl, obs.pose.position, static.scnbvp_pool, params)
+        per_sphere = static.scnbvp_candidates_per_sphere
+        return (
+            first_reachable(ctx, pg, obs, q_point, per_sphere, params),
+            first_reachable(ctx, pl, obs, q_point, per_sphere, params),
+        )
+
+    def evaluate(vmap_, positions):
+        blocking = background_blocking(vmap_)
+        targets = roi_lattice(vmap_, static.scnbvp_roi_lattice)
+        return jax.vmap(lambda p: shielding(blocking, ctx, ctx.grid, targets, p))(positions)
+
+    def extra(start, obs, params):  # five sphere views and the stages' keys
+        positions = geometry.sphere_points(
+            start.planner_state.picking_point,
+            params.scnbvp.sphere_radius,
+            jnp.radians(jnp.array([60.0, 90.0, 120.0, 100.0, 80.0])),
+            jnp.full(5, jnp.pi / 2),
+        )
+        return {"positions": positions, "keys": jax.random.split(jax.random.key(0))}
+
+    def select(key, q_point, goal, obs, params):
+        return rrt_toward(
+            key,
+            obs.pose.position,
+            goal,
+            obs.scene.canopy_min,
+            obs.scene.canopy_max,
+            q_point,
+            ctx,
+            params,
+        )[0]
+
+    def q(s):
+        return s.planner_state.picking_point
+
+    return base.Table2Stages(
+        extra,
+        {
+            "sampling": (sampling, lambda s, o, x, p: (x["keys"][0], q(s), o, p)),
+            "one_evaluation": (evaluate, lambda s, o, x, p: (s.vmap, x["positions"][:1])),
+            "all_evaluations": (evaluate, lambda s, o, x, p: (s.vmap, x["positions"])),
+            "selection": (
+                select,
+                lambda s, o, x, p: (x["keys"][1], q(s), x["positions"][0], o, p),
+            ),
+        },
+    )
+
+
 # The paper's numbers (SPEC §9): Table III, 10 trials a group; Table II, seconds.
 base.register(
     "scnbvp",
     params=ScnbvpParams,
     shared_defaults={"semantic_kappa": 0.9},
+    table2=table2_stages,
     title="SC-NBVP",
     colour="tab:blue",
     paper_table3={

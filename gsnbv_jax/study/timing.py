@@ -10,20 +10,14 @@ from __future__ import annotations
 import hashlib
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import Any, NamedTuple
 
 import jax
-import jax.numpy as jnp
 import numpy as np
-import optax
 
-from gsnbv_jax import geometry
-from gsnbv_jax.mapping import line_of_sight as visibility
-from gsnbv_jax.mapping import march, voxel_map
-from gsnbv_jax.planners import gnbv, gsnbv, scnbvp
+from gsnbv_jax.planners import base
 from gsnbv_jax.trial import TrialContext, observation, reset
-from gsnbv_jax.types import Pose
 
 STAGES = ("sampling", "one_evaluation", "all_evaluations", "selection", "planning_step")
 
@@ -50,146 +44,6 @@ def timed(fn, *args, repeats: int = 5, warm: bool = True) -> Timed:
     return Timed(compile_s, run_s, runs, out, compiled)
 
 
-def _gsnbv_plan(ctx):
-    static, grid = ctx.static, ctx.plan.grid
-    n = static.samples_per_iteration
-
-    def sampling(obs, params):  # the ring's samples: their indices and poses
-        ring = gsnbv.ring_samples(ctx.plan, obs, params)
-        idx = ring.order[gsnbv.sample_indices(ring.count, n, 0.0)]
-        return idx, Pose(ring.ik.pose.position[idx], ring.ik.pose.rotation[idx])
-
-    def evaluate(vmap_, poses, params):
-        targets = visibility.semantic_targets(vmap_, grid, static)
-        occ = voxel_map.occupied(vmap_)
-        return jax.vmap(
-            lambda p, r: visibility.semantic_gain(targets, occ, grid, Pose(p, r), static, params)
-        )(poses.position, poses.rotation)
-
-    def poses(x, k=None):  # the sampled poses (the first k)
-        idx, pose = x["sampling"]
-        return pose if k is None else Pose(pose.position[:k], pose.rotation[:k])
-
-    # The evaluations take the sampling stage's poses; the selection is the planner's own
-    # (positive gains first), on the queue after the initial view.
-    return None, {
-        "sampling": (sampling, lambda s, o, x, p: (o, p)),
-        "one_evaluation": (evaluate, lambda s, o, x, p: (s.vmap, poses(x, 1), p)),
-        "all_evaluations": (evaluate, lambda s, o, x, p: (s.vmap, poses(x), p)),
-        "selection": (
-            gsnbv.select_best,
-            lambda s, o, x, p: (s.planner_state.queue, o.pose.position, p),
-        ),
-    }
-
-
-def _scnbvp_plan(ctx):
-    static = ctx.static
-
-    def sampling(key, q_point, obs, params):
-        kg, kl = jax.random.split(key)
-        pg = scnbvp.global_candidates(
-            kg, q_point, obs.scene.arm_base, static.scnbvp_pool, static.scnbvp_rear_wedge, params
-        )
-        pl = scnbvp.local_candidates(kl, obs.pose.position, static.scnbvp_pool, params)
-        per_sphere = static.scnbvp_candidates_per_sphere
-        return (
-            scnbvp.first_reachable(ctx.plan, pg, obs, q_point, per_sphere, params),
-            scnbvp.first_reachable(ctx.plan, pl, obs, q_point, per_sphere, params),
-        )
-
-    def evaluate(vmap_, positions):
-        blocking = scnbvp.background_blocking(vmap_)
-        targets = scnbvp.roi_lattice(vmap_, static.scnbvp_roi_lattice)
-        return jax.vmap(lambda p: scnbvp.shielding(blocking, ctx.plan, ctx.plan.grid, targets, p))(
-            positions
-        )
-
-    def extra(start, obs, params):  # five sphere views and the stages' keys
-        positions = geometry.sphere_points(
-            start.planner_state.picking_point,
-            params.scnbvp.sphere_radius,
-            jnp.radians(jnp.array([60.0, 90.0, 120.0, 100.0, 80.0])),
-            jnp.full(5, jnp.pi / 2),
-        )
-        return {"positions": positions, "keys": jax.random.split(jax.random.key(0))}
-
-    def select(key, q_point, goal, obs, params):
-        return scnbvp.rrt_toward(
-            key,
-            obs.pose.position,
-            goal,
-            obs.scene.canopy_min,
-            obs.scene.canopy_max,
-            q_point,
-            ctx.plan,
-            params,
-        )[0]
-
-    def q(s):
-        return s.planner_state.picking_point
-
-    return extra, {
-        "sampling": (sampling, lambda s, o, x, p: (x["keys"][0], q(s), o, p)),
-        "one_evaluation": (evaluate, lambda s, o, x, p: (s.vmap, x["positions"][:1])),
-        "all_evaluations": (evaluate, lambda s, o, x, p: (s.vmap, x["positions"])),
-        "selection": (
-            select,
-            lambda s, o, x, p: (x["keys"][1], q(s), x["positions"][0], o, p),
-        ),
-    }
-
-
-def _gnbv_plan(ctx):
-    static, grid = ctx.static, ctx.plan.grid
-
-    def evaluate(vmap_, p, target, params):
-        fields = march.gnbv_fields(vmap_)
-        return jax.value_and_grad(
-            lambda x: march.gnbv_gain(
-                fields,
-                grid,
-                x,
-                target,
-                static,
-                params,
-                params.gnbv.beta,
-                params.gnbv.opacity_threshold,
-            )
-        )(p)
-
-    def select(grad, opt_state, p, first_fruit, params):
-        updates, opt_state = gnbv.optimizer(params).update(grad, opt_state, p)
-        return gnbv.clamp_position(
-            optax.apply_updates(p, updates), first_fruit, p[1], params
-        ), opt_state
-
-    def evaluation(s, o, x, p):
-        return (s.vmap, o.pose.position, o.fruit.position, p)
-
-    # GNBV evaluates one view at a time: "all" is the same program (SPEC §8).
-    return None, {
-        "one_evaluation": (evaluate, evaluation),
-        "all_evaluations": (evaluate, evaluation),
-        "selection": (
-            select,
-            lambda s, o, x, p: (
-                jnp.ones(3),
-                s.planner_state.opt_state,
-                o.pose.position,
-                o.first_fruit.position,
-                p,
-            ),
-        ),
-    }
-
-
-MAKE_STAGES = {"gsnbv": _gsnbv_plan, "scnbvp": _scnbvp_plan, "gnbv": _gnbv_plan}
-FEEDS = {"gsnbv": ("sampling",)}  # stages whose output a later stage takes (its poses)
-# GNBV evaluates one view at a time: its "all" is the "one" program, compiled once.
-SAME = {"gnbv": {"all_evaluations": "one_evaluation"}}
-
-
 class Start(NamedTuple):
     """What the stages read of the state after the initial view."""
 
@@ -204,37 +58,30 @@ def _plan_step(ctx):
     return ctx.planner.plan, args_of
 
 
-def _stages(ctx) -> tuple[Callable | None, dict]:
-    """(extra_of, {stage: (fn, args_of)}) of ctx's planner; a plugin planner: its planning
-    step alone. ``args_of(start, obs, extra, params)``: ``extra`` holds ``extra_of``'s
-    output and each stage's output (``FEEDS``) by name."""
-    make = MAKE_STAGES.get(ctx.static.planner)
-    extra_of, stages = make(ctx) if make else (None, {})
-    return extra_of, {**stages, "planning_step": _plan_step(ctx)}
+def _own_stages(ctx) -> base.Table2Stages:
+    """ctx's planner's registered Table II stages (none for a planner without them)."""
+    found = base.registry().get(ctx.static.planner)
+    if found is None or found.table2 is None:
+        return base.Table2Stages(None, {})
+    return found.table2(ctx.plan)
 
 
-def _concrete(make, ctx, obs, state, params) -> dict:
-    """{stage: (fn, args)} on a given state (benchmarks/profile_stages.py's entry)."""
-    extra_of, stages = make(ctx)
-    extra = jax.jit(extra_of)(state, obs, params) if extra_of else {}
+def _stages(ctx) -> base.Table2Stages:
+    """ctx's planner's stages and its planning step (alone, for a plugin planner)."""
+    own = _own_stages(ctx)
+    return own._replace(stages={**own.stages, "planning_step": _plan_step(ctx)})
+
+
+def stage_calls(ctx, obs, state, params) -> dict:
+    """{stage: (fn, args)} of ctx's planner on a given state (benchmarks/profile_stages.py)."""
+    own = _own_stages(ctx)
+    extra = jax.jit(own.extra_of)(state, obs, params) if own.extra_of else {}
     calls = {}
-    for name, (fn, args_of) in stages.items():
+    for name, (fn, args_of) in own.stages.items():
         calls[name] = (fn, args_of(state, obs, extra, params))
-        if name in FEEDS.get(ctx.static.planner, ()):
+        if name in own.feeds:
             extra = {**extra, name: jax.jit(fn)(*calls[name][1])}
     return calls
-
-
-def _gsnbv_stages(ctx, obs, state, params) -> dict:
-    return _concrete(_gsnbv_plan, ctx, obs, state, params)
-
-
-def _scnbvp_stages(ctx, obs, state, params) -> dict:
-    return _concrete(_scnbvp_plan, ctx, obs, state, params)
-
-
-def _gnbv_stages(ctx, obs, state, params) -> dict:
-    return _concrete(_gnbv_plan, ctx, obs, state, params)
 
 
 def _first_view(ctx):
@@ -267,8 +114,11 @@ class _Planner(NamedTuple):
     ctx: TrialContext
     params: Any
     first: str  # the key of the first-view program it takes
-    extra_of: Callable | None
-    stages: dict
+    own: base.Table2Stages  # its stages, the planning step among them
+
+    @property
+    def stages(self) -> Mapping[str, tuple[Callable, Callable]]:
+        return self.own.stages
 
 
 def _share_key(traced, params) -> str:
@@ -292,7 +142,7 @@ class StageSet:
             traced = jax.jit(_first_view(ctx)).trace(key, scene, params)
             share = _share_key(traced, params)
             self._first.setdefault(share, (traced, params))
-            self.planners[label] = _Planner(ctx, params, share, *_stages(ctx))
+            self.planners[label] = _Planner(ctx, params, share, _stages(ctx))
         self._lock, self._shapes = threading.Lock(), {}
 
     def _shapes_of(self, label: str) -> dict:
@@ -305,13 +155,13 @@ class StageSet:
     def _trace(self, p: _Planner) -> dict:
         vmap_, obs = self._first[p.first][0].out_info
         key = jax.random.key(0)
-        start = _start(p.ctx, p.extra_of)
+        start = _start(p.ctx, p.own.extra_of)
         shapes = {"start": (key, vmap_, obs, p.params)}
         s, extra = jax.eval_shape(start, *shapes["start"])
         for name, (fn, args_of) in p.stages.items():
             args = jax.eval_shape(lambda *a, f=args_of: f(*a, p.params), s, obs, extra)
             shapes[name] = args
-            if name in FEEDS.get(p.ctx.static.planner, ()):
+            if name in p.own.feeds:
                 extra = {**extra, name: jax.eval_shape(fn, *args)}
         return shapes
 
@@ -319,8 +169,8 @@ class StageSet:
         """{(owner, program): job returning (compiled, compile_s)}, the slowest first."""
         out = {("first", k): (lambda t=t: _compile_traced(t)) for k, (t, _) in self._first.items()}
         for label, p in self.planners.items():
-            same = SAME.get(p.ctx.static.planner, {})
-            programs = {"start": _start(p.ctx, p.extra_of)} | {
+            same = p.own.same
+            programs = {"start": _start(p.ctx, p.own.extra_of)} | {
                 name: fn for name, (fn, _) in p.stages.items() if name not in same
             }
             for name, fn in programs.items():
@@ -344,14 +194,14 @@ class StageSet:
     def _time_one(self, label, p: _Planner, first, compiled, repeats) -> dict:
         vmap_, obs = first
         s, extra = compiled[(label, "start")][0](jax.random.key(0), vmap_, obs, p.params)
-        same = SAME.get(p.ctx.static.planner, {})
+        same = p.own.same
         out = {}
         for name, (_, args_of) in p.stages.items():
             program, compile_s = compiled[(label, same.get(name, name))]
             run_s, _, output = time_compiled(
                 program, *args_of(s, obs, extra, p.params), repeats=repeats
             )
-            if name in FEEDS.get(p.ctx.static.planner, ()):
+            if name in p.own.feeds:
                 extra = {**extra, name: output}
             out[name] = {"compile_s": 0.0 if name in same else compile_s, "run_s": run_s}
         if "sampling" not in out and len(p.stages) > 1:  # GNBV samples nothing (SPEC §8)
