@@ -22,6 +22,7 @@
 #   v1-realistic      bench --suite hard-v1, realistic sensing (the fixes on unchanged scenes)
 #   detector          gsnbv sweep sweeps/detector-gpu.toml (the discoverable track, one seed)
 # TRIALS (default 10) seeds a scene; CHUNK trials a compiled call (default automatic).
+# Side by side: e.g. STEPS=v2-ideal MEM_FRACTION=0.3 bash ... OUT/a & STEPS=detector ... OUT/b.
 # OUT/state.tgz holds suites/hard-v2 and every results folder made here, packed every
 # minute and at the end; OUT/log-*.txt the logs.
 set -u
@@ -35,7 +36,7 @@ left() { echo $((LIMIT - (SECONDS - T0))); }
 built_here=suites/hard-v2
 [ -f suites/hard-v2/manifest.json ] && built_here=
 if [ -f ../.devcarry/state.tgz ]; then tar xzf ../.devcarry/state.tgz
-elif [ -f /tmp/gsnbv-state.tgz ]; then tar xzf /tmp/gsnbv-state.tgz; fi
+fi
 export XLA_PYTHON_CLIENT_MEM_FRACTION=${MEM_FRACTION:-0.9} PYTHONUNBUFFERED=1 MUJOCO_GL=disable
 export JAX_COMPILATION_CACHE_DIR=/tmp/jaxcache XDG_CACHE_HOME=/tmp/xdgcache
 nvidia-smi --query-gpu=name,memory.total --format=csv,noheader >"$OUT/log-device.txt" 2>&1
@@ -66,17 +67,30 @@ step() {
     v1-realistic) bench results/suite-hard-v1-realistic-gpu --suite hard-v1 --sensor realistic ;;
     detector)
         [ -f results/sweeps/detector-gpu/manifest.json ] && return 0
-        stop_in $(($(left) - 40)) python -m gsnbv_jax sweep sweeps/detector-gpu.toml \
+        # shellcheck disable=SC2086
+        stop_in $(($(left) - 40)) python -m gsnbv_jax sweep sweeps/detector-gpu.toml $chunk \
             --out results/sweeps/detector-gpu ;;
     *) echo "unknown step $1" ;;
     esac
 }
 
+folder_of() {
+    case $1 in
+    build) echo "$built_here" ;;
+    v2-realistic) echo results/suite-hard-v2-realistic-gpu ;;
+    v2-authors) echo results/suite-hard-v2-realistic-authors-gpu ;;
+    v2-ideal) echo results/suite-hard-v2-ideal-gpu ;;
+    v1-realistic) echo results/suite-hard-v1-realistic-gpu ;;
+    detector) echo results/sweeps/detector-gpu ;;
+    esac
+}
+# Only this call's steps' folders are packed: calls may run side by side on one GPU, each
+# with its own OUT and STEPS (MEM_FRACTION shared out between them).
+mine=$(for s in ${STEPS:-build}; do folder_of "$s"; done)
 pack() {
     local tmp="$OUT/.state.$BASHPID.tgz"
-    # shellcheck disable=SC2046  # the folders that exist yet, by name
-    tar czf "$tmp" $(ls -d $built_here results/suite-hard-v*-gpu results/sweeps/detector-gpu \
-        2>/dev/null) 2>>"$OUT/log-device.txt" && mv "$tmp" "$OUT/state.tgz"
+    # shellcheck disable=SC2046,SC2086  # the folders that exist yet, by name
+    tar czf "$tmp" $(ls -d $mine 2>/dev/null) 2>>"$OUT/log-device.txt" && mv "$tmp" "$OUT/state.tgz"
 }
 (while sleep 60; do pack; done) &
 packer=$!
@@ -89,5 +103,5 @@ pkill -P $packer 2>/dev/null; kill $packer 2>/dev/null
 wait $packer 2>/dev/null
 pack
 rm -f "$OUT"/.state.*.tgz
-cp "$OUT/state.tgz" /tmp/gsnbv-state.tgz
+cp "$OUT/state.tgz" "/tmp/gsnbv-state-${STEPS// /-}.tgz" 2>/dev/null
 ls -la "$OUT"
