@@ -23,7 +23,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from gsnbv_jax import camera, geometry
+from gsnbv_jax import backend, camera, geometry
 from gsnbv_jax.mapping import voxel_map as vm
 from gsnbv_jax.mapping.traversal import grid_spec
 from gsnbv_jax.planners import base
@@ -103,7 +103,7 @@ def bench_profile(name, repeats):
         "rays": rays_n,
         "returns": int(np.isfinite(depth).sum()),
         "max_steps": static.derived_dda_steps(),
-        "rays_per_chunk": static.map_chunk(rays_n),
+        "rays_per_chunk": backend.map_chunk(static, rays_n),
         "compile_s": compile_s,
         "update_s_median": run_s,
         "update_s_all": times,

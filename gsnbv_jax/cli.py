@@ -20,7 +20,7 @@ import jax  # noqa: E402
 import typer  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
-from gsnbv_jax import config, runner  # noqa: E402
+from gsnbv_jax import backend, config, runner  # noqa: E402
 from gsnbv_jax.planners import base  # noqa: E402
 from gsnbv_jax.sim import canopy, paper  # noqa: E402
 from gsnbv_jax.sim import scene as scene_mod  # noqa: E402
@@ -128,7 +128,7 @@ def _scene_files(paths: list[pathlib.Path]) -> list[pathlib.Path]:
 
 
 def _device() -> str:
-    return "cpu" if jax.default_backend() == "cpu" else "gpu"
+    return "cpu" if backend.on_cpu() else "gpu"
 
 
 def _stamped(stem: str) -> pathlib.Path:

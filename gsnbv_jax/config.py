@@ -93,8 +93,9 @@ class StaticConfig:
     resample_tries: int = setting(4, planner="gsnbv")
     queue_capacity: int = setting(4 * 5 * 10, lo=1, planner="gsnbv")
     dda_max_steps: int = 0  # 0 = derived from far range, field of view and voxel size
-    # Work sizes (speed only, never results). 0 = by backend: small chunks keep the
-    # CPU's caches warm; a GPU wants every ray at once (each chunk is a kernel launch).
+    # Work sizes (speed only, never results). 0 = by platform (backend.map_chunk,
+    # backend.render_chunk): small chunks keep the CPU's caches warm; a GPU wants every
+    # ray at once (each chunk is a kernel launch).
     map_rays_per_chunk: int = 0
     render_rows_per_chunk: int = 0
     # Per-view geom culling and screen-tile binning (sim/cull.py; speed only: the
@@ -197,24 +198,9 @@ class StaticConfig:
     def kernel(self, name: str) -> int:
         return scaled_kernel(getattr(self, f"{name}_kernel_640"), self.image_size)
 
-    def map_chunk(self, n_rays: int) -> int:
-        if self.map_rays_per_chunk:
-            return min(self.map_rays_per_chunk, n_rays)
-        return min(1024, n_rays) if jax.default_backend() == "cpu" else n_rays
-
     def unroll(self, length: int) -> int:
         """The ``unroll`` of a ``scan``/``fori_loop`` of ``length`` steps."""
         return max(1, min(self.loop_unroll, length))
-
-    def render_chunk(self) -> int:
-        """Image rows ray-cast per step; always a divisor of image_size."""
-        rows = self.render_rows_per_chunk or (
-            32 if jax.default_backend() == "cpu" else self.image_size
-        )
-        rows = min(rows, self.image_size)
-        while self.image_size % rows:
-            rows -= 1
-        return rows
 
     def derived_dda_steps(
         self, far: float = 0.72, near: float = 0.03, focal_640: float = 462.14

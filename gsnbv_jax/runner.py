@@ -33,7 +33,7 @@ from jax._src import distributed as jax_distributed  # the barrier below; no pub
 from jax.experimental import multihost_utils
 from jax.sharding import Mesh, NamedSharding, PartitionSpec
 
-from gsnbv_jax import trial
+from gsnbv_jax import backend, trial
 from gsnbv_jax.config import Params
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim.stack import stack as stack  # re-exported: runner.stack(params)
@@ -110,7 +110,7 @@ def default_chunk_size(static, n_items: int, n_devices: int) -> int:
     costs about its width in time. Chunks would also run every trial as long as the
     slowest; slots would reset a quarter of them (``default_width``) at each refill.
     """
-    if jax.default_backend() == "cpu":
+    if backend.on_cpu():
         return n_devices
     stats = jax.local_devices()[0].memory_stats() or {}
     budget = 0.5 * stats.get("bytes_limit", 16e9) * n_devices

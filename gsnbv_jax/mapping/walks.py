@@ -14,6 +14,7 @@ import jax
 import jax.numpy as jnp
 from jaxtyping import Array, Bool, Float
 
+from gsnbv_jax import backend
 from gsnbv_jax.backend import use_pallas
 from gsnbv_jax.config import StaticConfig
 from gsnbv_jax.mapping import walks_pallas
@@ -50,7 +51,7 @@ def mark_missed(
         return walks_pallas.mark_missed(grid, start_walks(grid, starts, ends), max_steps)
     # Under XLA: rays in chunks.
     n = grid.num_voxels
-    chunk = static.map_chunk(starts.shape[0])
+    chunk = backend.map_chunk(static, starts.shape[0])
     pad = (-starts.shape[0]) % chunk
     starts = jnp.concatenate([starts, jnp.zeros((pad, 3), starts.dtype)]).reshape(-1, chunk, 3)
     ends = jnp.concatenate([ends, jnp.zeros((pad, 3), ends.dtype)]).reshape(-1, chunk, 3)

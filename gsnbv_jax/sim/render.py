@@ -16,7 +16,7 @@ import jax
 import jax.numpy as jnp
 from jaxtyping import Array, Float, Int
 
-from gsnbv_jax import camera
+from gsnbv_jax import backend, camera
 from gsnbv_jax.backend import use_pallas
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.sim import cull, render_pallas
@@ -74,7 +74,7 @@ def cast_binned(
     n_tiles, block, _ = tiles.shape
     side = static.image_size // cull.tile_px(static)
     slots = cull.tile_slots_per_pass(static, bins.geom_ids.shape[0])
-    rows = max(1, static.render_chunk() // cull.tile_px(static))
+    rows = max(1, backend.render_chunk(static) // cull.tile_px(static))
     while side % rows:
         rows -= 1
     per_chunk = rows * side
@@ -121,7 +121,7 @@ def _cast_all(scene, pose, rays, static):
     size = static.image_size
     if use_pallas(static):
         return render_pallas.cast_rays(scene, pose.position, rays.reshape(-1, 3))
-    chunk = static.render_chunk()
+    chunk = backend.render_chunk(static)
 
     def cast_block(block):
         return cast_rays(scene, pose.position, block)

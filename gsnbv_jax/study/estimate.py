@@ -17,6 +17,7 @@ import pathlib
 
 import jax
 
+from gsnbv_jax import backend
 from gsnbv_jax.study import compile_cache, families, folder, io, loader, records
 from gsnbv_jax.study.spec import SweepSpec, value_label
 
@@ -88,7 +89,7 @@ def oracle_estimate(preset: str, views: int) -> str:
     device = device_kind()
     rate = read_rates().get(_key(device, preset, ORACLE), {}).get("s_per_view")
     where = f"from an earlier oracle on {device}"
-    if rate is None and preset == "paper" and jax.default_backend() == "cpu":
+    if rate is None and preset == "paper" and backend.on_cpu():
         rate, where = CPU_PAPER_ORACLE_S_PER_VIEW, "as measured on 2 CPU cores"
     if rate is None:
         return f"no earlier oracle on {device} at preset {preset} to estimate from"

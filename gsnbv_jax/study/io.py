@@ -21,6 +21,7 @@ import jax
 import mujoco
 import numpy as np
 
+from gsnbv_jax import backend
 from gsnbv_jax.study import loader
 
 
@@ -143,7 +144,7 @@ def environment() -> dict[str, Any]:
         "jax": jax.__version__,
         "mujoco": mujoco.__version__,
         "numpy": np.__version__,
-        "backend": jax.default_backend(),
+        "backend": backend.platform(),
         "device_kind": devices[0].device_kind,
         "device_count": len(devices),
         "cpu_count": os.cpu_count(),

@@ -15,7 +15,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from gsnbv_jax import geometry
+from gsnbv_jax import backend, geometry
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.perception import detector
 from gsnbv_jax.perception.sense import true_view
@@ -31,7 +31,7 @@ TRUE_RING_RADIUS_M = 0.21
 def oracle_batch() -> int:
     """Views rendered per compiled call: 8 bounds memory at 640 px on a laptop; a GPU
     takes the whole reachable arc in a few calls."""
-    return 8 if jax.default_backend() == "cpu" else 64
+    return 8 if backend.on_cpu() else 64
 
 
 class OracleResult(NamedTuple):

@@ -24,7 +24,7 @@ from collections.abc import Callable
 import jax
 import numpy as np
 
-from gsnbv_jax import runner, trial
+from gsnbv_jax import backend, runner, trial
 from gsnbv_jax.mapping.traversal import grid_spec
 from gsnbv_jax.planners.base import CAND_EMPTY
 from gsnbv_jax.sim import scene as scene_mod
@@ -562,7 +562,7 @@ def trial_streams() -> int:
     (a device's slots are its batch; a multi-process run gathers one stream's results).
     Each stream has the same slots and the same compiled programs, so a trial's result
     does not depend on the stream it ran in."""
-    if jax.default_backend() != "cpu" or jax.process_count() > 1:
+    if not backend.on_cpu() or jax.process_count() > 1:
         return 1
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     return max(1, min(cores or 1, 4))

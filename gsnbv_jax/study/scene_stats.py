@@ -18,7 +18,7 @@ import jax.numpy as jnp
 import numpy as np
 from jaxtyping import Array, Float, Int
 
-from gsnbv_jax import camera, config
+from gsnbv_jax import backend, camera, config
 from gsnbv_jax.camera import intrinsics
 from gsnbv_jax.perception import scores
 from gsnbv_jax.perception.sense import sense
@@ -122,7 +122,7 @@ def geom_ids(scene: Scene, pose, static, params) -> np.ndarray:
     """(H, W) int32: the geom each pixel's ray hits first (-1: no return before ``far``),
     cast as ``render.render`` casts (its XLA path)."""
     size = static.image_size
-    chunk = static.render_chunk()
+    chunk = backend.render_chunk(static)
     rays = camera.pixel_rays_world(pose, static, params).reshape(size // chunk, chunk * size, 3)
     depth, geom = jax.lax.map(lambda block: render.cast_rays(scene, pose.position, block), rays)
     depth, geom = depth.reshape(size, size), geom.reshape(size, size)

@@ -24,6 +24,7 @@ from typing import Any, NamedTuple
 
 import jax
 
+from gsnbv_jax import backend
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import canopy
 from gsnbv_jax.sim.builder import layout_to_mjcf
@@ -495,7 +496,7 @@ def culled_min_capacity(suite: Suite) -> int:
     one compile (a geom more costs a GPU little; a compile costs ~a minute). On a CPU the
     culled scenes keep their own size (the renderer's cost is geoms x pixels there).
     Padding changes no statistic (padded geoms are NO_GEOM)."""
-    if jax.default_backend() == "cpu":
+    if backend.on_cpu():
         return 0
     step = canopy_stats.CAPACITY_STEP
     return -(-suite.canopy_config.capacity // step) * step
