@@ -211,6 +211,128 @@ def empty_queue_failure(static: StaticConfig) -> int:
     return base.NO_CANDIDATE if static.gsnbv_stop_on_empty_queue else base.STAYED
 
 
+def visit(history, history_valid, position):
+    """The history with ``position`` in its first free slot (visited viewpoints count as
+    sampled)."""
+    slot = jnp.argmin(history_valid)
+    return history.at[slot].set(position), history_valid.at[slot].set(True)
+
+
+def dissimilar_to_history(positions, exists, history, history_valid, radius):
+    """Each sample's dissimilarity test against the history (SPEC §5: no viewpoint within
+    ``radius`` of one already sampled or visited), one sample after another, each
+    existing sample joining the history as it is tested. (history, valid, ok)."""
+
+    def one(carry, j):
+        hist, hist_valid = carry
+        p = positions[j]
+        far = jnp.all(
+            jnp.where(hist_valid, jnp.linalg.norm(hist - p[None], axis=1), jnp.inf) >= radius
+        )
+        ok = far & exists[j]
+        put = jnp.argmin(hist_valid)
+        hist = jnp.where(exists[j], hist.at[put].set(p), hist)
+        hist_valid = jnp.where(exists[j], hist_valid.at[put].set(True), hist_valid)
+        return (hist, hist_valid), ok
+
+    (history, history_valid), ok = jax.lax.scan(
+        one, (history, history_valid), jnp.arange(positions.shape[0])
+    )
+    return history, history_valid, ok
+
+
+def low_gain_mask(gains, static: StaticConfig, params: Params):
+    """The paper discards nothing for its gain; the authors' code keeps G > g_min only
+    (written as the old code's test, so a NaN gain is dropped as before)."""
+    if static.gsnbv_discard_low_gain:
+        return ~(gains > params.gsnbv.gain_min)
+    return jnp.zeros(gains.shape[0], bool)
+
+
+def record_samples(info: base.PlanInfo, t, n: int, positions, gains, utilities, status):
+    """``info`` with sampling round ``t``'s n candidates written at slots t*n ..."""
+    sl = t * n
+    return base.PlanInfo(
+        positions=jax.lax.dynamic_update_slice(info.positions, positions, (sl, 0)),
+        gains=jax.lax.dynamic_update_slice(info.gains, gains, (sl,)),
+        utilities=jax.lax.dynamic_update_slice(info.utilities, utilities, (sl,)),
+        status=jax.lax.dynamic_update_slice(info.status, status, (sl,)),
+    )
+
+
+class _Round(NamedTuple):
+    """What one sampling round carries to the next."""
+
+    t: Int[Array, ""]
+    queue: Queue
+    history: Float[Array, "H 3"]
+    history_valid: Bool[Array, " H"]
+    info: base.PlanInfo
+
+
+def sampling_round(ring: RingSamples, gain_of, current, static, params, r: _Round) -> _Round:
+    """One sampling of n ring points at round ``r.t``'s offset: dissimilarity against the
+    history, G_sem of each (``gain_of(positions, rotations)``), the survivors queued."""
+    n = static.samples_per_iteration
+    offset = jnp.asarray(RESAMPLE_OFFSETS)[r.t]
+    n_active = active_samples(n, params)
+    idx = ring.order[sample_indices(ring.count, n, offset, n_active)]
+    # Clipped indices may repeat; slots past the active count are never candidates.
+    exists = (ring.count > 0) & (jnp.arange(n) < n_active)
+    positions = ring.ik.pose.position[idx]
+    rotations = ring.ik.pose.rotation[idx]
+    history, history_valid, similar_ok = dissimilar_to_history(
+        positions, exists, r.history, r.history_valid, params.gsnbv.dissimilarity_radius
+    )
+    gains = gain_of(positions, rotations)
+    low_gain = low_gain_mask(gains, static, params)
+    keep = similar_ok & ~low_gain
+    utilities = gains * base.motion_factor(positions, current, params.gsnbv.motion_lambda)
+    status = candidate_status(exists, similar_ok, low_gain)
+    queue = _push(r.queue, Queue(positions, rotations, ring.ik.q[idx], gains, keep))
+    info = record_samples(r.info, r.t, n, positions, gains, utilities, status)
+    return _Round(r.t + 1, queue, history, history_valid, info)
+
+
+def take_best(queue: Queue, info: base.PlanInfo, current, params: Params):
+    """The queue's best candidate (``select_best``), marked chosen in ``info`` and taken
+    off the queue. (best, found, queue, info)."""
+    best, found = select_best(queue, current, params)
+    chosen = found & jnp.all(info.positions == queue.position[best][None], axis=1)
+    info = info._replace(
+        status=jnp.where(chosen & (info.status == base.CAND_QUEUED), base.CAND_CHOSEN, info.status)
+    )
+    queue = queue._replace(valid=queue.valid.at[best].set(queue.valid[best] & ~found))
+    return best, found, queue, info
+
+
+def move_to(queue: Queue, best, found, obs: base.Observation, info, static) -> base.PlanResult:
+    """The plan's result: the chosen candidate's pose and joints, or stay where it is."""
+    return base.PlanResult(
+        pose=Pose(
+            jnp.where(found, queue.position[best], obs.pose.position),
+            jnp.where(found, queue.rotation[best], obs.pose.rotation),
+        ),
+        q=jnp.where(found, queue.q[best], obs.q),
+        moved=found,
+        failure=jnp.where(found, base.OK, empty_queue_failure(static)).astype(jnp.int32),
+        info=info,
+    )
+
+
+def empty_state(static: StaticConfig, history_size: int) -> GSNBVState:
+    qcap = static.queue_capacity
+    queue = Queue(
+        jnp.zeros((qcap, 3)),
+        jnp.tile(jnp.eye(3), (qcap, 1, 1)),
+        jnp.zeros((qcap, 6)),
+        jnp.zeros(qcap),
+        jnp.zeros(qcap, bool),
+    )
+    history = jnp.zeros((history_size, 3))
+    return GSNBVState(queue, history, jnp.zeros(history_size, bool))
+
+
 def make(ctx: base.PlanContext) -> base.Planner:
     static = ctx.static
     n = static.samples_per_iteration
@@ -219,17 +341,8 @@ def make(ctx: base.PlanContext) -> base.Planner:
     history_size = static.queue_capacity + capacity * static.max_iterations + static.views
 
     def init(key, obs: base.Observation, params: Params) -> GSNBVState:
-        del key, params
-        qcap = static.queue_capacity
-        queue = Queue(
-            jnp.zeros((qcap, 3)),
-            jnp.tile(jnp.eye(3), (qcap, 1, 1)),
-            jnp.zeros((qcap, 6)),
-            jnp.zeros(qcap),
-            jnp.zeros(qcap, bool),
-        )
-        history = jnp.zeros((history_size, 3))
-        return GSNBVState(queue, history, jnp.zeros(history_size, bool))
+        del key, obs, params
+        return empty_state(static, history_size)
 
     def plan(
         key, state: GSNBVState, obs: base.Observation, vmap_: voxel_map.VoxelMap, params: Params
@@ -240,89 +353,27 @@ def make(ctx: base.PlanContext) -> base.Planner:
         targets = visibility.semantic_targets(vmap_, grid, static)
         blocking = voxel_map.occupied(vmap_)
         current = obs.pose.position
-        # The current camera joins the history (visited viewpoints count as sampled).
-        slot = jnp.argmin(state.history_valid)
-        history = state.history.at[slot].set(current)
-        history_valid = state.history_valid.at[slot].set(True)
+        history, history_valid = visit(state.history, state.history_valid, current)
 
-        def try_once(carry):
-            t, queue, history, history_valid, info = carry
-            offset = jnp.asarray(RESAMPLE_OFFSETS)[t]
-            n_active = active_samples(n, params)
-            idx = ring.order[sample_indices(ring.count, n, offset, n_active)]
-            # Clipped indices may repeat; slots past the active count are never candidates.
-            exists = (ring.count > 0) & (jnp.arange(n) < n_active)
-            positions = ring.ik.pose.position[idx]
-            rotations = ring.ik.pose.rotation[idx]
-
-            def dissimilar(carry_h, j):
-                hist, hist_valid = carry_h
-                p = positions[j]
-                far = jnp.all(
-                    jnp.where(hist_valid, jnp.linalg.norm(hist - p[None], axis=1), jnp.inf)
-                    >= params.gsnbv.dissimilarity_radius
-                )
-                ok = far & exists[j]
-                put = jnp.argmin(hist_valid)
-                hist = jnp.where(exists[j], hist.at[put].set(p), hist)
-                hist_valid = jnp.where(exists[j], hist_valid.at[put].set(True), hist_valid)
-                return (hist, hist_valid), ok
-
-            (history, history_valid), similar_ok = jax.lax.scan(
-                dissimilar, (history, history_valid), jnp.arange(n)
-            )
-            gains = jax.vmap(
+        def gain_of(positions, rotations):
+            return jax.vmap(
                 lambda p, r: visibility.semantic_gain(
                     targets, blocking, grid, Pose(p, r), static, params
                 )
             )(positions, rotations)
-            # The paper discards nothing for its gain; the authors' code keeps G > g_min
-            # only (written as the old code's test, so a NaN gain is dropped as before).
-            low_gain = (
-                ~(gains > params.gsnbv.gain_min)
-                if static.gsnbv_discard_low_gain
-                else jnp.zeros(n, bool)
-            )
-            keep = similar_ok & ~low_gain
-            utilities = gains * base.motion_factor(positions, current, params.gsnbv.motion_lambda)
-            status = candidate_status(exists, similar_ok, low_gain)
-            queue = _push(queue, Queue(positions, rotations, ring.ik.q[idx], gains, keep))
-            sl = t * n
-            info = base.PlanInfo(
-                positions=jax.lax.dynamic_update_slice(info.positions, positions, (sl, 0)),
-                gains=jax.lax.dynamic_update_slice(info.gains, gains, (sl,)),
-                utilities=jax.lax.dynamic_update_slice(info.utilities, utilities, (sl,)),
-                status=jax.lax.dynamic_update_slice(info.status, status, (sl,)),
-            )
-            return t + 1, queue, history, history_valid, info
 
-        def need_more(carry):
-            t, queue = carry[0], carry[1]
-            return (t < tries) & ~jnp.any(queue.valid)
+        def one_round(r: _Round) -> _Round:
+            return sampling_round(ring, gain_of, current, static, params, r)
 
-        carry = (jnp.asarray(0), state.queue, history, history_valid, base.empty_info(capacity))
-        carry = try_once(carry)  # the first sampling always runs
-        _, queue, history, history_valid, info = jax.lax.while_loop(need_more, try_once, carry)
+        def need_more(r: _Round):  # re-sample while the queue is empty, up to `tries`
+            return (r.t < tries) & ~jnp.any(r.queue.valid)
 
-        best, found = select_best(queue, current, params)
-        chosen = found & jnp.all(info.positions == queue.position[best][None], axis=1)
-        info = info._replace(
-            status=jnp.where(
-                chosen & (info.status == base.CAND_QUEUED), base.CAND_CHOSEN, info.status
-            )
-        )
-        queue = queue._replace(valid=queue.valid.at[best].set(queue.valid[best] & ~found))
-        result = base.PlanResult(
-            pose=Pose(
-                jnp.where(found, queue.position[best], obs.pose.position),
-                jnp.where(found, queue.rotation[best], obs.pose.rotation),
-            ),
-            q=jnp.where(found, queue.q[best], obs.q),
-            moved=found,
-            failure=jnp.where(found, base.OK, empty_queue_failure(static)).astype(jnp.int32),
-            info=info,
-        )
-        return result, GSNBVState(queue, history, history_valid)
+        r = _Round(jnp.asarray(0), state.queue, history, history_valid, base.empty_info(capacity))
+        r = one_round(r)  # the first sampling always runs
+        r = jax.lax.while_loop(need_more, one_round, r)
+        best, found, queue, info = take_best(r.queue, r.info, current, params)
+        result = move_to(queue, best, found, obs, info, static)
+        return result, GSNBVState(queue, r.history, r.history_valid)
 
     return base.Planner(init=init, plan=plan, candidate_capacity=capacity)
 
