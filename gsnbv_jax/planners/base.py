@@ -140,6 +140,7 @@ class Registration:
     table2: Callable[[PlanContext], Table2Stages] | None = None
     title: str = ""  # how tables and figures name it (default: its name)
     colour: str | None = None  # its matplotlib colour in figures (None: the cycle's)
+    samples_ring: bool = False  # the top-down figure draws its picking ring and arcs
     # The paper's reported numbers, where it has them (SPEC §9): Table III by scene group
     # (success, iterations, pos_err_m, axis_err_deg) and Table II by stage, in seconds.
     paper_table3: Mapping[int, Mapping[str, float]] = MappingProxyType({})
@@ -161,6 +162,7 @@ def register(
     table2: Callable[[PlanContext], Table2Stages] | None = None,
     title: str | None = None,
     colour: str | None = None,
+    samples_ring: bool = False,
     paper_table3: Mapping[int, Mapping[str, float]] | None = None,
     paper_table2: Mapping[str, float] | None = None,
 ):
@@ -170,9 +172,10 @@ def register(
     preset); ``shared_defaults`` its defaults of shared knobs where they differ
     from ``config.Params``'s (GNBV: ``semantic_kappa = 1``). ``table2`` builds its Table II
     stages (``Table2Stages``) for a context; without it only its planning step is timed.
-    ``title`` and ``colour``
-    are how tables and figures show it; ``paper_table3`` / ``paper_table2`` the paper's
-    reported numbers, printed beside ours where a study has them.
+    ``title`` and ``colour`` are how tables and figures show it (``samples_ring``: the
+    top-down figure draws the ring about the fruit estimate it samples, and the arcs it
+    excludes); ``paper_table3`` / ``paper_table2`` the paper's reported numbers, printed
+    beside ours where a study has them.
     """
     if not name.isidentifier():
         raise ValueError(
@@ -199,6 +202,7 @@ def register(
             table2=table2,
             title=title or name,
             colour=colour,
+            samples_ring=samples_ring,
             paper_table3=MappingProxyType(
                 {g: MappingProxyType(dict(v)) for g, v in (paper_table3 or {}).items()}
             ),
@@ -245,6 +249,12 @@ def title_of(name: str) -> str:
     from a plugin not installed here) is shown as it is."""
     found = registry().get(name)
     return found.title if found else name
+
+
+def samples_ring(name: str) -> bool:
+    """Whether a planner samples a picking ring about the fruit estimate (figures)."""
+    found = registry().get(name)
+    return bool(found and found.samples_ring)
 
 
 def colour_of(name: str, default: str | None = None) -> str | None:

@@ -424,6 +424,7 @@ base.register(
     table2=table2_stages,
     title="GS-NBV",
     colour="tab:red",
+    samples_ring=True,
     paper_table3={
         1: dict(success=1.0, iterations=1.5, pos_err_m=0.04, axis_err_deg=22.6),
         2: dict(success=1.0, iterations=1.2, pos_err_m=0.02, axis_err_deg=30.0),
