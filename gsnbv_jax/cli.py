@@ -264,8 +264,9 @@ def run(
     if group is None and scene_file is None:
         group = 1
     loaded, path = _scene_arg(group, scene_file)
-    if sensor not in config.SENSORS:
-        raise UserError(f"--sensor must be one of {', '.join(config.SENSORS)}, got {sensor!r}")
+    if sensor not in config.sensor_names():
+        names = ", ".join(config.sensor_names())
+        raise UserError(f"--sensor must be one of {names}, got {sensor!r}")
     preset = "quick" if quick else "paper"
     cfg = base.preset(preset, planner=planner, sensor=sensor, detector=sensor)
     if not noise:

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from typing import Any
 
 import jax
@@ -32,7 +32,20 @@ REFERENCE_WIDTH_PX = 640
 MIN_WIDTH_PX = 320  # SPEC §2: below this the fruit and peduncle fall under the px floors
 KERNELS = ("auto", "xla", "pallas")
 FRUIT_AXIS_METHODS = ("extremes", "pca")
-SENSORS = ("ideal", "realistic")  # sim/sensor.py; docs/scores.md "Sensing models"
+# The sensor models' names (docs/scores.md "Sensing models"): the built-ins, and any that
+# sim.sensor.register_sensor adds; the models themselves live in sim/sensor.py.
+_SENSOR_NAMES: list[str] = ["ideal", "realistic"]
+
+
+def sensor_names() -> tuple[str, ...]:
+    """The registered sensor models, built-ins first (StaticConfig.sensor's choices)."""
+    return tuple(_SENSOR_NAMES)
+
+
+def add_sensor_name(name: str) -> None:
+    """Allow ``name`` as StaticConfig.sensor (sim.sensor.register_sensor's half here)."""
+    if name not in _SENSOR_NAMES:
+        _SENSOR_NAMES.append(name)
 
 
 def scaled_kernel(size_at_640: int, width: int) -> int:
@@ -50,11 +63,12 @@ def setting(
     unit: str = "",
     note: str = "",
     integer: bool = False,
-    choices: tuple[str, ...] | None = None,
+    choices: tuple[str, ...] | Callable[[], tuple[str, ...]] | None = None,
     planner: str | None = None,
 ) -> Any:
-    """A static field with its allowed values (``check_static`` reads them) and, for a
-    planner's own capacity or flag, its owner (``planner``)."""
+    """A static field with its allowed values (``check_static`` reads them; ``choices``
+    may be a function, for a registry that grows) and, for a planner's own capacity or
+    flag, its owner (``planner``)."""
     metadata: dict[str, Any] = {}
     if lo is not None or hi is not None:
         metadata.update(range=(lo, hi), unit=unit, note=note, integer=integer)
@@ -131,7 +145,7 @@ class StaticConfig:
     # sensor (sim/sensor.py). The detector: a registered name (perception.detector
     # checks it): "ideal" (= "labels", SPEC §2's stand-in) or "realistic".
     # `gsnbv bench --sensor X` sets both to X; a sweep's [static] may set either.
-    sensor: str = setting("ideal", choices=SENSORS)
+    sensor: str = setting("ideal", choices=sensor_names)
     detector: str = "ideal"
     # Fruit and peduncle geoms the realistic detector renders alone (first ones by
     # index) for the class's unoccluded silhouette; make_context refuses a scene
@@ -237,8 +251,10 @@ def check_static(cfg: StaticConfig) -> None:
                 raise ValueError(
                     f"{field.name} must be {kind}{allowed}{meta['unit']}{meta['note']}, got {value}"
                 )
-        if "choices" in meta and value not in meta["choices"]:
-            raise ValueError(f"{field.name} must be one of {meta['choices']}, got {value!r}")
+        choices = meta.get("choices")
+        allowed = choices() if callable(choices) else choices
+        if allowed is not None and value not in allowed:
+            raise ValueError(f"{field.name} must be one of {allowed}, got {value!r}")
 
 
 def static_owner(name: str) -> str | None:

@@ -327,4 +327,31 @@ def test_sweep_files_and_studies_set_the_sensing_model():
     assert ideal.text_hash != real.text_hash and '"sensor"' not in ideal_text
     static = real.static_for(real.points[0])
     assert (static.sensor, static.detector) == ("realistic", "realistic")
-    assert config.SENSORS == ("ideal", "realistic")
+    assert config.sensor_names()[:2] == ("ideal", "realistic")
+
+
+def test_a_third_sensor_registers_from_outside_and_is_chosen_by_name():
+    """A sensor model registered by name (as a plugin would) is a valid StaticConfig.sensor
+    and ``measure`` runs it; an unknown name is refused naming the registered ones."""
+
+    def clipped(key, depth, static, params):  # an ideal sensor that sees 0.5 m at most
+        del key, static, params
+        return jnp.where(depth > 0.5, jnp.inf, depth)
+
+    unknown = dataclasses.replace(config.StaticConfig(), sensor="ideal")
+    object.__setattr__(unknown, "sensor", "clipped")  # past the check, as a stale config
+    with pytest.raises(ValueError, match="sensor must be one of ideal, realistic, got 'clipped'"):
+        sensor.measure(jax.random.key(0), jnp.ones((2, 2)), unknown, config.Params())
+    sensor.register_sensor("clipped", clipped)
+    try:
+        static = config.StaticConfig(sensor="clipped")
+        got = sensor.measure(jax.random.key(0), jnp.array([[0.3, 0.7]]), static, None)
+        assert float(got[0, 0]) == pytest.approx(0.3) and bool(jnp.isinf(got[0, 1]))
+        assert "clipped" in config.sensor_names()
+    finally:
+        sensor._MODELS.pop("clipped", None)
+        config._SENSOR_NAMES.remove("clipped")
+    with pytest.raises(ValueError, match="sensor must be one of"):
+        config.StaticConfig(sensor="clipped")
+    with pytest.raises(ValueError, match="identifier"):
+        sensor.register_sensor("not a name", clipped)

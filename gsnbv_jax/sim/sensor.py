@@ -33,12 +33,14 @@ visible fraction).
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 
 import jax
 import jax.numpy as jnp
 from jax import lax
 from jaxtyping import Array, Float
 
+from gsnbv_jax import config
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.sim import render
 from gsnbv_jax.types import BACKGROUND, NO_GEOM, Scene
@@ -116,16 +118,40 @@ def stereo_depth(
     return jnp.where(invalid, INVALID_DEPTH, jnp.where(z > params.far, jnp.inf, z))
 
 
+# A sensor model: (key, noise-free z-depth (H, W), static, params) -> measured z-depth.
+SensorModel = Callable[[jax.Array, Array, StaticConfig, Params], Array]
+_MODELS: dict[str, SensorModel] = {}
+
+
+def register_sensor(name: str, model: SensorModel) -> None:
+    """Make ``model`` the sensor called ``name`` (``StaticConfig.sensor``, ``--sensor``,
+    a sweep's ``[static] sensor``); a plugin calls this before building its config."""
+    if not name.isidentifier():
+        raise ValueError(f"sensor name must be an identifier, got {name!r}")
+    _MODELS[name] = model
+    config.add_sensor_name(name)
+
+
 def measure(
     key: jax.Array, depth: Float[Array, "H W"], static: StaticConfig, params: Params
 ) -> Float[Array, "H W"]:
     """One view's measured z-depth by ``static.sensor`` (inf = no return, 0 = no stereo
     data). (H, W)."""
-    if static.sensor == "ideal":
-        return render.add_depth_noise(key, depth, params)
-    if static.sensor == "realistic":
-        return stereo_depth(key, depth, static, params)
-    raise ValueError(f"sensor must be 'ideal' or 'realistic', got {static.sensor!r}")
+    model = _MODELS.get(static.sensor)
+    if model is None:
+        names = ", ".join(config.sensor_names())
+        raise ValueError(f"sensor must be one of {names}, got {static.sensor!r}")
+    return model(key, depth, static, params)
+
+
+def ideal_depth(key, depth, static: StaticConfig, params: Params):
+    """SPEC §2: Gaussian noise of sigma = depth_noise_sigma (``render.add_depth_noise``)."""
+    del static
+    return render.add_depth_noise(key, depth, params)
+
+
+register_sensor("ideal", ideal_depth)
+register_sensor("realistic", stereo_depth)
 
 
 def silhouette_scene(scene: Scene, static: StaticConfig) -> Scene:

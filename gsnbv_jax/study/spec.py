@@ -183,8 +183,9 @@ def study_spec(
         raise _fail("preset", f"must be 'paper' or 'quick', got {preset!r}")
     if not scenes.groups and not scenes.files:
         raise _fail("--groups", "give at least one scene")
-    if sensor not in config.SENSORS:
-        raise _fail("--sensor", f"must be one of {', '.join(config.SENSORS)}, got {sensor!r}")
+    if sensor not in config.sensor_names():
+        names = ", ".join(config.sensor_names())
+        raise _fail("--sensor", f"must be one of {names}, got {sensor!r}")
     definition = {
         "kind": "study",
         "planners": list(planners),
