@@ -8,7 +8,8 @@
 #   git archive HEAD gsnbv_jax benchmarks sweeps pyproject.toml | tar x -C .devtree
 # so that files being edited in the checkout do not travel into the run), with the
 # device's missing packages unpacked from .devcarry/devsite.tar.xz (mujoco, mujoco-mjx,
-# typer and its dependencies, tqdm, jaxtyping: pruned site-packages, see docs/suites.md)
+# typer and its dependencies, tqdm, jaxtyping: pruned site-packages made and checked by
+# benchmarks/device_site.sh)
 # and the state of an earlier call from .devcarry/state.tgz. The command:
 #   mkdir -p /tmp/site && tar xJf .devcarry/devsite.tar.xz -C /tmp/site && cd .devtree &&
 #   PYTHONPATH=/tmp/site:$PWD GSNBV_GIT_COMMIT=$(cat ../.devcommit) \
