@@ -72,6 +72,33 @@ def clamp_target(t, first_fruit, params: Params):
     return jnp.clip(t, first_fruit - box, first_fruit + box)
 
 
+def gain_and_grad(vmap_: VoxelMap, grid, position, target, static, params: Params):
+    """The ray-marched gain at the camera ``position`` looking at ``target``, and its
+    gradient with respect to the position (SPEC §6)."""
+    fields = march.gnbv_fields(vmap_)
+
+    def gain(p):
+        return march.gnbv_gain(
+            fields,
+            grid,
+            p,
+            target,
+            static,
+            params,
+            params.gnbv.beta,
+            params.gnbv.opacity_threshold,
+        )
+
+    return jax.value_and_grad(gain)(position)
+
+
+def adamw_step(grad, opt_state, position, first_fruit, y_start, params: Params):
+    """One AdamW step of the camera position, clamped to its box. (position, opt_state)."""
+    updates, opt_state = optimizer(params).update(grad, opt_state, position)
+    moved = clamp_position(optax.apply_updates(position, updates), first_fruit, y_start, params)
+    return moved, opt_state
+
+
 def make(ctx: base.PlanContext) -> base.Planner:
     static = ctx.static
     # One target an iteration, so IK affords every restart asked for (0 = all the arm's
@@ -90,26 +117,11 @@ def make(ctx: base.PlanContext) -> base.Planner:
         del key  # deterministic given the observation
         first = obs.first_fruit.position
         target = clamp_target(obs.fruit.position, first, params)
-        fields = march.gnbv_fields(vmap_)
         grid = ctx.grid_of(obs.scene)
-
-        def loss(p):
-            return march.gnbv_gain(
-                fields,
-                grid,
-                p,
-                target,
-                static,
-                params,
-                params.gnbv.beta,
-                params.gnbv.opacity_threshold,
-            )
-
-        value, grad = jax.value_and_grad(loss)(state.position)
+        value, grad = gain_and_grad(vmap_, grid, state.position, target, static, params)
         grad = jnp.where(jnp.isfinite(grad), grad, 0.0)
-        updates, opt_state = optimizer(params).update(grad, state.opt_state, state.position)
-        position = clamp_position(
-            optax.apply_updates(state.position, updates), first, state.y_start, params
+        position, opt_state = adamw_step(
+            grad, state.opt_state, state.position, first, state.y_start, params
         )
         ik = arm_mod.solve_ik(
             ctx.arm,
@@ -142,29 +154,15 @@ def make(ctx: base.PlanContext) -> base.Planner:
     return base.Planner(init=init, plan=plan, candidate_capacity=1)
 
 
-# Re-estimated fruit, no smoothing; semantic kappa 1 (SPEC §4, §6).
 def table2_stages(ctx: base.PlanContext) -> base.Table2Stages:
     """Table II's sub-processes of GNBV (SPEC §8): it samples nothing."""
     static, grid = ctx.static, ctx.grid
 
     def evaluate(vmap_, p, target, params):
-        fields = march.gnbv_fields(vmap_)
-        return jax.value_and_grad(
-            lambda x: march.gnbv_gain(
-                fields,
-                grid,
-                x,
-                target,
-                static,
-                params,
-                params.gnbv.beta,
-                params.gnbv.opacity_threshold,
-            )
-        )(p)
+        return gain_and_grad(vmap_, grid, p, target, static, params)
 
     def select(grad, opt_state, p, first_fruit, params):
-        updates, opt_state = optimizer(params).update(grad, opt_state, p)
-        return clamp_position(optax.apply_updates(p, updates), first_fruit, p[1], params), opt_state
+        return adamw_step(grad, opt_state, p, first_fruit, p[1], params)
 
     def evaluation(s, o, x, p):
         return (s.vmap, o.pose.position, o.fruit.position, p)
@@ -190,7 +188,8 @@ def table2_stages(ctx: base.PlanContext) -> base.Table2Stages:
     )
 
 
-# The paper's numbers (SPEC §9): Table III, 10 trials a group; Table II, seconds.
+# Re-estimated fruit, no smoothing; semantic kappa 1 (SPEC §4, §6). The paper's numbers
+# (SPEC §9): Table III, 10 trials a group; Table II, seconds.
 base.register(
     "gnbv",
     params=GnbvParams,
