@@ -211,6 +211,13 @@ def empty_queue_failure(static: StaticConfig) -> int:
     return base.NO_CANDIDATE if static.gsnbv_stop_on_empty_queue else base.STAYED
 
 
+def candidate_gains(targets, blocking, grid, positions, rotations, static, params: Params):
+    """G_sem of each candidate pose (N,), in bits."""
+    return jax.vmap(
+        lambda p, r: visibility.semantic_gain(targets, blocking, grid, Pose(p, r), static, params)
+    )(positions, rotations)
+
+
 def visit(history, history_valid, position):
     """The history with ``position`` in its first free slot (visited viewpoints count as
     sampled)."""
@@ -356,11 +363,7 @@ def make(ctx: base.PlanContext) -> base.Planner:
         history, history_valid = visit(state.history, state.history_valid, current)
 
         def gain_of(positions, rotations):
-            return jax.vmap(
-                lambda p, r: visibility.semantic_gain(
-                    targets, blocking, grid, Pose(p, r), static, params
-                )
-            )(positions, rotations)
+            return candidate_gains(targets, blocking, grid, positions, rotations, static, params)
 
         def one_round(r: _Round) -> _Round:
             return sampling_round(ring, gain_of, current, static, params, r)
@@ -391,9 +394,7 @@ def table2_stages(ctx: base.PlanContext) -> base.Table2Stages:
     def evaluate(vmap_, poses, params):
         targets = visibility.semantic_targets(vmap_, grid, static)
         occ = voxel_map.occupied(vmap_)
-        return jax.vmap(
-            lambda p, r: visibility.semantic_gain(targets, occ, grid, Pose(p, r), static, params)
-        )(poses.position, poses.rotation)
+        return candidate_gains(targets, occ, grid, poses.position, poses.rotation, static, params)
 
     def poses(x, k=None):  # the sampled poses (the first k)
         idx, pose = x["sampling"]
