@@ -316,6 +316,22 @@ def test_found_a_planner_that_is_not_a_name_is_one_line_not_a_type_error():
         spec.parse(SWEEP_TEXT["baselines_tuned"].replace('["gnbv", "scnbvp"]', '[[], "scnbvp"]'))
 
 
+def test_found_a_key_with_a_newline_is_named_on_one_line():
+    """A TOML key may hold any character (here "\n", written as its escape); the message
+    escapes it back, in sweep and suite files alike."""
+    sweep = (
+        'planners = ["gsnbv"]\npreset = "quick"\ntrials = 1\n'
+        'scenes = {groups = [1, 2], "\\n" = false}\n'
+    )
+    with pytest.raises(spec.SweepFileError) as err:
+        spec.parse(sweep, str(ROOT / "sweeps" / "ring_radius.toml"))
+    assert str(err.value).startswith("scenes.\\n: unknown key"), str(err.value)
+    assert "\n" not in str(err.value)
+    with pytest.raises(suite.SuiteFileError) as err:
+        suite.parse('"a\\nb" = 1\n' + SUITE_TEXT["hard-v2"], "hard-v2.toml")
+    assert "a\\nb" in str(err.value) and "\n" not in str(err.value), str(err.value)
+
+
 def test_found_a_nan_in_a_scene_is_refused_naming_the_geom():
     xml = SCENE_TEXT["example_minimal"].replace('pos="0.03 -0.30 0.58"', 'pos="0.03 nan 0.58"')
     with _mujoco_warnings_kept(), pytest.raises(scene.SceneError, match="geom 'leaf_0'"):

@@ -53,6 +53,12 @@ class ResultsFileError(ValueError):
 # ---------------------------------------------------------------- text
 
 
+def printable(text: str) -> str:
+    """``text`` with each unprintable character escaped (a newline as \\n), so that a key
+    taken from a user's file keeps an error message on one line."""
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
+
+
 GZ = ".gz"  # a results file stored compressed: NAME.gz beside NAME
 
 

@@ -244,7 +244,7 @@ def study_spec(
 
 
 def _fail(key: str, message: str) -> SweepFileError:
-    return SweepFileError(f"{key}: {message}")
+    return SweepFileError(f"{loader.printable(key)}: {message}")
 
 
 def check_seed(value: Any, key: str, count: int = 1) -> int:

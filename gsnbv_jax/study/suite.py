@@ -140,7 +140,7 @@ class Suite:
 
 
 def _fail(key: str, message: str) -> SuiteFileError:
-    return SuiteFileError(f"{key}: {message}")
+    return SuiteFileError(f"{loader.printable(key)}: {message}")
 
 
 def _int(body: dict, key: str, where: str, lo: int, hi: int) -> int:
