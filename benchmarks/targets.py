@@ -88,11 +88,17 @@ def _row(what, target, measured, unit, met, source, d: dict, note="") -> dict:
 # the largest complete one (its row then says how many trials it had, and is not met).
 SUITE_STUDIES = (
     "suite-hard-v1-gpu-all",
+    "suite-hard-v1-ideal-gpu",
     "suite-hard-v1-realistic-gpu",
     "suite-hard-v2-realistic-gpu",
     "suite-hard-v2-ideal-gpu",
     "suite-hard-v1-gpu",
 )
+
+
+def _occupancy(manifest: dict) -> str:
+    occupancy = manifest.get("occupancy")
+    return "not recorded" if occupancy is None else f"{occupancy:.2f}"
 
 
 def hard_suite(root: pathlib.Path = ROOT) -> tuple[str, dict]:
@@ -259,7 +265,7 @@ def target_rows(files: dict[str, dict]) -> list[dict]:
             f"results/{suite_name}/manifest.json run_s",
             suite,
             f"{suite.get('trials', 0):,} trials, {suite.get('suite', {}).get('name', '?')}, "
-            f"slot occupancy {suite.get('occupancy', 'not recorded')}"
+            f"{suite.get('sensor', '?')} sensing, slot occupancy {_occupancy(suite)}"
             if run is not None
             else "not measured",
         )
