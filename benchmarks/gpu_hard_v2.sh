@@ -20,6 +20,7 @@
 #   v2-realistic      bench --suite hard-v2, realistic sensing, the three planners
 #   v2-authors        bench --suite hard-v2 --planners gsnbv --variant authors-gsnbv, realistic
 #   v2-ideal          bench --suite hard-v2, ideal sensing
+#   v2-authors-ideal  bench --suite hard-v2 --planners gsnbv --variant authors-gsnbv, ideal
 #   v1-realistic      bench --suite hard-v1, realistic sensing (the fixes on unchanged scenes)
 #   detector          gsnbv sweep sweeps/detector-gpu.toml (the discoverable track, one seed)
 # TRIALS (default 10) seeds a scene; CHUNK trials a compiled call (default automatic).
@@ -65,6 +66,9 @@ step() {
         bench results/suite-hard-v2-realistic-authors-gpu --suite hard-v2 --sensor realistic \
             --planners gsnbv --variant authors-gsnbv ;;
     v2-ideal) bench results/suite-hard-v2-ideal-gpu --suite hard-v2 --sensor ideal ;;
+    v2-authors-ideal)
+        bench results/suite-hard-v2-ideal-authors-gpu --suite hard-v2 --sensor ideal \
+            --planners gsnbv --variant authors-gsnbv ;;
     v1-realistic) bench results/suite-hard-v1-realistic-gpu --suite hard-v1 --sensor realistic ;;
     detector)
         [ -f results/sweeps/detector-gpu/manifest.json ] && return 0
@@ -81,6 +85,7 @@ folder_of() {
     v2-realistic) echo results/suite-hard-v2-realistic-gpu ;;
     v2-authors) echo results/suite-hard-v2-realistic-authors-gpu ;;
     v2-ideal) echo results/suite-hard-v2-ideal-gpu ;;
+    v2-authors-ideal) echo results/suite-hard-v2-ideal-authors-gpu ;;
     v1-realistic) echo results/suite-hard-v1-realistic-gpu ;;
     detector) echo results/sweeps/detector-gpu ;;
     esac

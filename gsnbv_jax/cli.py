@@ -128,6 +128,14 @@ def _scene_files(paths: list[pathlib.Path]) -> list[pathlib.Path]:
     return files
 
 
+def _programs_loaded(manifest: dict) -> str:
+    """The note ", N programs loaded ready-compiled" where the last session loaded any (their
+    trace and compile skipped: gsnbv_jax.executables)."""
+    sessions = manifest.get("sessions") or [{}]
+    loaded = (sessions[-1].get("compile_cache") or {}).get("programs_loaded", 0)
+    return f", {loaded} programs loaded ready-compiled (no trace)" if loaded else ""
+
+
 def _device() -> str:
     return "cpu" if backend.on_cpu() else "gpu"
 
@@ -545,6 +553,7 @@ def bench(
         f"{manifest['compile_s']:.1f} s of XLA compile summed), "
         f"batched run {manifest['run_s']:.1f} s, wall {manifest['wall_s']:.1f} s; "
         f"compile cache {manifest.get('compile_cache_state') or 'unrecorded'}"
+        + _programs_loaded(manifest)
     )
     if suite is not None:
         print((out_dir / "suite_table.md").read_text())

@@ -33,9 +33,10 @@ from jax._src import distributed as jax_distributed  # the barrier below; no pub
 from jax.experimental import multihost_utils
 from jax.sharding import Mesh, NamedSharding, PartitionSpec
 
-from gsnbv_jax import backend, trial
+from gsnbv_jax import backend, executables, trial
 from gsnbv_jax.config import Params
 from gsnbv_jax.planners import base
+from gsnbv_jax.sim import sensor
 from gsnbv_jax.sim.stack import stack as stack  # re-exported: runner.stack(params)
 from gsnbv_jax.types import Scene
 
@@ -230,6 +231,8 @@ class Compiled:
     blank: Any = None
     width: int = 0  # refill width
     steps: int = 0  # planning iterations an advance call runs at most
+    loaded: bool = False  # loaded ready-compiled (``executables``): no trace, no compile
+    fresh: bool = False  # every program compiled here, none an XLA cache load: storable
 
 
 def _chunk_size(ctx: trial.TrialContext, n_items: int, chunk_size: int) -> int:
@@ -254,6 +257,34 @@ def _chunk_args(
     return jax.device_put(args, NamedSharding(_mesh(), PartitionSpec("batch")))
 
 
+class Lowering(NamedTuple):
+    """What fixes ``lower_trials``'s programs besides the context: the bound scenes, the
+    slot or chunk count, and the slots executor's refill width and steps a call."""
+
+    scenes: Scene
+    chunk: int
+    executor: str
+    width: int
+    steps: int
+
+
+def _lowering(
+    ctx: trial.TrialContext,
+    scenes: Scene,
+    items: Sequence[BatchItem],
+    chunk_size: int,
+    executor: str,
+    steps_per_call: int,
+    refill_width: int,
+) -> Lowering:
+    scenes = _bound(ctx, scenes, items)
+    chunk = _chunk_size(ctx, len(items), chunk_size)
+    if executor != "slots":
+        return Lowering(scenes, chunk, executor, 0, 0)
+    width = refill_width or default_width(chunk, jax.local_device_count())
+    return Lowering(scenes, chunk, executor, width, steps_per_call)
+
+
 def lower_trials(
     ctx: trial.TrialContext,
     scenes: Scene,
@@ -269,13 +300,89 @@ def lower_trials(
     ``"slots"``: ``steps_per_call`` iterations an ``advance`` call (1: a slot waits at
     most for the rest of one iteration; more amortise the dispatch and the host's read
     of the done flags), ``refill_width`` slots a refill call (0: ``default_width``)."""
-    scenes = _bound(ctx, scenes, items)
-    chunk = _chunk_size(ctx, len(items), chunk_size)
+    how = _lowering(ctx, scenes, items, chunk_size, executor, steps_per_call, refill_width)
     if executor == "slots":
-        width = refill_width or default_width(chunk, jax.local_device_count())
-        return lower_slots(ctx, scenes, params, chunk, width, steps_per_call), chunk
-    args = _chunk_args(scenes, params, items, np.arange(min(chunk, len(items))), chunk)
-    return make_batched(ctx).lower(*args), chunk
+        return lower_slots(ctx, how.scenes, params, how.chunk, how.width, how.steps), how.chunk
+    args = _chunk_args(how.scenes, params, items, np.arange(min(how.chunk, len(items))), how.chunk)
+    return make_batched(ctx).lower(*args), how.chunk
+
+
+def program_key(ctx: trial.TrialContext, params: Params, how: Lowering) -> str | None:
+    """The executable store's key of ``lower_trials``'s programs, from what fixes them
+    (the context's static config, grid and arm base, the shapes of the scenes and params,
+    the executor's sizes), with no trace; None where a planner, sensor or detector in the
+    context is defined outside the package (``executables.in_package``)."""
+    code = (ctx.planner.init, ctx.planner.plan, ctx.detector.detect)
+    if not executables.in_package((*code, sensor.model(ctx.static.sensor))):
+        return None
+    shapes = jax.tree.map(
+        lambda a: [list(np.shape(a)), str(np.asarray(a).dtype)], (how.scenes, params)
+    )
+    return executables.key(
+        {
+            "programs": "runner.lower_trials",
+            "static": repr(ctx.static),
+            "grid": repr(ctx.plan.grid),
+            "arm_base": np.asarray(ctx.plan.arm.base).tolist(),
+            "code": [f"{f.__module__}.{f.__qualname__}" for f in code],
+            "detector_needs_unoccluded": ctx.detector.needs_unoccluded,
+            "capacity": ctx.planner.candidate_capacity,
+            "shapes": [str(jax.tree.structure(shapes)), jax.tree.leaves(shapes, is_leaf=_is_shape)],
+            "lowering": [how.chunk, how.executor, how.width, how.steps],
+        }
+    )
+
+
+def _is_shape(x) -> bool:
+    return isinstance(x, list) and len(x) == 2 and isinstance(x[1], str)
+
+
+_PARTS = ("executable", "refill", "blank")  # a Compiled's programs, as the store keeps them
+
+
+def compile_stored(
+    ctx: trial.TrialContext,
+    scenes: Scene,
+    params: Params,
+    items: Sequence[BatchItem],
+    chunk_size: int = 0,
+    executor: str = "slots",
+    steps_per_call: int = STEPS_PER_CALL,
+    refill_width: int = 0,
+    on_traced: Callable[[], None] | None = None,
+) -> Compiled:
+    """``compile_trials`` through the executable store: the programs loaded ready-compiled
+    where a run on this package's code stored them (no trace: ``executables``), else
+    traced, compiled and, where XLA compiled them here, stored. ``on_traced`` is called
+    once the trace is done (or skipped), so that a caller can start the next trace while
+    XLA compiles."""
+    how = _lowering(ctx, scenes, items, chunk_size, executor, steps_per_call, refill_width)
+    name = program_key(ctx, params, how)
+    t0 = time.perf_counter()
+    found = executables.load(name) if name else None
+    if found is not None:
+        if on_traced is not None:
+            on_traced()
+        parts = {part: found.get(part) for part in _PARTS}
+        return Compiled(
+            chunk=how.chunk,
+            compile_s=time.perf_counter() - t0,
+            executor=executor,
+            width=how.width,
+            steps=how.steps,
+            loaded=True,
+            **parts,
+        )
+    lowered = lower_trials(
+        ctx, scenes, params, items, chunk_size, executor, steps_per_call, refill_width
+    )
+    if on_traced is not None:
+        on_traced()
+    compiled = compile_lowered(*lowered)
+    if name and compiled.fresh:  # one loaded from XLA's cache does not serialise whole
+        programs = {part: getattr(compiled, part) for part in _PARTS}
+        executables.store(name, {k: v for k, v in programs.items() if v is not None})
+    return compiled
 
 
 def _bound(ctx: trial.TrialContext, scenes: Scene, items: Sequence[BatchItem]) -> Scene:
@@ -291,8 +398,8 @@ def compile_lowered(lowered: Any, chunk: int) -> Compiled:
     t0 = time.perf_counter()
     if isinstance(lowered, SlotsLowered):
         return compile_slots(lowered, chunk)
-    executable = lowered.compile()
-    return Compiled(executable, chunk, time.perf_counter() - t0)
+    executable, fresh = executables.compile_fresh(lowered)
+    return Compiled(executable, chunk, time.perf_counter() - t0, fresh=fresh)
 
 
 def compile_trials(
@@ -516,19 +623,20 @@ def compile_slots(lowered: SlotsLowered, n_slots: int) -> Compiled:
     """The three programs compiled side by side (XLA's compile releases the GIL)."""
     t0 = time.perf_counter()
     with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
-        advance = pool.submit(lowered.advance.compile)
-        refill = pool.submit(lowered.refill.compile)
-        blank = lowered.blank.compile()
+        advance = pool.submit(executables.compile_fresh, lowered.advance)
+        refill = pool.submit(executables.compile_fresh, lowered.refill)
+        blank = executables.compile_fresh(lowered.blank)
         advance, refill = advance.result(), refill.result()
     return Compiled(
-        executable=advance,
+        executable=advance[0],
         chunk=n_slots,
         compile_s=time.perf_counter() - t0,
         executor="slots",
-        refill=refill,
-        blank=blank,
+        refill=refill[0],
+        blank=blank[0],
         width=lowered.width,
         steps=lowered.steps,
+        fresh=advance[1] and refill[1] and blank[1],
     )
 
 

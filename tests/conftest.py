@@ -15,6 +15,10 @@ os.environ.setdefault(
     str(pathlib.Path(__file__).resolve().parent.parent / ".pytest_cache" / "xla"),
 )
 
+# The store of ready-compiled programs (gsnbv_jax.executables) is off: a test that
+# patches a function must have it traced again (tests/test_executables.py turns it on).
+os.environ.setdefault("GSNBV_EXECUTABLE_CACHE", "0")
+
 import jax  # noqa: E402
 import pytest  # noqa: E402
 

@@ -137,11 +137,16 @@ def measure(
 ) -> Float[Array, "H W"]:
     """One view's measured z-depth by ``static.sensor`` (inf = no return, 0 = no stereo
     data). (H, W)."""
-    model = _MODELS.get(static.sensor)
-    if model is None:
+    return model(static.sensor)(key, depth, static, params)
+
+
+def model(name: str) -> SensorModel:
+    """The sensor model registered as ``name``; one line naming the valid ones otherwise."""
+    found = _MODELS.get(name)
+    if found is None:
         names = ", ".join(config.sensor_names())
-        raise ValueError(f"sensor must be one of {names}, got {static.sensor!r}")
-    return model(key, depth, static, params)
+        raise ValueError(f"sensor must be one of {names}, got {name!r}")
+    return found
 
 
 def ideal_depth(key, depth, static: StaticConfig, params: Params):

@@ -5,6 +5,10 @@ compiling them (minutes on a laptop CPU). ``JAX_COMPILATION_CACHE_DIR``, where s
 wins (the tests share one); otherwise ``$XDG_CACHE_HOME/gsnbv_jax`` (``~/.cache``).
 ``stats()`` counts the cache's hits and misses so a manifest can say whether its
 compile time was a cache load.
+
+Beside it, ``gsnbv_jax.executables`` keeps each study's programs ready to run under a
+key computed without tracing, so a warm run skips the trace and lowering too (most of a
+warm compile's time); it is on exactly when this cache is.
 """
 
 from __future__ import annotations
@@ -13,6 +17,8 @@ import os
 import pathlib
 
 import jax
+
+from gsnbv_jax import executables
 
 _EVENTS = {
     "/jax/compilation_cache/cache_hits": "hits",
@@ -54,8 +60,15 @@ def enable(enabled: bool = True) -> None:
 
 
 def stats() -> dict:
-    """What the cache did so far in this process (for manifests)."""
-    return {**_state, **_counts}
+    """What the cache did so far in this process (for manifests): XLA's hits and misses,
+    and the programs loaded ready-compiled or stored by ``executables``."""
+    kept = executables.stats()
+    return {
+        **_state,
+        **_counts,
+        "programs_loaded": kept["loaded"],
+        "programs_stored": kept["stored"],
+    }
 
 
 def state_of(stats: dict) -> str:
@@ -68,7 +81,8 @@ def state_of(stats: dict) -> str:
     programs, compiled again in milliseconds, do not count against it."""
     if not stats.get("enabled", True):
         return "off"
-    hits, misses = stats.get("hits", 0), stats.get("misses", 0)
+    hits = stats.get("hits", 0) + stats.get("programs_loaded", 0)
+    misses = stats.get("misses", 0)
     if hits and misses:
         return "partly warm"
     return "warm" if hits else "cold" if misses else "unused"

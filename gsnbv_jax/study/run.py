@@ -310,10 +310,14 @@ def _trial_job(group: Group, scenes, chunk_size: int, traced=None) -> Callable[[
     """A group's trace and compile; ``traced`` (a threading.Event) is set between them."""
 
     def job() -> runner.Compiled:
-        lowered = runner.lower_trials(group.ctx, scenes, group.params, group.batch, chunk_size)
-        if traced is not None:
-            traced.set()
-        return runner.compile_lowered(*lowered)
+        return runner.compile_stored(
+            group.ctx,
+            scenes,
+            group.params,
+            group.batch,
+            chunk_size,
+            on_traced=None if traced is None else traced.set,
+        )
 
     return job
 
