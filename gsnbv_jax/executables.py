@@ -16,8 +16,10 @@ loaded from its own persistent cache serialises without its machine code on a CP
 were cold, and the runs after it load from it.
 
 The store lives beside XLA's cache (``<jax_compilation_cache_dir>/executables/``) and is
-on exactly when that cache is, in one process; ``GSNBV_EXECUTABLE_CACHE=0`` turns it off
-(the tests do: a test that patches a function must trace it). A caller whose program
+on where that cache is, in one process, on a CPU. On a GPU it is on only with
+``GSNBV_EXECUTABLE_CACHE=1``: a program loaded there has not yet been checked against
+one compiled anew (the device time ran out first). ``GSNBV_EXECUTABLE_CACHE=0`` turns it
+off everywhere (the tests do: a test that patches a function must trace it). A caller whose program
 reads code from outside the package (a plugin planner, sensor or detector) does not use
 it, since the key covers the package's files only.
 """
@@ -38,7 +40,7 @@ from typing import Any
 import jax
 from jax.experimental import serialize_executable
 
-ENV = "GSNBV_EXECUTABLE_CACHE"  # "0": off
+ENV = "GSNBV_EXECUTABLE_CACHE"  # "0": off; "1": on, also on a GPU; unset: on a CPU only
 SUBDIR = "executables"
 PACKAGE = pathlib.Path(__file__).resolve().parent
 _counts = {"loaded": 0, "stored": 0}
@@ -87,7 +89,10 @@ def in_package(functions: Iterable) -> bool:
 
 def directory() -> pathlib.Path | None:
     """Where programs are kept, or None where the store is off (see the module note)."""
-    if os.environ.get(ENV, "1") == "0" or jax.process_count() > 1:
+    setting = os.environ.get(ENV, "")
+    if setting == "0" or jax.process_count() > 1:
+        return None
+    if setting != "1" and jax.default_backend() != "cpu":  # not yet checked on a GPU
         return None
     if not jax.config.jax_enable_compilation_cache or not jax.config.jax_compilation_cache_dir:
         return None

@@ -92,6 +92,13 @@ def test_the_store_is_on_where_the_xla_cache_is(tmp_path, monkeypatch):
     jax.config.update("jax_compilation_cache_dir", str(tmp_path))
     try:
         assert executables.directory() == tmp_path / executables.SUBDIR
+        monkeypatch.delenv(executables.ENV)
+        assert executables.directory() == tmp_path / executables.SUBDIR  # a CPU: on
+        monkeypatch.setattr(jax, "default_backend", lambda: "gpu")
+        assert executables.directory() is None  # a GPU: only when asked for
+        monkeypatch.setenv(executables.ENV, "1")
+        assert executables.directory() == tmp_path / executables.SUBDIR
+        monkeypatch.undo()
         monkeypatch.setenv(executables.ENV, "0")
         assert executables.directory() is None
         monkeypatch.setenv(executables.ENV, "1")
