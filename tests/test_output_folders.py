@@ -7,14 +7,16 @@ before any compile, and nothing in the folder changes."""
 from __future__ import annotations
 
 import json
+import os
 import pathlib
 import shutil
+import subprocess
 
 import pytest
 
 from gsnbv_jax import cli
 from gsnbv_jax.sim import scene
-from gsnbv_jax.study import folder
+from gsnbv_jax.study import folder, io
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SUITES = ROOT / "suites"
@@ -140,3 +142,22 @@ def test_family_and_compare_keep_their_own_folder_and_force_clears_another(tmp_p
     study = _result_folder(tmp_path / "s", "study")
     folder.claim_folder(study, state, True)
     assert sorted(p.name for p in study.iterdir()) == [folder.STATE_FILE]
+
+
+def _lscpu() -> dict[str, str]:
+    out = subprocess.run(
+        ["lscpu"], capture_output=True, text=True, env={**os.environ, "LC_ALL": "C"}, check=True
+    ).stdout
+    return {k.strip(): v.strip() for k, _, v in (line.partition(":") for line in out.splitlines())}
+
+
+@pytest.mark.skipif(shutil.which("lscpu") is None, reason="lscpu (util-linux) not installed")
+def test_manifests_name_the_host_cpu_as_lscpu_does():
+    """XLA compiles for the host CPU, so a result's last digits may differ between hosts:
+    every manifest names the CPU model and its widest vector instruction set."""
+    env, ref = io.environment(), _lscpu()
+    if "model name" in pathlib.Path("/proc/cpuinfo").read_text():
+        assert env["cpu_model"] == ref["Model name"]
+    flags = ref.get("Flags", "").split()
+    widest = next((i for i in ("avx512f", "avx2", "avx", "sse4_2") if i in flags), "")
+    assert env["cpu_vector_isa"] == widest

@@ -137,8 +137,29 @@ def package_versions(names) -> dict[str, str | None]:
     return out
 
 
+_VECTOR_ISAS = ("avx512f", "avx2", "avx", "sse4_2")  # best first
+
+
+def host_cpu() -> dict[str, str]:
+    """The host CPU's model and its widest vector instruction set. XLA compiles a CPU
+    program for the host it runs on, so two hosts may differ in a result's last digits;
+    a manifest names the host so such a difference can be told apart from a change."""
+    fields: dict[str, str] = {}
+    try:
+        for line in pathlib.Path("/proc/cpuinfo").read_text().splitlines():
+            name, _, value = line.partition(":")
+            fields.setdefault(name.strip(), value.strip())  # the first processor's
+    except OSError:  # not Linux
+        pass
+    flags = set(fields.get("flags", "").split())
+    return {
+        "cpu_model": fields.get("model name") or platform.processor(),
+        "cpu_vector_isa": next((isa for isa in _VECTOR_ISAS if isa in flags), ""),
+    }
+
+
 def environment() -> dict[str, Any]:
-    """Versions and the device, for manifests and benchmark files."""
+    """Versions, the device and the host CPU, for manifests and benchmark files."""
     devices = jax.devices()
     return {
         "python": sys.version.split()[0],
@@ -150,6 +171,7 @@ def environment() -> dict[str, Any]:
         "device_kind": devices[0].device_kind,
         "device_count": len(devices),
         "cpu_count": os.cpu_count(),
+        **host_cpu(),
         "git_commit": git_commit(),
     }
 
