@@ -9,6 +9,10 @@
 #   1. the 60-trial paper study from a cold compile cache, with the stage times (GNBV's
 #      gradient step, GS-NBV's planning step)        -> results/paper-gpu/
 #   2. the same study again, the cache warm          -> results/paper-gpu-warm/
+#      With GSNBV_EXECUTABLE_CACHE=1 step 1 stores its trial programs ready-compiled and
+#      step 2 loads them (gsnbv_jax/executables.py, on by default on a CPU only): the
+#      store's GPU check. log-steps.txt says whether the two studies' trials.csv and
+#      views.csv are the same bytes.
 #   3. bench_perf.py: one view, render/gain batches, G_sem amortised in a compiled loop
 #      of 100, C mj_multiRay in the same process     -> results/perf-gpu/perf.json
 #   4. bench_render.py --scaling, 640² first: render vs geom count culled and not, C
@@ -29,6 +33,7 @@ left() { echo $((LIMIT - (SECONDS - T0))); }
 export XLA_PYTHON_CLIENT_MEM_FRACTION=0.9 PYTHONUNBUFFERED=1 MUJOCO_GL=disable
 export XDG_CACHE_HOME=/tmp/xdgcache JAX_COMPILATION_CACHE_DIR=/tmp/xdgcache/gsnbv_jax/xla
 rm -rf /tmp/xdgcache  # step 1 is the cold-cache figure
+export GSNBV_EXECUTABLE_CACHE=1  # the store on the GPU too: steps 1 and 2 check it
 export PYTHONPATH=$PYTHONPATH:$PWD/benchmarks
 nvidia-smi --query-gpu=name,memory.total --format=csv,noheader >"$OUT/log-device.txt" 2>&1
 stop_in() { timeout --signal=INT --kill-after=20 "$@"; }
@@ -45,6 +50,10 @@ step() {  # step NAME SECONDS COMMAND...: run when SECONDS (at least) are left
 
 step study-cold 120 python -m gsnbv_jax bench --out results/paper-gpu --no-figures
 step study-warm 60 python -m gsnbv_jax bench --out results/paper-gpu-warm --no-figures --no-stages
+for f in trials.csv views.csv; do  # the store's check: programs loaded in step 2, compiled in 1
+    if cmp -s results/paper-gpu/$f results/paper-gpu-warm/$f; then echo "   $f: warm == cold"
+    else echo "   $f: warm DIFFERS from cold (or is missing)"; fi
+done | tee -a "$OUT/log-steps.txt"
 step perf 90 python benchmarks/bench_perf.py --sections kernels,render,gain \
     --out results/perf-gpu/perf.json
 step render 120 python benchmarks/bench_render.py --scaling --geoms 32,128,400,1024 \
