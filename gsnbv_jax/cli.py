@@ -20,7 +20,7 @@ import jax  # noqa: E402
 import typer  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
-from gsnbv_jax import backend, config, runner, stored  # noqa: E402
+from gsnbv_jax import backend, config, runner  # noqa: E402
 from gsnbv_jax.planners import base  # noqa: E402
 from gsnbv_jax.sim import canopy, paper  # noqa: E402
 from gsnbv_jax.sim import scene as scene_mod  # noqa: E402
@@ -114,12 +114,11 @@ def _scene_arg(group: int | None, scene_file: pathlib.Path | None):
 
 
 def _scene_files(paths: list[pathlib.Path]) -> list[pathlib.Path]:
-    """--scene values: files, or folders whose .xml files (plain or packed as .xml.gz) are
-    taken in name order."""
+    """--scene values: files, or folders whose .xml files are taken in name order."""
     files = []
     for path in paths:
         if path.is_dir():
-            found = stored.files_in(path, "*.xml")
+            found = sorted(path.glob("*.xml"))
             if not found:
                 raise UserError(f"--scene {path}: a folder with no .xml file")
             files += found
@@ -708,7 +707,7 @@ def _scene_of(name: str, manifest: dict):
             scene_mod.SCENES_DIR / path.name,
             *([suite_mod.SUITES_DIR / suite / path.name] if suite else []),
         ):
-            if stored.present(candidate) and io.sha256_file(candidate) == recorded.get("sha256"):
+            if candidate.is_file() and io.sha256_file(candidate) == recorded.get("sha256"):
                 return scene_mod.load_scene(candidate)
         raise OutputError(
             f"scene {name}: {path} not found (or changed since the study; sha256 "
@@ -847,13 +846,7 @@ def build_suite(
         out / the_suite.name,
         {"kind": "suite", "name": the_suite.name, "preset": the_suite.preset},
         force,
-        own=(
-            "*.xml",
-            "*.xml.gz",
-            suite_mod.MANIFEST_FILE,
-            suite_mod.PROGRESS_FILE,
-            "sessions.jsonl",
-        ),
+        own=("*.xml", suite_mod.MANIFEST_FILE, suite_mod.PROGRESS_FILE, "sessions.jsonl"),
         record=False,
         flag="--out/<name>",
     )

@@ -2,15 +2,12 @@
 
 from __future__ import annotations
 
-import gzip
 import pathlib
 
-import jax
-import mujoco
 import numpy as np
 import pytest
 
-from gsnbv_jax import config, stored
+from gsnbv_jax import config
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import family as scene_family
 from gsnbv_jax.sim import scene
@@ -48,39 +45,6 @@ def test_loader_rejects_malformed_xml(tmp_path):
     path.write_text("<mujoco><worldbody><geom></mujoco>")
     with pytest.raises(scene.SceneError, match="not a valid MJCF"):
         scene.load_scene(path)
-
-
-def _leaves(a, b):
-    """(path, leaf) pairs of ``a`` and the leaves of ``b``: two scenes compared leaf by leaf."""
-    with_paths = [(jax.tree_util.keystr(k), x) for k, x in jax.tree_util.tree_leaves_with_path(a)]
-    return with_paths, jax.tree_util.tree_leaves(b)
-
-
-def test_a_packed_scene_loads_as_mujoco_loads_the_plain_file(tmp_path):
-    """NAME.xml.gz beside a missing NAME.xml (how the frozen suites are stored) gives the
-    model MuJoCo compiles from the plain file, the same name and random stream; a folder
-    lists it by its plain name; a damaged one names itself in one line."""
-    plain = tmp_path / "plain" / "minimal.xml"
-    plain.parent.mkdir()
-    plain.write_bytes(MINIMAL.read_bytes())
-    packed = tmp_path / "packed" / "minimal.xml"
-    packed.parent.mkdir()
-    stored.gzipped(packed).write_bytes(gzip.compress(MINIMAL.read_bytes(), 9, mtime=0))
-    reference = mujoco.MjModel.from_xml_path(str(plain))
-    a, b = scene.load_scene(plain), scene.load_scene(packed)
-    for field in ("geom_type", "geom_size", "geom_pos", "geom_quat", "body_pos", "cam_pos"):
-        np.testing.assert_array_equal(getattr(b.model, field), getattr(reference, field))
-    assert (b.name, b.stream) == (a.name, a.stream)
-    for (where, x), y in zip(*_leaves(a.scene, b.scene), strict=True):
-        np.testing.assert_array_equal(np.asarray(x), np.asarray(y), err_msg=where)
-    assert stored.files_in(packed.parent, "*.xml") == [packed]
-    stored.gzipped(packed).write_bytes(b"not gzip")
-    with pytest.raises(scene.SceneError) as err:
-        scene.load_scene(packed)
-    assert "\n" not in str(err.value) and f"{packed}.gz: not a gzip file" in str(err.value)
-    stored.gzipped(packed).unlink()
-    with pytest.raises(scene.SceneError, match="scene file not found"):
-        scene.load_scene(packed)
 
 
 def test_minimal_example_loads():

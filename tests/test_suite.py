@@ -2,17 +2,13 @@
 
 from __future__ import annotations
 
-import gzip
 import hashlib
 import json
 import pathlib
 
 import jax
-import numpy as np
 import pytest
 
-from gsnbv_jax import stored
-from gsnbv_jax.sim import scene as scene_mod
 from gsnbv_jax.study import suite
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -166,7 +162,7 @@ def test_built_suites_resolve_from_any_working_directory(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)  # no suites/ here
     assert suite.SUITES_DIR == SUITES.resolve() == suite.PACKAGE_SUITES
     study = suite.suite_study("hard-v2", 2)
-    assert len(study.files) == 2 and all(stored.present(f) for f in study.files)
+    assert len(study.files) == 2 and all(pathlib.Path(f).is_file() for f in study.files)
     mine = tmp_path / "mine"
     mine.mkdir()
     assert suite.suites_home("hard-v2", mine) == suite.PACKAGE_SUITES  # falls back
@@ -182,10 +178,6 @@ def test_hard_v1_suite_file_parses():
     assert [st.name for st in s.strata] == ["(0, 0.10)", "[0.10, 0.30)", "[0.30, 0.60)"]
 
 
-def _built(name: str) -> dict:
-    return json.loads((SUITES / name / suite.MANIFEST_FILE).read_text())
-
-
 def _hard_v1_manifest() -> dict:
     path = SUITES / "hard-v1" / suite.MANIFEST_FILE
     if not path.is_file():
@@ -196,16 +188,13 @@ def _hard_v1_manifest() -> dict:
     return json.loads(path.read_text())
 
 
-@pytest.mark.parametrize("name", ["hard-v1", "hard-v2"])
-def test_committed_scene_files_match_the_manifest(name):
-    """Each frozen scene's contents (stored packed as NAME.xml.gz: gsnbv_jax.stored) hash
-    to the sha256 its manifest recorded when the suite was built."""
-    manifest = _hard_v1_manifest() if name == "hard-v1" else _built(name)
+def test_committed_scene_files_match_the_manifest():
+    manifest = _hard_v1_manifest()
     assert manifest["scenes"], "the manifest lists no scene"
     for entry in manifest["scenes"]:
-        path = SUITES / name / entry["file"]
-        assert stored.present(path), f"{path} is missing"
-        assert hashlib.sha256(stored.read_bytes(path)).hexdigest() == entry["sha256"], path
+        path = SUITES / "hard-v1" / entry["file"]
+        assert path.is_file(), f"{path} is missing"
+        assert hashlib.sha256(path.read_bytes()).hexdigest() == entry["sha256"], path
 
 
 def test_hard_v1_is_frozen():
@@ -282,30 +271,6 @@ def test_build_writes_scenes_and_manifest(tmp_path):
         suite.study_scenes("tiny", None, tmp_path)
     (folder / "tiny-001.xml").unlink()
     with pytest.raises(suite.SuiteFileError, match="tiny-001.xml missing"):
-        suite.study_scenes("tiny", None, tmp_path)
-
-
-def test_a_suite_with_packed_scenes_reads_as_the_plain_one(tmp_path):
-    """The committed suites store their scenes as NAME.xml.gz (gzip -n -9): the manifest,
-    its sha256 check and every loaded scene are the same as from the plain files."""
-    build_stub_suite(tmp_path, count=1)
-    folder, manifest = suite.read_manifest("tiny", tmp_path)
-    files = suite.study_scenes("tiny", None, tmp_path)[0]
-    plain = [scene_mod.load_scene(f) for f in files]
-    for entry in manifest["scenes"]:
-        path = folder / entry["file"]
-        stored.gzipped(path).write_bytes(gzip.compress(path.read_bytes(), 9, mtime=0))
-        path.unlink()
-    assert suite.read_manifest("tiny", tmp_path)[1] == manifest
-    assert suite.study_scenes("tiny", None, tmp_path)[0] == files  # named as before
-    for before, f in zip(plain, files, strict=True):
-        after = scene_mod.load_scene(f)
-        assert (after.name, after.stream) == (before.name, before.stream)
-        a, b = jax.tree_util.tree_leaves(before.scene), jax.tree_util.tree_leaves(after.scene)
-        assert len(a) == len(b) and all(np.array_equal(x, y) for x, y in zip(a, b, strict=True))
-    packed = stored.gzipped(folder / "tiny-001.xml")
-    packed.write_bytes(gzip.compress(b"<mujoco/>", mtime=0))
-    with pytest.raises(suite.SuiteFileError, match="differs from its manifest"):
         suite.study_scenes("tiny", None, tmp_path)
 
 

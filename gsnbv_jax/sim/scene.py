@@ -7,17 +7,15 @@ naming what is missing, so the CLI can print it without a traceback.
 from __future__ import annotations
 
 import dataclasses
-import gzip
 import hashlib
 import importlib.resources
 import pathlib
-import zlib
 
 import jax.numpy as jnp
 import mujoco
 import numpy as np
 
-from gsnbv_jax import geometry, stored
+from gsnbv_jax import geometry
 from gsnbv_jax.types import (
     AVOCADO,
     BACKGROUND,
@@ -227,31 +225,17 @@ def _one_line(err: Exception) -> str:
     return "; ".join(lines) if lines else "parse error"
 
 
-def scene_bytes(path: str | pathlib.Path) -> bytes:
-    """A scene file's bytes: the file, or its NAME.gz where it is stored compressed (the
-    committed suites are: ``gsnbv_jax.stored``); one line naming the file otherwise."""
-    path = pathlib.Path(path)
-    try:
-        return stored.read_bytes(path)
-    except FileNotFoundError:
-        raise SceneError(f"scene file not found: {path}") from None
-    except (gzip.BadGzipFile, EOFError, zlib.error) as err:
-        raise SceneError(f"{stored.gzipped(path)}: not a gzip file ({err})") from None
-
-
 def load_scene(path: str | pathlib.Path, capacity: int = 0) -> LoadedScene:
-    """Load and check an MJCF scene file (SPEC §1 conventions), stored plain or as NAME.gz."""
+    """Load and check an MJCF scene file (SPEC §1 conventions)."""
     path = pathlib.Path(path)
-    data = scene_bytes(path)
+    if not path.is_file():
+        raise SceneError(f"scene file not found: {path}")
     try:
-        if path.is_file():  # from the path, so that an asset's relative file name resolves
-            model = mujoco.MjModel.from_xml_path(str(path))
-        else:
-            model = mujoco.MjModel.from_xml_string(data.decode())
-    except (ValueError, UnicodeDecodeError) as err:  # MuJoCo's: the reason, then where
+        model = mujoco.MjModel.from_xml_path(str(path))
+    except ValueError as err:  # MuJoCo's XML errors: the reason, then where (line, column)
         raise SceneError(f"{path}: not a valid MJCF file: {_one_line(err)}") from None
     loaded = load_model(model, str(path), capacity)
-    return dataclasses.replace(loaded, stream=scene_stream(data))
+    return dataclasses.replace(loaded, stream=scene_stream(path.read_bytes()))
 
 
 def load_scene_xml(xml: str, name: str, capacity: int = 0) -> LoadedScene:

@@ -22,7 +22,6 @@ import mujoco
 import numpy as np
 
 from gsnbv_jax import backend
-from gsnbv_jax.sim import scene as scene_mod
 from gsnbv_jax.study import loader
 
 
@@ -85,9 +84,8 @@ def write_json(path: pathlib.Path, payload: dict) -> None:
 
 
 def sha256_file(path: pathlib.Path) -> str:
-    """Hex sha256 of a scene file's contents (a record names the exact scene it ran on),
-    the same whether the file is stored plain or as NAME.gz."""
-    return hashlib.sha256(scene_mod.scene_bytes(path)).hexdigest()
+    """Hex sha256 of a file's bytes (a record names the exact scene it ran on)."""
+    return hashlib.sha256(pathlib.Path(path).read_bytes()).hexdigest()
 
 
 def write_png(path: pathlib.Path, image: np.ndarray) -> None:

@@ -9,7 +9,7 @@ schema (a column or key missing, unknown or repeated, a cell or value of the wro
 type or outside its vocabulary) is one line, ``ResultsFileError``: the file, the line
 or key, what is wrong and the fix. The schemas live beside the code that writes the
 files (``records``, ``folder``, ``suite``); this module holds only the machinery and
-imports nothing of the project but ``gsnbv_jax.stored``, so every layer above it may use it.
+imports nothing of the project, so every layer may use it.
 
 A CSV schema names every column it knows with its cell type. A column missing from a
 file is allowed only where the schema documents what readers do without it
@@ -18,8 +18,7 @@ where the schema says what such a column is (``Table.other``: a sweep's swept va
 
 A results file may also be stored gzipped beside its name (``views.csv.gz`` for
 ``views.csv``): the committed GPU studies are, so that the repository stays under the GPU
-machine's 64 MiB transfer limit. ``read_text`` reads either; ``present`` finds either
-(the rule is ``gsnbv_jax.stored``'s).
+machine's 64 MiB transfer limit. ``read_text`` reads either; ``present`` finds either.
 """
 
 from __future__ import annotations
@@ -33,11 +32,8 @@ import io as _text_io
 import json
 import pathlib
 import re
-import zlib
 from collections.abc import Callable, Iterator, Mapping
 from typing import Any
-
-from gsnbv_jax import stored
 
 
 class ResultsFileError(ValueError):
@@ -63,9 +59,20 @@ def printable(text: str) -> str:
     return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
 
 
+GZ = ".gz"  # a results file stored compressed: NAME.gz beside NAME
+
+
+def _gzipped(path: pathlib.Path) -> pathlib.Path:
+    return path.with_name(path.name + GZ)
+
+
 def present(path: pathlib.Path) -> pathlib.Path | None:
     """The file that holds ``path``'s contents: itself, or NAME.gz beside it; None if neither."""
-    return stored.present(path)
+    path = pathlib.Path(path)
+    for candidate in (path, _gzipped(path)):
+        if candidate.is_file():
+            return candidate
+    return None
 
 
 def read_text(path: pathlib.Path, fix: str) -> str:
@@ -73,12 +80,15 @@ def read_text(path: pathlib.Path, fix: str) -> str:
     undecodable file names itself and the line."""
     path = pathlib.Path(path)
     try:
-        data = stored.read_bytes(path)
+        data = path.read_bytes()
     except FileNotFoundError:
-        raise ResultsFileError(path, "", "missing", fix) from None
-    except (gzip.BadGzipFile, EOFError, zlib.error) as err:
-        problem = f"not a gzip file ({err})"
-        raise ResultsFileError(stored.gzipped(path), "", problem, fix) from None
+        if not _gzipped(path).is_file():
+            raise ResultsFileError(path, "", "missing", fix) from None
+        try:
+            data = gzip.decompress(_gzipped(path).read_bytes())
+        except (OSError, EOFError) as err:
+            problem = f"not a gzip file ({err})"
+            raise ResultsFileError(_gzipped(path), "", problem, fix) from None
     except OSError as err:
         raise ResultsFileError(path, "", f"cannot be read ({err.strerror or err})", fix) from None
     try:

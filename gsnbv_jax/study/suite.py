@@ -24,7 +24,7 @@ from typing import Any, NamedTuple
 
 import jax
 
-from gsnbv_jax import backend, stored
+from gsnbv_jax import backend
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import canopy
 from gsnbv_jax.sim.builder import layout_to_mjcf
@@ -812,7 +812,7 @@ def read_manifest(name: str, suites_dir: pathlib.Path = SUITES_DIR) -> tuple[pat
     manifest = read_built_manifest(path, name)
     for entry in manifest["scenes"]:
         scene_file = folder / entry["file"]
-        if stored.present(scene_file) is None:  # plain, or packed as NAME.gz
+        if not scene_file.is_file():
             raise SuiteFileError(f"--suite {name}: scene file {scene_file} missing")
         if io.sha256_file(scene_file) != entry["sha256"]:
             raise SuiteFileError(f"--suite {name}: {scene_file} differs from its manifest sha256")

@@ -26,7 +26,6 @@ from PIL import Image
 
 from gsnbv_jax import geometry
 from gsnbv_jax.planners import base
-from gsnbv_jax.sim import scene as scene_mod
 from gsnbv_jax.sim.arm.model import ARM_XML, N_JOINTS
 from gsnbv_jax.study import io, single
 from gsnbv_jax.viz.run import obstacles_seen, view_image
@@ -63,11 +62,7 @@ def has_joints(record: single.RunRecord) -> bool:
 
 def path_spec(record: single.RunRecord, loaded) -> mujoco.MjSpec:
     """The scene with the arm attached, a marker per view, a keyframe per view."""
-    scene_file = pathlib.Path(record.meta["scene_file"])
-    if scene_file.is_file():  # from the path, so that an asset's relative file name resolves
-        spec = mujoco.MjSpec.from_file(str(scene_file))
-    else:  # a scene stored packed (NAME.gz: gsnbv_jax.stored)
-        spec = mujoco.MjSpec.from_string(scene_mod.scene_bytes(scene_file).decode())
+    spec = mujoco.MjSpec.from_file(str(record.meta["scene_file"]))
     arm = mujoco.MjSpec.from_file(str(ARM_XML))
     base = np.asarray(loaded.scene.arm_base, float)
     frame = spec.worldbody.add_frame(pos=base.tolist())
