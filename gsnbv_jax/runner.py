@@ -315,9 +315,8 @@ def program_key(ctx: trial.TrialContext, params: Params, how: Lowering) -> str |
     code = (ctx.planner.init, ctx.planner.plan, ctx.detector.detect)
     if not executables.in_package((*code, sensor.model(ctx.static.sensor))):
         return None
-    shapes = jax.tree.map(
-        lambda a: [list(np.shape(a)), str(np.asarray(a).dtype)], (how.scenes, params)
-    )
+    # The types alone (shape, dtype, weak type): no array is read back from the device.
+    types = [str(jax.typeof(a)) for a in jax.tree.leaves((how.scenes, params))]
     return executables.key(
         {
             "programs": "runner.lower_trials",
@@ -327,14 +326,10 @@ def program_key(ctx: trial.TrialContext, params: Params, how: Lowering) -> str |
             "code": [f"{f.__module__}.{f.__qualname__}" for f in code],
             "detector_needs_unoccluded": ctx.detector.needs_unoccluded,
             "capacity": ctx.planner.candidate_capacity,
-            "shapes": [str(jax.tree.structure(shapes)), jax.tree.leaves(shapes, is_leaf=_is_shape)],
+            "shapes": [str(jax.tree.structure((how.scenes, params))), types],
             "lowering": [how.chunk, how.executor, how.width, how.steps],
         }
     )
-
-
-def _is_shape(x) -> bool:
-    return isinstance(x, list) and len(x) == 2 and isinstance(x[1], str)
 
 
 _PARTS = ("executable", "refill", "blank")  # a Compiled's programs, as the store keeps them
