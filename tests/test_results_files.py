@@ -450,6 +450,17 @@ def test_a_gzipped_results_file_reads_as_the_plain_one(tmp_path):
     _one_line(err.value, packed.with_name(name + ".gz"), "not a gzip file")
 
 
+def test_a_gzipped_sweep_trials_file_keeps_the_sweep_schema(tmp_path):
+    """A sweep's trials.csv carries its swept values as columns: packed as trials.csv.gz
+    it is still read as a sweep's (the header is read through the .gz), not a study's."""
+    plain = RESULTS / "sweeps" / "detector-quick-cpu" / "trials.csv"
+    packed = tmp_path / "trials.csv"
+    packed.with_name("trials.csv.gz").write_bytes(gzip.compress(plain.read_bytes(), mtime=0))
+    assert loader.first_line(packed) == plain.read_bytes().splitlines(keepends=True)[0]
+    assert records.read_trials(packed) == records.read_trials(plain)
+    assert loader.first_line(tmp_path / "none.csv") == b""
+
+
 # ---------------------------------------------------------------- every committed folder
 
 COMMITTED = sorted(p.parent for p in RESULTS.rglob("manifest.json"))

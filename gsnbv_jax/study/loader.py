@@ -75,6 +75,19 @@ def present(path: pathlib.Path) -> pathlib.Path | None:
     return None
 
 
+def first_line(path: pathlib.Path) -> bytes:
+    """A file's first line (e.g. a CSV header, to choose its schema), read from NAME.gz
+    when only that exists; b"" where neither can be read (``load`` then says why)."""
+    found = present(path)
+    if found is None:
+        return b""
+    try:
+        with (gzip.open if found != pathlib.Path(path) else open)(found, "rb") as handle:
+            return handle.readline()
+    except (OSError, EOFError):
+        return b""
+
+
 def read_text(path: pathlib.Path, fix: str) -> str:
     """A file's text (UTF-8), read from NAME.gz when only that exists; a missing or
     undecodable file names itself and the line."""

@@ -129,11 +129,7 @@ def trials_table(header_has_item: bool) -> Table:
 
 def read_trials(path) -> list[dict]:
     """A study's or a sweep's trials.csv, checked (a sweep's has the item column)."""
-    try:
-        with open(path, "rb") as handle:
-            first = handle.readline()
-    except OSError:
-        first = b""  # the loader says what is wrong
+    first = loader.first_line(path)  # b"" where unreadable: the loader says what is wrong
     return loader.load_csv(path, trials_table(b"item" in first.split(b",")))
 
 
