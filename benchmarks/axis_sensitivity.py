@@ -27,7 +27,7 @@ import numpy as np
 from gsnbv_jax import config, geometry
 from gsnbv_jax.perception import detector
 from gsnbv_jax.perception import scores as perception
-from gsnbv_jax.planners.base import preset
+from gsnbv_jax.planners.catalog import preset
 from gsnbv_jax.sim import render
 from gsnbv_jax.sim import scene as scene_mod
 from gsnbv_jax.types import Pose

@@ -28,7 +28,8 @@ import numpy as np
 
 from gsnbv_jax import geometry
 from gsnbv_jax.config import StaticConfig
-from gsnbv_jax.planners.base import default_params
+from gsnbv_jax.planners import gsnbv
+from gsnbv_jax.planners.catalog import default_params
 from gsnbv_jax.sim import arm as arm_lib
 from gsnbv_jax.study import io
 from gsnbv_jax.study.timing import timed
@@ -68,7 +69,7 @@ def paper_scene(n_geoms: int = 64) -> Scene:
     )
 
 
-def bench(repeats: int, static: StaticConfig, n_poses: int = N_POSES) -> dict:
+def bench(repeats: int, static: StaticConfig, n_poses: int = N_POSES, ring_points: int = 0) -> dict:
     arm = arm_lib.load_arm()
     params = default_params()
     lo = np.where(np.isfinite(arm.q_min), arm.q_min, -np.pi)
@@ -100,7 +101,8 @@ def bench(repeats: int, static: StaticConfig, n_poses: int = N_POSES) -> dict:
     rows["fk_mjx"]["speedup_vs_c_loop"] = c_run / rows["fk_mjx"]["run_s"]
     rows["fk_chain"]["speedup_vs_c_loop"] = c_run / rows["fk_chain"]["run_s"]
 
-    theta = jnp.arange(static.ring_points) * 2 * jnp.pi / static.ring_points
+    ring_points = ring_points or gsnbv.GsnbvStatic().ring_points  # 0: GS-NBV's count
+    theta = jnp.arange(ring_points) * 2 * jnp.pi / ring_points
     ring = geometry.ring_points(
         jnp.asarray(FRUIT), jnp.array([0.0, 0.0, 1.0]), params.gsnbv.ring_radius, theta
     )
@@ -137,15 +139,14 @@ def main():
     parser.add_argument("--ik-iterations", type=int, default=StaticConfig().ik_iterations)
     parser.add_argument("--ik-restarts", type=int, default=StaticConfig().ik_restarts)
     parser.add_argument("--poses", type=int, default=N_POSES, help="random FK / IK poses")
-    parser.add_argument("--ring-points", type=int, default=StaticConfig().ring_points)
+    parser.add_argument("--ring-points", type=int, default=gsnbv.GsnbvStatic().ring_points)
     args = parser.parse_args()
 
     static = StaticConfig(
         ik_iterations=args.ik_iterations,
         ik_restarts=args.ik_restarts,
-        ring_points=args.ring_points,
     )
-    rows = bench(args.repeats, static, args.poses)
+    rows = bench(args.repeats, static, args.poses, args.ring_points)
     device = jax.devices()[0]
     report = {
         "benchmark": "arm.camera_fk / arm.solve_ik_batch",

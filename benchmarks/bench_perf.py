@@ -30,7 +30,7 @@ from gsnbv_jax.mapping import line_of_sight as visibility
 from gsnbv_jax.mapping import voxel_map
 from gsnbv_jax.perception import detector, sense
 from gsnbv_jax.perception import scores as perception
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import base, catalog
 from gsnbv_jax.sim import render, scene
 from gsnbv_jax.study import io
 from gsnbv_jax.study.timing import timed
@@ -96,7 +96,7 @@ SMOKE_STATIC = {
     "max_iterations": 2,
     "ik_iterations": 30,
     "ik_restarts": 2,
-    "gnbv_ray_stride": 4,
+    "gnbv.ray_stride": 4,
 }
 SMOKE_BATCHES = {"render": [1, 2], "gain": [1, 4], "trials": "1"}
 
@@ -149,7 +149,7 @@ def render_batches(out, s, static, params, sizes) -> None:
 def map_after_views(ctx, s, params):
     """The map after the initial view and 3 ring views, and its semantic targets."""
     state = jax.jit(lambda k, sc, pa: trial.reset(k, ctx, sc, pa))(jax.random.key(0), s, params)
-    vmap_ = state.vmap
+    vmap_ = state.voxel_map
     view = jax.jit(functools.partial(one_view, ctx, s))
     for p in ring_poses(s, 3).position:
         vmap_, _ = view(jax.random.key(1), vmap_, geometry.look_at(p, s.fruit_position), params)
@@ -259,7 +259,7 @@ def main() -> None:
     for name in sections:
         if name not in SECTIONS:
             ap.error(f"--sections: {name!r} is not one of {', '.join(SECTIONS)}")
-    cfg = base.preset(
+    cfg = catalog.preset(
         "quick" if args.quick else "paper",
         loop_unroll=args.loop_unroll,
         kernels=args.kernels,

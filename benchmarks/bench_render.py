@@ -25,7 +25,7 @@ import render_scaling
 from bench_perf import SMOKE_STATIC, c_multiray_s, ring_poses  # noqa: E402
 
 from gsnbv_jax import config
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import catalog
 from gsnbv_jax.sim import (
     render,
     scene,  # noqa: E402
@@ -77,7 +77,7 @@ def main() -> None:
     out = {**io.environment(), "geoms": int(loaded.model.ngeom), "batch": args.batch}
     one_repeats, many_repeats, c_calls = (1, 1, 1) if args.smoke else (5, 3, 3)
     for size in (320,) if args.smoke else (320, 640):
-        cfg = base.preset("paper")
+        cfg = catalog.preset("paper")
         static = dataclasses.replace(cfg.static, image_size=size)
         params = cfg.params
 

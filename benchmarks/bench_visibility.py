@@ -31,7 +31,7 @@ from gsnbv_jax.mapping import march, walks
 from gsnbv_jax.mapping import voxel_map as vm
 from gsnbv_jax.mapping.traversal import grid_spec
 from gsnbv_jax.perception import detector
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import catalog, gnbv
 from gsnbv_jax.sim import render, scene
 from gsnbv_jax.study import io
 from gsnbv_jax.study.timing import timed
@@ -39,6 +39,7 @@ from gsnbv_jax.study.timing import timed
 BUILD_AZIMUTHS_DEG = (45.0, 135.0, 0.0, 180.0)
 CANDIDATE_BATCHES = (1, 4, 64, 1024)
 GNBV_WIDTHS = (160, 320)
+SAMPLES_PER_RAY = gnbv.GnbvStatic().samples_per_ray  # the planner's default
 SMOKE = {"candidates": (1, 4), "gnbv_widths": (80,)}  # and bench_perf.SMOKE_STATIC
 UP = (0.0, 0.0, 1.0)
 
@@ -71,11 +72,10 @@ def build_map(loaded, grid, static, params):
     return m, time.perf_counter() - t0
 
 
-def naive_gnbv_loss(fields, grid, position, target, static, params, beta, threshold, stride):
+def naive_gnbv_loss(fields, grid, position, target, static, params, beta, threshold, stride, s):
     """The plain formulation: all samples at once, cumprod, reverse-mode autodiff."""
     pose = geometry.look_at(position, target)
-    rays = march.gnbv_rays(static, params, stride) @ jax.lax.stop_gradient(pose.rotation).T
-    s = static.gnbv_samples_per_ray
+    rays = march.strided_rays(static, params, stride) @ jax.lax.stop_gradient(pose.rotation).T
     depths = params.near + (params.far - params.near) * jnp.arange(s, dtype=jnp.float32) / (s - 1)
     x = position[None, None, :] + rays[:, None, :] * depths[None, :, None]
     value, _ = march.trilinear(fields, grid, x.reshape(-1, 3), False)
@@ -89,7 +89,7 @@ def naive_gnbv_loss(fields, grid, position, target, static, params, beta, thresh
 
 
 def bench_profile(name, repeats, group, smoke=False):
-    cfg = base.preset(name, **(SMOKE_STATIC if smoke else {}))
+    cfg = catalog.preset(name, **(SMOKE_STATIC if smoke else {}))
     static, params = cfg.static, cfg.params
     loaded = scene.load_paper_scene(group)
     sc = loaded.scene
@@ -151,8 +151,8 @@ def bench_profile(name, repeats, group, smoke=False):
         )
     row["semantic_gain"] = batches
 
-    fields = jax.jit(march.gnbv_fields)(m)
-    t = timed(march.gnbv_fields, m, repeats=repeats)
+    fields = jax.jit(march.march_fields)(m)
+    t = timed(march.march_fields, m, repeats=repeats)
     c_s, run_s = t.compile_s, t.run_s
     row.update(gnbv_fields_compile_s=c_s, gnbv_fields_s=run_s)
     start = sc.initial_pose.position
@@ -163,14 +163,14 @@ def bench_profile(name, repeats, group, smoke=False):
         entry = {
             "width_px": width,
             "ray_stride": stride,
-            "samples_per_ray": static.gnbv_samples_per_ray,
+            "samples_per_ray": SAMPLES_PER_RAY,
             "beta": float(params.gnbv.beta),
         }
-        for label, fn in (("fused", march.gnbv_gain), ("naive", naive_gnbv_loss)):
+        for label, fn in (("fused", march.march_loss), ("naive", naive_gnbv_loss)):
 
             def loss(p, f=fields, fn=fn, stride=stride):
                 sigmoid = (params.gnbv.beta, params.gnbv.opacity_threshold)
-                return fn(f, grid, p, target, static, params, *sigmoid, stride)
+                return fn(f, grid, p, target, static, params, *sigmoid, stride, SAMPLES_PER_RAY)
 
             value, grad = jax.jit(jax.value_and_grad(loss))(start)
             tv = timed(loss, start, repeats=repeats)

@@ -26,7 +26,7 @@ import numpy as np
 from gsnbv_jax import backend, camera, geometry
 from gsnbv_jax.mapping import voxel_map as vm
 from gsnbv_jax.mapping.traversal import grid_spec
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import catalog
 from gsnbv_jax.study import io
 from gsnbv_jax.study.timing import timed
 
@@ -62,7 +62,7 @@ def synthetic_frame(pose, static, params, seed=0):
 
 
 def bench_profile(name, repeats):
-    cfg = base.preset(name)
+    cfg = catalog.preset(name)
     static, params = cfg.static, cfg.params
     grid = grid_spec(MAP_MIN, MAP_MAX, static.voxel_size)
     pose = geometry.look_at(jnp.asarray(CAMERA), jnp.asarray(TARGET))

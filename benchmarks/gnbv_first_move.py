@@ -1,7 +1,7 @@
 """GNBV's first move (issue 16): how often view 1 repeats view 0, by IK restarts.
 
 Runs the GNBV study trials (paper scene groups, seeded, noise on) once per value of
-``StaticConfig.gnbv_ik_restarts`` and prints, per group: trials whose view 1 pose
+``gnbv.ik_restarts`` and prints, per group: trials whose view 1 pose
 equals view 0 (the camera stayed), failed IK solves per view, success, mean
 planning iterations of successful trials and the final axis error.
 ``--restarts 8`` is the behaviour before the fix (GNBV's IK used the shared
@@ -22,13 +22,13 @@ import numpy as np
 from bench_perf import SMOKE_STATIC
 
 from gsnbv_jax import runner, trial
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import base, catalog
 from gsnbv_jax.sim import scene as scene_mod
 
 
 def run(preset: str, restarts: int, group: int, trials: int, smoke: bool = False) -> dict:
     changes = SMOKE_STATIC if smoke else {}
-    cfg = base.preset(preset, planner="gnbv", gnbv_ik_restarts=restarts, **changes)
+    cfg = catalog.preset(preset, planner="gnbv", **{"gnbv.ik_restarts": restarts}, **changes)
     loaded = scene_mod.load_paper_scene(group)
     ctx = trial.make_context(cfg.static, loaded.scene)
     items = [runner.BatchItem(seed=s, scene=0) for s in range(trials)]
@@ -67,7 +67,7 @@ def main() -> None:
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--trials", type=int, default=10)
     parser.add_argument("--groups", default="1,2")
-    parser.add_argument("--restarts", default="8,0", help="gnbv_ik_restarts values")
+    parser.add_argument("--restarts", default="8,0", help="gnbv.ik_restarts values")
     parser.add_argument("--out", default="", help="write the rows as JSON here")
     parser.add_argument("--smoke", action="store_true", help="tiny sizes (tests only)")
     args = parser.parse_args()

@@ -26,7 +26,7 @@ from gsnbv_jax import trial
 from gsnbv_jax.backend import use_pallas
 from gsnbv_jax.mapping import line_of_sight as visibility
 from gsnbv_jax.mapping import voxel_map  # noqa: E402
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import catalog
 from gsnbv_jax.sim import render, scene
 from gsnbv_jax.study import io
 from gsnbv_jax.study.timing import timed
@@ -38,7 +38,7 @@ SMOKE = {"candidates": 4, "rendered": 2}  # and bench_perf.SMOKE_STATIC
 
 
 def run(kernels: str, quick: bool, smoke: bool = False) -> tuple[dict, dict]:
-    cfg = base.preset(
+    cfg = catalog.preset(
         "quick" if quick else "paper", kernels=kernels, **(bench_perf.SMOKE_STATIC if smoke else {})
     )
     loaded = scene.load_paper_scene(1)

@@ -38,7 +38,7 @@ from gsnbv_jax.mapping import line_of_sight as visibility
 from gsnbv_jax.mapping import voxel_map
 from gsnbv_jax.perception import detector
 from gsnbv_jax.perception import scores as perception
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import catalog
 from gsnbv_jax.sim import render, scene
 from gsnbv_jax.study import io
 from gsnbv_jax.study import timing as stage_timing
@@ -99,7 +99,7 @@ def stage_calls(ctx, loaded, static, params) -> dict:
         "gsnbv_sampling": gsnbv_stages["sampling"],
         "gsnbv_step": (
             ctx.planner.plan,
-            (jax.random.key(2), state.planner_state, obs, state.vmap, params),
+            (jax.random.key(2), state.planner_state, obs, state.voxel_map, params),
         ),
     }
     return calls
@@ -215,7 +215,7 @@ def main() -> None:
     }
     loaded = scene.load_paper_scene(1)
     for walk, unroll in itertools.product(walks, unrolls):
-        cfg = base.preset(
+        cfg = catalog.preset(
             "quick" if args.quick else "paper",
             loop_unroll=unroll,
             kernels=walk,

@@ -29,7 +29,7 @@ from bench_perf import one_view
 from gsnbv_jax import camera, trial
 from gsnbv_jax.backend import use_pallas
 from gsnbv_jax.mapping import voxel_map
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import catalog
 from gsnbv_jax.sim import clutter, cull, render, scene
 from gsnbv_jax.study.timing import timed
 
@@ -152,7 +152,7 @@ def scaling(args) -> dict:
     out: dict = {"geom_counts": list(counts), "cull_capacity": CULL_CAPACITY, "sizes": {}}
     for size in sizes:
         preset = "quick" if size == 320 else "paper"
-        cfg = base.preset(preset, kernels=args.kernels, **args.static_changes)
+        cfg = catalog.preset(preset, kernels=args.kernels, **args.static_changes)
         static, params = cfg.static, cfg.params
         out["pallas"] = use_pallas(static)
         canopy = scene.load_scene_xml(clutter.clutter_xml(args.canopy_geoms, seed=0), "canopy")

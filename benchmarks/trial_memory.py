@@ -25,7 +25,7 @@ import jax
 from bench_perf import SMOKE_STATIC
 
 from gsnbv_jax import runner, trial
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import catalog
 from gsnbv_jax.sim import scene
 from gsnbv_jax.study import io
 
@@ -59,7 +59,7 @@ def hand_formula(static) -> float:
 def measure(
     preset: str, planner: str, sizes: tuple[int, int], run: bool, smoke: bool = False
 ) -> dict:
-    cfg = base.preset(preset, planner=planner, **(SMOKE_STATIC if smoke else {}))
+    cfg = catalog.preset(preset, planner=planner, **(SMOKE_STATIC if smoke else {}))
     loaded = scene.load_paper_scene(1)
     ctx = trial.make_context(cfg.static, loaded.scene)
     scenes, params = runner.stack([loaded.scene]), runner.stack([cfg.params])

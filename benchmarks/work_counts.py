@@ -28,7 +28,7 @@ from gsnbv_jax.mapping import line_of_sight as vis  # noqa: E402
 from gsnbv_jax.mapping import voxel_map as vm  # noqa: E402
 from gsnbv_jax.mapping import walks
 from gsnbv_jax.mapping.traversal import ray_voxels  # noqa: E402
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import catalog
 from gsnbv_jax.sim import (
     render,
     scene,  # noqa: E402
@@ -62,7 +62,7 @@ def main() -> None:
     ap.add_argument("--out", type=pathlib.Path, default=ROOT / "results/perf-gpu/work.json")
     args = ap.parse_args()
     preset = "quick" if args.quick or args.smoke else "paper"
-    cfg = base.preset(preset, **(SMOKE_STATIC if args.smoke else {}))
+    cfg = catalog.preset(preset, **(SMOKE_STATIC if args.smoke else {}))
     static, params = cfg.static, cfg.params.replace(noise_on=0.0)
     loaded = scene.load_paper_scene(1)
     s = loaded.scene

@@ -21,7 +21,7 @@ import typer  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
 from gsnbv_jax import backend, config, runner  # noqa: E402
-from gsnbv_jax.planners import base  # noqa: E402
+from gsnbv_jax.planners import catalog  # noqa: E402
 from gsnbv_jax.sim import canopy, paper  # noqa: E402
 from gsnbv_jax.sim import scene as scene_mod  # noqa: E402
 from gsnbv_jax.sim.scene import SceneError  # noqa: E402
@@ -59,18 +59,19 @@ app = typer.Typer(
     add_completion=False,
     no_args_is_help=True,
     pretty_exceptions_enable=False,
-    help="GS-NBV, GNBV and SC-NBVP as a JAX batch evaluator.",
+    help=f"{', '.join(catalog.title_of(n) for n in catalog.default_planners())} as a JAX batch "
+    "evaluator.",
 )
 
 
-# `gsnbv bench --variant`: the paper's text, or every flag of the authors' code.
-# authors-gsnbv: GS-NBV's two authors'-code flags alone (the 10-bit discard and the stop
-# on an empty queue), to measure what the paper's queue rule changes.
-VARIANTS = {
-    "paper": {},
-    "authors": config.AUTHORS_CODE,
-    "authors-gsnbv": {"gsnbv_discard_low_gain": True, "gsnbv_stop_on_empty_queue": True},
-}
+# The built-in planners in the paper's order (the registry's table): the defaults.
+DEFAULT_PLANNERS = catalog.default_planners()
+PROGRAM = "gsnbv"  # the command's name (pyproject's [project.scripts]), not a planner's
+
+
+def _command_line() -> str:
+    """The command as typed, for the manifests (``python -m gsnbv_jax`` reads as it)."""
+    return " ".join([PROGRAM, *sys.argv[1:]])
 
 
 class UserError(Exception):
@@ -201,7 +202,7 @@ def scene(
             path,
             out_dir,
             preset,
-            " ".join(["gsnbv", *sys.argv[1:]]),
+            _command_line(),
             oracle_on,
             on_reachable=bar.start,
             progress=bar.update,
@@ -251,8 +252,9 @@ class _OracleBar:
 @app.command()
 def run(
     planner: Annotated[
-        str, typer.Option(help="a registered planner: gsnbv, gnbv, scnbvp or a plugin's")
-    ] = "gsnbv",
+        str,
+        typer.Option(help=f"a registered planner: {', '.join(DEFAULT_PLANNERS)} or a plugin's"),
+    ] = DEFAULT_PLANNERS[0],
     group: Annotated[int | None, typer.Option(help="paper scene group: 1 or 2")] = None,
     scene_file: Annotated[pathlib.Path | None, typer.Option("--scene", help="an MJCF file")] = None,
     seed: Annotated[int, typer.Option(help="trial seed")] = 0,
@@ -264,9 +266,9 @@ def run(
 ) -> None:
     """Run one trial; record it (trial.json, views.csv, run.json, views.npz), then draw
     every view and a top-down map from those files (`gsnbv report DIR` redraws them)."""
-    if planner not in base.registry():
+    if planner not in catalog.registry():
         raise UserError(
-            f"--planner must be one of {', '.join(base.planner_names())}, got {planner!r}"
+            f"--planner must be one of {', '.join(catalog.planner_names())}, got {planner!r}"
         )
     spec.check_seed(seed, "--seed")
     if group is None and scene_file is None:
@@ -276,13 +278,13 @@ def run(
         names = ", ".join(config.sensor_names())
         raise UserError(f"--sensor must be one of {names}, got {sensor!r}")
     preset = "quick" if quick else "paper"
-    cfg = base.preset(preset, planner=planner, sensor=sensor, detector=sensor)
+    cfg = catalog.preset(preset, planner=planner, sensor=sensor, detector=sensor)
     if not noise:
         cfg = dataclasses.replace(cfg, params=cfg.params.replace(noise_on=0.0))
     name = f"{planner}-{loaded.name}-seed{seed}"
     what = {"planner": planner, "seed": seed, "noise": noise, "sensor": sensor}
     out_dir = _claim(out or _stamped(name), "run", name, preset, force, path, **what)
-    command = " ".join(["gsnbv", *sys.argv[1:]])
+    command = _command_line()
     print(
         f"compiling {planner} for one trial on {loaded.name} ({preset} preset): {COMPILE_NOTE} ...",
         flush=True,
@@ -414,7 +416,7 @@ def _run(run_spec, text: str, out_dir: pathlib.Path, force: bool, chunk: int, st
             run_spec,
             text,
             out_dir,
-            " ".join(["gsnbv", *sys.argv[1:]]),
+            _command_line(),
             force=force,
             chunk_size=chunk,
             time_stages=stages,
@@ -430,7 +432,9 @@ def _run(run_spec, text: str, out_dir: pathlib.Path, force: bool, chunk: int, st
 def bench(
     quick: Annotated[bool, typer.Option(help="the quick preset (320 px, 6 mm voxels)")] = False,
     trials: Annotated[int, typer.Option(help="seeded trials per planner and scene")] = 10,
-    planners: Annotated[str, typer.Option(help="comma-separated planners")] = "gsnbv,scnbvp,gnbv",
+    planners: Annotated[str, typer.Option(help="comma-separated planners")] = ",".join(
+        DEFAULT_PLANNERS
+    ),
     groups: Annotated[str, typer.Option(help="comma-separated paper groups")] = "1,2",
     scene_file: Annotated[
         list[pathlib.Path] | None,
@@ -467,7 +471,8 @@ def bench(
         str,
         typer.Option(
             help="paper: the paper's text; authors: every flag of the authors' code on; "
-            "authors-gsnbv: GS-NBV's two of them (docs/planners.md)"
+            f"{', '.join(list(catalog.variants())[2:])}: a planner's own part of them "
+            "(docs/planners.md)"
         ),
     ] = "paper",
     sensor: Annotated[str, typer.Option(help=SENSOR_HELP)] = "ideal",
@@ -489,7 +494,7 @@ def bench(
     """The paper's study: planners x groups x seeded trials, batched; tables and figures."""
     if distributed:
         runner.init_distributed(coordinator, num_processes, process_id)
-    names = _csv_list(planners, "--planners", base.planner_names())
+    names = _csv_list(planners, "--planners", catalog.planner_names())
     if chunk < 0:
         raise UserError(f"--chunk must be >= 0 (0 = automatic), got {chunk}")
     if n_scenes is not None and suite is None:
@@ -521,15 +526,16 @@ def bench(
             groups=tuple(int(g) for g in _csv_list(groups, "--groups", ("1", "2")))
         )
     preset = "quick" if quick else "paper"
-    if variant not in VARIANTS:
-        raise UserError(f"--variant must be one of {', '.join(VARIANTS)}, got {variant!r}")
+    variants = catalog.variants()
+    if variant not in variants:
+        raise UserError(f"--variant must be one of {', '.join(variants)}, got {variant!r}")
     study, text = spec.study_spec(
         names,
         scenes,
         trials,
         preset,
         noise,
-        static=VARIANTS[variant],
+        static=variants[variant],
         sensor=sensor,
         params=suite_params,
     )
@@ -854,7 +860,7 @@ def build_suite(
         the_suite,
         text,
         out,
-        " ".join(["gsnbv", *sys.argv[1:]]),
+        _command_line(),
         log=lambda line: print(line, flush=True),
         budget_s=budget or None,
     )

@@ -10,7 +10,7 @@ Every number of SPEC.md lives here, never as a literal inside a kernel.
   share; each planner's own knobs are a group (``params.gsnbv.ring_radius``) whose
   class lives with the planner. Allowed ranges are field metadata (``knob``).
 
-Presets with their planner groups are made by ``planners.base.preset``, which knows
+Presets with their planner groups are made by ``planners.catalog.preset``, which knows
 the registered planners.
 
 Pixel-sized constants are given for 640 px (SPEC §2) and scaled by ``scaled_px`` /
@@ -22,7 +22,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from collections.abc import Callable, Iterator
-from typing import Any
+from typing import Any, TypeVar
 
 import jax
 import jax.numpy as jnp
@@ -35,6 +35,7 @@ FRUIT_AXIS_METHODS = ("extremes", "pca")
 # The sensor models' names (docs/scores.md "Sensing models"): the built-ins, and any that
 # sim.sensor.register_sensor adds; the models themselves live in sim/sensor.py.
 _SENSOR_NAMES: list[str] = ["ideal", "realistic"]
+G = TypeVar("G")  # a planner's static group class
 
 
 def sensor_names() -> tuple[str, ...]:
@@ -64,19 +65,37 @@ def setting(
     note: str = "",
     integer: bool = False,
     choices: tuple[str, ...] | Callable[[], tuple[str, ...]] | None = None,
-    planner: str | None = None,
+    was: str | None = None,
 ) -> Any:
     """A static field with its allowed values (``check_static`` reads them; ``choices``
-    may be a function, for a registry that grows) and, for a planner's own capacity or
-    flag, its owner (``planner``)."""
+    may be a function, for a registry that grows). ``was`` is the flat StaticConfig name
+    a field had before it moved (a planner's into its group): sweep files naming it are
+    told the new name, and stored results are read under it."""
     metadata: dict[str, Any] = {}
     if lo is not None or hi is not None:
         metadata.update(range=(lo, hi), unit=unit, note=note, integer=integer)
     if choices is not None:
         metadata["choices"] = choices
-    if planner is not None:
-        metadata["planner"] = planner
+    if was is not None:
+        metadata["was"] = was
     return dataclasses.field(default=default, metadata=metadata)
+
+
+def static_group(cls: type) -> type:
+    """A planner's static capacities and flags: a frozen (hashable) dataclass of
+    ``setting`` fields, held in ``StaticConfig.groups`` under the planner's name and
+    checked like the shared fields when made."""
+    post = cls.__dict__.get("__post_init__")
+
+    def __post_init__(self) -> None:
+        check_static(self)
+        if post is not None:
+            post(self)
+
+    # Set before the dataclass is made: its __init__ calls __post_init__ only if the class
+    # has one then.
+    cls.__post_init__ = __post_init__
+    return dataclasses.dataclass(frozen=True)(cls)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -88,8 +107,9 @@ class StaticConfig:
     voxel_size: float = setting(0.003, lo=0.0005, hi=0.05, unit=" m")
     # planning iterations; views = max_iterations + 1
     max_iterations: int = setting(10, lo=0, hi=100)
-    # a registered planner's name (planners.base checks it against the registry)
-    planner: str = "gsnbv"
+    # a registered planner's name (planners.catalog.preset sets it and checks it against the
+    # registry; "" = none chosen yet: a config for perception and mapping alone)
+    planner: str = ""
     # Morphology kernels at 640 px (SPEC §3); scaled with image_size.
     open_kernel_640: int = 15
     contour_erode_kernel_640: int = 3
@@ -101,11 +121,6 @@ class StaticConfig:
     fruit_axis: str = setting("extremes", choices=FRUIT_AXIS_METHODS)
     # Capacities.
     obstacle_capacity: int = 2 * 11  # two points per view
-    ring_points: int = setting(440, lo=1, planner="gsnbv")  # round(2*pi*0.21 / 0.003)
-    samples_per_iteration: int = setting(4, lo=2, planner="gsnbv")  # GS-NBV n
-    # offsets 1/2, 1/4, 3/4, 1/8 of a spacing
-    resample_tries: int = setting(4, planner="gsnbv")
-    queue_capacity: int = setting(4 * 5 * 10, lo=1, planner="gsnbv")
     dda_max_steps: int = 0  # 0 = derived from far range, field of view and voxel size
     # Work sizes (speed only, never results). 0 = by platform (backend.map_chunk,
     # backend.render_chunk): small chunks keep the CPU's caches warm; a GPU wants every
@@ -151,24 +166,8 @@ class StaticConfig:
     # index) for the class's unoccluded silhouette; make_context refuses a scene
     # with more.
     silhouette_geoms: int = setting(8, lo=1)
-    gnbv_samples_per_ray: int = setting(128, planner="gnbv")
-    # use every k-th pixel row/col for the GNBV gain
-    gnbv_ray_stride: int = setting(1, planner="gnbv")
-    # candidates drawn per sphere before filtering
-    scnbvp_pool: int = setting(64, lo=1, planner="scnbvp")
-    scnbvp_candidates_per_sphere: int = setting(2, planner="scnbvp")
-    # SC's fixed sample of ROI points
-    scnbvp_roi_lattice: tuple[int, int, int] = setting((8, 8, 12), planner="scnbvp")
-    rrt_nodes: int = setting(10, planner="scnbvp")
-    # random samples drawn per RRT extension before rejection
-    rrt_pool: int = setting(64, planner="scnbvp")
     ik_iterations: int = 30  # 30 and 60 solve the same share of poses (bench_arm)
     ik_restarts: int = 8
-    # GNBV's one candidate per iteration is solved with this many restarts; 0 = every
-    # seed the arm has. Its first AdamW target (one 6.5 cm step on each axis from the
-    # initial camera) lies past a wrist singularity of the initial configuration's
-    # branch: reachable only by a reconfiguration that none of the first 8 seeds finds.
-    gnbv_ik_restarts: int = setting(0, lo=0, planner="gnbv")
     # The implementation's choices, behind flags (SPEC names them).
     # The authors' code where it departs from the paper's text (docs/planners.md); each is
     # off by default, and `gsnbv bench --variant authors` turns all of them on.
@@ -182,24 +181,37 @@ class StaticConfig:
     # The ROI box of roi_size_truth at the true fruit centre (the paper: roi_size at the
     # first estimate).
     roi_at_truth: bool = setting(False)
-    # GS-NBV's rear arc hard-coded as gsnbv.rear_arc_fixed_deg in world azimuth (the
-    # paper's [225, 315] deg) instead of centred on the direction from the arm base.
-    rear_arc_fixed: bool = setting(False, planner="gsnbv")
-    # GS-NBV discards candidates with G_sem <= gsnbv.gain_min (the code's 10 bits; the
-    # paper queues every gain, a zero gain ranked below every positive one).
-    gsnbv_discard_low_gain: bool = setting(False, planner="gsnbv")
-    # GS-NBV's queue empty after re-sampling ends the trial ("no_candidate"; the paper:
-    # the camera stays, senses again and plans anew until max_iterations).
-    gsnbv_stop_on_empty_queue: bool = setting(False, planner="gsnbv")
-    # GNBV's code counts a view with s_dis = 0 and s_occ = 1 (no fruit found) as pickable.
-    gnbv_undiscovered_pickable: bool = setting(False, planner="gnbv")
-    # draw SC-NBVP global azimuths from [225, 315] deg
-    scnbvp_rear_wedge: bool = setting(False, planner="scnbvp")
-    # reject RRT points only near Q inside the box
-    scnbvp_rrt_local_reject: bool = setting(False, planner="scnbvp")
+    # The authors' GNBV code counts a view with s_dis = 0 and s_occ = 1 (no fruit found) as
+    # pickable; with the flag on, every trial's perception does (the paper: not pickable).
+    undiscovered_pickable: bool = setting(False, was="gnbv_undiscovered_pickable")
+    # Each planner's own capacities and flags (``static_group`` classes, by planner name):
+    # only the groups that differ from their defaults, sorted, so that a config is equal
+    # to (and hashes like) the same config with its default groups left out. Read with
+    # ``group``; a preset and a dotted override (``gnbv.ray_stride``) fill them in
+    # (``planners.catalog.replace_static``).
+    groups: tuple[tuple[str, Any], ...] = ()
 
     def __post_init__(self) -> None:
         check_static(self)
+        kept = []
+        for name, group in self.groups:
+            if not dataclasses.is_dataclass(group) or "__post_init__" not in type(group).__dict__:
+                raise TypeError(f"groups[{name!r}] must be a config.static_group instance")
+            if group != type(group)():
+                kept.append((name, group))
+        object.__setattr__(self, "groups", tuple(sorted(kept, key=lambda item: item[0])))
+
+    def group(self, name: str, cls: type[G]) -> G:
+        """Planner ``name``'s static group (``cls`` at its defaults where none is set)."""
+        for key, group in self.groups:
+            if key == name:
+                return group
+        return cls()
+
+    def with_group(self, name: str, group: Any) -> StaticConfig:
+        """This config with planner ``name``'s static group set to ``group``."""
+        others = tuple((k, g) for k, g in self.groups if k != name)
+        return dataclasses.replace(self, groups=(*others, (name, group)))
 
     @property
     def views(self) -> int:
@@ -232,8 +244,9 @@ class StaticConfig:
         return int(math.ceil(length / self.voxel_size * math.sqrt(3.0))) + 3
 
 
-def check_static(cfg: StaticConfig) -> None:
-    """Reject static values outside their allowed range (field metadata), naming the field."""
+def check_static(cfg: Any, prefix: str = "") -> None:
+    """Reject static values outside their allowed range (field metadata), naming the field
+    (``prefix``: a planner group's ``name.``)."""
     for field in dataclasses.fields(cfg):
         value, meta = getattr(cfg, field.name), field.metadata
         if "range" in meta:
@@ -249,20 +262,13 @@ def check_static(cfg: StaticConfig) -> None:
                     else (f">= {lo}" if hi is None else f"<= {hi}")
                 )
                 raise ValueError(
-                    f"{field.name} must be {kind}{allowed}{meta['unit']}{meta['note']}, got {value}"
+                    f"{prefix}{field.name} must be {kind}{allowed}{meta['unit']}{meta['note']}, "
+                    f"got {value}"
                 )
         choices = meta.get("choices")
         allowed = choices() if callable(choices) else choices
         if allowed is not None and value not in allowed:
-            raise ValueError(f"{field.name} must be one of {allowed}, got {value!r}")
-
-
-def static_owner(name: str) -> str | None:
-    """The planner that owns a static field (its metadata), or None for a shared one."""
-    for field in dataclasses.fields(StaticConfig):
-        if field.name == name:
-            return field.metadata.get("planner")
-    return None
+            raise ValueError(f"{prefix}{field.name} must be one of {allowed}, got {value!r}")
 
 
 def _f32(x: Any) -> jax.Array:
@@ -325,7 +331,7 @@ class Params:
     The fields are the knobs every planner shares (sensor, perception, map, arm);
     ``groups`` holds each planner's own knobs by planner name, so ``params.gsnbv``
     is GS-NBV's group (``planners.gsnbv.GsnbvParams``). The group classes live with
-    their planners, above this module; ``planners.base.default_params`` fills in
+    their planners, above this module; ``planners.catalog.default_params`` fills in
     every registered planner's group.
     """
 
@@ -439,7 +445,7 @@ class Params:
         raise AttributeError(
             f"Params has no shared knob or planner group {name!r} "
             f"(groups: {', '.join(sorted(groups)) or 'none'}; "
-            "planners.base.default_params() holds every registered planner's group)"
+            "planners.catalog.default_params() holds every registered planner's group)"
         )
 
     def replace(self, **changes: Any) -> Params:
@@ -523,34 +529,32 @@ def check_params(params: Params, static: StaticConfig | None = None) -> None:
 @dataclasses.dataclass(frozen=True)
 class Config:
     """A static config and its traced parameters, as one named preset
-    (``planners.base.preset`` makes them)."""
+    (``planners.catalog.preset`` makes them)."""
 
     static: StaticConfig
     params: Params
 
 
 def preset_static(name: str, **changes: Any) -> StaticConfig:
-    """The static half of a named preset: ``paper`` (640 px, 3 mm) or ``quick`` (320 px, 6 mm)."""
+    """The shared half of a named preset's static config: ``paper`` (640 px, 3 mm) or
+    ``quick`` (320 px, 6 mm). Each planner's own preset values are its registration's
+    (``planners.catalog.preset`` applies them)."""
     if name == "paper":
-        base: dict[str, Any] = {"image_size": 640, "voxel_size": 0.003, "ring_points": 440}
+        base: dict[str, Any] = {"image_size": 640, "voxel_size": 0.003}
     elif name == "quick":
-        # GNBV's gain on every 2nd pixel row and column: its gradient is the CPU's
-        # costliest kernel (1.3 s at 320² vs 0.17 s at 160², 2 cores).
-        base = {"image_size": 320, "voxel_size": 0.006, "ring_points": 440, "gnbv_ray_stride": 2}
+        base = {"image_size": 320, "voxel_size": 0.006}
     else:
         raise ValueError(f"preset must be 'paper' or 'quick', got {name!r}")
     base.update(changes)
     return StaticConfig(**base)
 
 
-# `gsnbv bench --variant authors`: every flag of the authors' code on (docs/planners.md).
+# `gsnbv bench --variant authors`: every shared flag of the authors' code on
+# (docs/planners.md); each planner's registration adds its own (``variants["authors"]``).
 AUTHORS_CODE = {
     "freeze_fruit_on_discovery": True,
     "dfmin_contour_only": True,
     "proximity_rows_only": True,
     "roi_at_truth": True,
-    "rear_arc_fixed": True,
-    "gsnbv_discard_low_gain": True,
-    "gsnbv_stop_on_empty_queue": True,
-    "gnbv_undiscovered_pickable": True,
+    "undiscovered_pickable": True,
 }

@@ -146,7 +146,7 @@ def _wait_for_every_process(timeout_s: float = 6 * 3600) -> None:
     """
     client = jax_distributed.global_state.client
     if client is not None:
-        client.wait_at_barrier(f"gsnbv_gather_{next(_GATHERS)}", int(timeout_s * 1000))
+        client.wait_at_barrier(f"gsnbv_jax.gather_{next(_GATHERS)}", int(timeout_s * 1000))
 
 
 def init_distributed(coordinator: str, num_processes: int, process_id: int) -> None:

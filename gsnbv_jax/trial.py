@@ -23,7 +23,7 @@ from gsnbv_jax.perception import detector as detector_mod
 from gsnbv_jax.perception import scores as perception
 from gsnbv_jax.perception.prior import no_detection_prior
 from gsnbv_jax.perception.sense import sense_view
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import base, catalog
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import render, sensor
 from gsnbv_jax.types import AVOCADO, Pose, Scene
@@ -72,7 +72,7 @@ def make_context(static: StaticConfig, scene: Scene, detector: str | None = None
     plan_ctx = base.PlanContext(static=static, grid=grid, arm=arm)
     return TrialContext(
         plan=plan_ctx,
-        planner=base.make_planner(plan_ctx),
+        planner=catalog.make_planner(plan_ctx),
         detector=detector_mod.get_detector(name),
     )
 
@@ -181,7 +181,7 @@ class TrialState(NamedTuple):
     view: Int[Array, ""]  # index of the last view taken
     pose: Pose
     q: Float[Array, " 6"]
-    vmap: voxel_map.VoxelMap
+    voxel_map: voxel_map.VoxelMap
     fruit: perception.FruitEstimate
     first_fruit: perception.FruitEstimate
     obstacles: perception.ObstacleBuffer
@@ -298,7 +298,7 @@ def reset(key, ctx: TrialContext, scene: Scene, params: Params) -> TrialState:
         view=jnp.asarray(0, jnp.int32),
         pose=pose,
         q=q0,
-        vmap=vmap_,
+        voxel_map=vmap_,
         fruit=fruit,
         first_fruit=fruit,
         obstacles=obstacles,
@@ -320,7 +320,11 @@ def step(ctx: TrialContext, scene: Scene, params: Params, state: TrialState) -> 
     """Plan, move to the achieved pose, take and integrate the next view."""
     view = state.view + 1
     result, planner_state = ctx.planner.plan(
-        state.keys.plan[view], state.planner_state, observation(state, scene), state.vmap, params
+        state.keys.plan[view],
+        state.planner_state,
+        observation(state, scene),
+        state.voxel_map,
+        params,
     )
     no_candidate = result.failure == base.NO_CANDIDATE
     pose, q = result.pose, result.q
@@ -331,7 +335,7 @@ def step(ctx: TrialContext, scene: Scene, params: Params, state: TrialState) -> 
         discovered = jnp.any(state.log.taken & (state.log.s_dis > 0.5))
         fruit = jax.tree.map(lambda old, new: jnp.where(discovered, old, new), state.fruit, fruit)
     grid = ctx.plan.grid_of(scene)
-    vmap_ = _map_update(ctx, grid, state.vmap, sensed.depth, sensed.detections, pose, params)
+    vmap_ = _map_update(ctx, grid, state.voxel_map, sensed.depth, sensed.detections, pose, params)
     obstacles = perception.append_obstacles(state.obstacles, seen)
     log = _log_view(state.log, view, pose, q, sensed, fruit, result.moved, result.info)
     new = state._replace(
@@ -339,7 +343,7 @@ def step(ctx: TrialContext, scene: Scene, params: Params, state: TrialState) -> 
         view=view,
         pose=pose,
         q=q,
-        vmap=vmap_,
+        voxel_map=vmap_,
         fruit=fruit,
         first_fruit=state.first_fruit,
         obstacles=obstacles,

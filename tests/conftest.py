@@ -43,7 +43,7 @@ if RANK_PROMOTION == "warn":
 
     warnings.showwarning = _show_site
 
-from gsnbv_jax.planners import base  # noqa: E402
+from gsnbv_jax.planners import catalog  # noqa: E402
 from gsnbv_jax.sim import render, scene  # noqa: E402
 
 
@@ -61,12 +61,12 @@ def paper_scenes():
 
 @pytest.fixture(scope="session")
 def quick():
-    return base.preset("quick")
+    return catalog.preset("quick")
 
 
 @pytest.fixture(scope="session")
 def paper():
-    return base.preset("paper")
+    return catalog.preset("paper")
 
 
 @pytest.fixture(scope="session")

@@ -13,7 +13,7 @@ import pytest
 from test_perception import STATIC, W, perceive, reference_view, scene
 
 from gsnbv_jax import config, trial
-from gsnbv_jax.planners import base, gsnbv
+from gsnbv_jax.planners import catalog, gsnbv
 from gsnbv_jax.types import AVOCADO, PEDUNCLE
 
 
@@ -22,9 +22,16 @@ def test_every_flag_is_off_by_default_and_the_variant_turns_them_on():
     assert set(config.AUTHORS_CODE) <= {f.name for f in dataclasses.fields(defaults)}
     assert not any(getattr(defaults, name) for name in config.AUTHORS_CODE)
     assert all(config.AUTHORS_CODE.values())
-    # GS-NBV's two (measured apart: each is its own flag), owned by the planner.
-    for name in ("rear_arc_fixed", "gsnbv_discard_low_gain", "gsnbv_stop_on_empty_queue"):
-        assert name in config.AUTHORS_CODE and config.static_owner(name) == "gsnbv"
+    # GS-NBV's three (each its own flag), in its own static group and its "authors" variant.
+    own = {"rear_arc_fixed", "discard_low_gain", "stop_on_empty_queue"}
+    assert own <= {f.name for f in dataclasses.fields(gsnbv.GsnbvStatic)}
+    assert not any(getattr(gsnbv.GsnbvStatic(), name) for name in own)
+    authors = catalog.variants()["authors"]
+    assert {f"gsnbv.{name}" for name in own} <= set(authors)
+    assert set(config.AUTHORS_CODE) <= set(authors) and all(authors.values())
+    # A study under the variant sets them in GS-NBV's group.
+    static = catalog.preset("quick", "gsnbv", **authors).static
+    assert all(getattr(gsnbv.own(static), name) for name in own)
 
 
 def test_dfmin_over_the_contour_only():
@@ -63,7 +70,7 @@ def test_gnbv_counts_an_undiscovered_view_as_pickable():
     labels, depth = scene()
     no_fruit = np.where(labels == AVOCADO, 0, labels)
     _, paper = perceive(no_fruit, depth)
-    flagged = dataclasses.replace(STATIC, gnbv_undiscovered_pickable=True)
+    flagged = dataclasses.replace(STATIC, undiscovered_pickable=True)
     _, code = perceive(no_fruit, depth, static=flagged)
     assert float(code.s_dis) == 0.0 and float(code.s_occ) == 1.0
     assert not bool(paper.pickable) and bool(code.pickable)
@@ -75,7 +82,7 @@ def test_gnbv_counts_an_undiscovered_view_as_pickable():
 def test_rear_arc_hard_coded_in_world_azimuth():
     """Paper: 90 deg centred on the direction from the arm base; the code: [225, 315] deg
     world azimuth whatever the base's direction (numpy reference over 360 azimuths)."""
-    params = base.default_params()
+    params = catalog.default_params()
     theta = jnp.arange(360, dtype=jnp.float32) * (jnp.pi / 180)
     deg = np.arange(360)
     axis = jnp.asarray([0.0, 0.0, 1.0])
@@ -83,9 +90,8 @@ def test_rear_arc_hard_coded_in_world_azimuth():
     for fruit, rear_deg in (([0.0, -0.4, 0.5], 270.0), ([0.4, 0.0, 0.5], 0.0)):
         fruit = jnp.asarray(fruit)
         paper, _, _ = gsnbv.rear_arc(STATIC, params, fruit, axis, base_pos, theta)
-        code, centre, half = gsnbv.rear_arc(
-            dataclasses.replace(STATIC, rear_arc_fixed=True), params, fruit, axis, base_pos, theta
-        )
+        fixed = catalog.replace_static(STATIC, {"gsnbv.rear_arc_fixed": True})
+        code, centre, half = gsnbv.rear_arc(fixed, params, fruit, axis, base_pos, theta)
         off = np.abs((deg - rear_deg + 180) % 360 - 180)
         # Exactly on an arc's end, float rounding decides: compare everywhere else.
         clear = (np.abs(off - 45) > 0.5) & (deg != 225) & (deg != 315)
@@ -98,7 +104,7 @@ def test_rear_arc_hard_coded_in_world_azimuth():
 
 @pytest.mark.slow  # CI time: 93 s cold
 def test_roi_at_truth_and_fruit_frozen_once_discovered(paper_scenes):
-    cfg = base.preset("quick", max_iterations=2)
+    cfg = catalog.preset("quick", max_iterations=2)
     loaded = paper_scenes[1]
     flags = {"roi_at_truth": True, "freeze_fruit_on_discovery": True}
     results = {}
@@ -113,9 +119,9 @@ def test_roi_at_truth_and_fruit_frozen_once_discovered(paper_scenes):
     paper_state, _ = results["paper"]
     code_state, code_log = results["code"]
     truth = np.asarray(loaded.scene.fruit_position)
-    assert np.allclose(np.asarray(code_state.vmap.roi_center), truth)
-    assert np.allclose(np.asarray(code_state.vmap.roi_size), [0.06, 0.06, 0.09])
-    assert not np.allclose(np.asarray(paper_state.vmap.roi_center), truth, atol=1e-3)
+    assert np.allclose(np.asarray(code_state.voxel_map.roi_center), truth)
+    assert np.allclose(np.asarray(code_state.voxel_map.roi_size), [0.06, 0.06, 0.09])
+    assert not np.allclose(np.asarray(paper_state.voxel_map.roi_center), truth, atol=1e-3)
     # Frozen after the first view that discovered the fruit: every later estimate equals it.
     taken = np.flatnonzero(np.asarray(code_log.taken))
     s_dis = np.asarray(code_log.s_dis)[taken]

@@ -26,13 +26,13 @@ import numpy as np
 import pytest
 
 from gsnbv_jax import runner, trial
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import catalog
 from gsnbv_jax.sim import scene as scene_mod
 from gsnbv_jax.sim.stack import stack, stacked_scenes
 from gsnbv_jax.types import Pose
 
 TESTS = pathlib.Path(__file__).resolve().parent
-SMALL = dict(max_iterations=3, ik_iterations=30, ik_restarts=4, scnbvp_pool=16)
+SMALL = {**dict(max_iterations=3, ik_iterations=30, ik_restarts=4), "scnbvp.pool": 16}
 TURN_DEG = 120.0  # the fruit is far out of the first view: the longest trials
 # (seed, scene, point): scenes 0, 1 (paper groups) and 2 (group 1 turned away); points
 # 0 (the preset), 1 (pick threshold 0: most end at view 0), 2 (threshold 1: never pickable).
@@ -49,7 +49,7 @@ def _turned(scene):
 
 def build(planner: str = "gsnbv"):
     """(ctx, scenes, params, items) of the mixed-length batch."""
-    cfg = base.preset("quick", planner=planner, **SMALL)
+    cfg = catalog.preset("quick", planner=planner, **SMALL)
     g1, g2 = scene_mod.load_paper_scene(1), scene_mod.load_paper_scene(2)
     both = stacked_scenes([g1, g2])
     first, second = (jax.tree.map(lambda a, i=i: a[i], both) for i in (0, 1))

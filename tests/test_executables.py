@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from gsnbv_jax import executables, runner, trial
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import catalog
 from gsnbv_jax.sim import scene
 
 SMALL = dict(voxel_size=0.012, max_iterations=2, ik_iterations=30, ik_restarts=2)
@@ -28,7 +28,7 @@ def store(tmp_path, monkeypatch):
 
 
 def _study(**static):
-    cfg = base.preset("quick", planner="gsnbv", **{**SMALL, **static})
+    cfg = catalog.preset("quick", planner="gsnbv", **{**SMALL, **static})
     loaded = scene.load_paper_scene(1)
     ctx = trial.make_context(cfg.static, loaded.scene)
     scenes, params = runner.stack([loaded.scene]), runner.stack([cfg.params])

@@ -13,7 +13,6 @@ two flags (the g_min filter, the trial ending on an empty queue).
 
 from __future__ import annotations
 
-import dataclasses
 from fractions import Fraction
 
 import jax
@@ -23,18 +22,20 @@ import pytest
 
 from gsnbv_jax import config
 from gsnbv_jax.mapping import line_of_sight, voxel_map
-from gsnbv_jax.planners import base, gsnbv
+from gsnbv_jax.planners import base, catalog, gsnbv
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.types import Pose
 
 N_SAMPLES = 4  # SPEC's n
-STATIC = config.StaticConfig(samples_per_iteration=N_SAMPLES, resample_tries=4)
+STATIC = config.StaticConfig().with_group(
+    "gsnbv", gsnbv.GsnbvStatic(samples_per_iteration=N_SAMPLES, resample_tries=4)
+)
 
 
 def flagged(discard: bool = False, stop: bool = False) -> config.StaticConfig:
     """STATIC with the authors' code's GS-NBV flags (both, with g_min 0: the old default)."""
-    return dataclasses.replace(
-        STATIC, gsnbv_discard_low_gain=discard, gsnbv_stop_on_empty_queue=stop
+    return catalog.replace_static(
+        STATIC, {"gsnbv.discard_low_gain": discard, "gsnbv.stop_on_empty_queue": stop}
     )
 
 
@@ -130,7 +131,7 @@ def test_motion_factor_is_exp_minus_lambda_d():
         want = np.exp(-lam * np.linalg.norm(positions - current, axis=1))
         np.testing.assert_allclose(np.asarray(got), want, rtol=1e-6)
     # SPEC's default λ = -1 favours distant views: the factor grows with distance.
-    assert float(base.default_params().gsnbv.motion_lambda) == -1.0
+    assert float(catalog.default_params().gsnbv.motion_lambda) == -1.0
     far = base.motion_factor(jnp.asarray([[1.0, 0, 0], [0.1, 0, 0]]), jnp.zeros(3), -1.0)
     assert float(far[0]) > float(far[1]) > 1.0
 
@@ -142,7 +143,7 @@ def test_utility_argmax_follows_the_sign_of_lambda(monkeypatch, lam, expected):
     camera = np.array([0.0, 0.0, 0.5], np.float32)
     gains = np.array([1.0, 0.9, 0.8, 0.5])
     planner = Stubbed(monkeypatch, points, gains)
-    params = base.default_params().replace_dotted({"gsnbv.motion_lambda": lam})
+    params = catalog.default_params().replace_dotted({"gsnbv.motion_lambda": lam})
     obs = observation(camera)
     state = planner.init(jax.random.key(0), obs, params)
     result, _ = planner.plan(jax.random.key(0), state, obs, None, params)
@@ -165,7 +166,7 @@ def test_queue_refreshes_motion_from_the_new_camera_and_keeps_gains(monkeypatch)
     camera = np.array([0.0, 0.0, 0.5], np.float32)
     gains = np.array([1.0, 0.9, 0.8, 0.5])
     planner = Stubbed(monkeypatch, points, gains)
-    params = base.default_params()  # λ = -1
+    params = catalog.default_params()  # λ = -1
     obs = observation(camera)
     state = planner.init(jax.random.key(0), obs, params)
     first, state = planner.plan(jax.random.key(0), state, obs, None, params)
@@ -228,14 +229,14 @@ SLOTS = np.array([[0.1 * (k + 1), 0.0, 0.0] for k in range(6)], np.float32)
     ],
 )
 def test_select_best_ranks_positive_gains_first(gains, valid, lam, best):
-    params = base.default_params().replace_dotted({"gsnbv.motion_lambda": lam})
+    params = catalog.default_params().replace_dotted({"gsnbv.motion_lambda": lam})
     index, found = gsnbv.select_best(queue_of(gains, SLOTS, valid), jnp.zeros(3), params)
     assert bool(found) and int(index) == best
 
 
 def test_select_best_on_an_empty_queue_finds_nothing():
     queue = queue_of([1.0] * 6, SLOTS, [0] * 6)
-    _, found = gsnbv.select_best(queue, jnp.zeros(3), base.default_params())
+    _, found = gsnbv.select_best(queue, jnp.zeros(3), catalog.default_params())
     assert not bool(found)
 
 
@@ -245,7 +246,7 @@ def test_zero_gain_candidates_are_queued_and_the_farthest_is_chosen(monkeypatch,
     # largest motion factor e^(-λ d) wins (λ = 0: all 1, the lowest slot, ring index 0).
     points = line_ring(4, origin=(0.2, 0.0, 0.5))
     planner = Stubbed(monkeypatch, points, np.zeros(4))
-    params = base.default_params().replace_dotted({"gsnbv.motion_lambda": lam})
+    params = catalog.default_params().replace_dotted({"gsnbv.motion_lambda": lam})
     result, state = planner.first_plan([0.0, 0.0, 0.5], params)
     status = result.info.status[:N_SAMPLES]
     assert status[expected] == base.CAND_CHOSEN
@@ -262,7 +263,7 @@ def test_a_positive_gain_outranks_zero_gains_that_move_farther(monkeypatch):
     # factors e^0.4..e^0.8 of the zero-gain samples, which still rank below it.
     points = line_ring(4, origin=(0.2, 0.0, 0.5))
     planner = Stubbed(monkeypatch, points, np.array([0.1, 0.0, 0.0, 0.0]))
-    params = base.default_params()
+    params = catalog.default_params()
     result, state = planner.first_plan([0.0, 0.0, 0.5], params)
     assert planner.index_of(result.pose.position) == 0
     np.testing.assert_array_equal(
@@ -280,10 +281,10 @@ def test_a_positive_gain_outranks_zero_gains_that_move_farther(monkeypatch):
 
 
 def test_g_min_is_the_authors_10_bits_and_read_only_under_the_flag(monkeypatch):
-    assert float(base.default_params().gsnbv.gain_min) == 10.0
+    assert float(catalog.default_params().gsnbv.gain_min) == 10.0
     points = line_ring(4, origin=(0.2, 0.0, 0.5))
     planner = Stubbed(monkeypatch, points, np.array([12.0, 9.0, 10.0, 0.0]))
-    result, _ = planner.first_plan([0.0, 0.0, 0.5], base.default_params())
+    result, _ = planner.first_plan([0.0, 0.0, 0.5], catalog.default_params())
     status = result.info.status[:N_SAMPLES]
     assert np.all((status == base.CAND_QUEUED) | (status == base.CAND_CHOSEN))
 
@@ -299,7 +300,7 @@ def test_g_min_is_the_authors_10_bits_and_read_only_under_the_flag(monkeypatch):
 def test_g_min_discards_candidates_at_or_below_it(monkeypatch, g_min, gains, queued):
     points = line_ring(4, origin=(0.2, 0.0, 0.5))
     planner = Stubbed(monkeypatch, points, np.asarray(gains), static=flagged(discard=True))
-    params = base.default_params().replace_dotted({"gsnbv.gain_min": g_min})
+    params = catalog.default_params().replace_dotted({"gsnbv.gain_min": g_min})
     result, state = planner.first_plan([0.0, 0.0, 0.5], params)
     status = result.info.status[:N_SAMPLES]
     kept = np.nonzero((status == base.CAND_QUEUED) | (status == base.CAND_CHOSEN))[0]
@@ -358,7 +359,7 @@ def test_empty_queue_resamples_at_each_offset_in_turn(monkeypatch):
     gains[8] = 1.0
     # Re-sampling needs an empty queue: zero gains are discarded only under the flag.
     planner = Stubbed(monkeypatch, points, gains, static=flagged(discard=True))
-    params = base.default_params().replace_dotted({"gsnbv.gain_min": 0.0})
+    params = catalog.default_params().replace_dotted({"gsnbv.gain_min": 0.0})
     obs = observation([0.0, 5.0, 0.5])  # far from every ring point
     state = planner.init(jax.random.key(0), obs, params)
     result, _ = planner.plan(jax.random.key(0), state, obs, None, params)
@@ -386,7 +387,7 @@ def test_no_gain_anywhere_is_no_candidate_under_both_flags(monkeypatch):
     count = 23
     points = line_ring(count)
     planner = Stubbed(monkeypatch, points, np.zeros(count), static=flagged(True, True))
-    params = base.default_params().replace_dotted({"gsnbv.gain_min": 0.0})
+    params = catalog.default_params().replace_dotted({"gsnbv.gain_min": 0.0})
     camera = np.array([0.0, 5.0, 0.5], np.float32)
     result, state = planner.first_plan(camera, params)
     status = result.info.status
@@ -423,7 +424,7 @@ def test_empty_queue_after_every_try_stays_or_ends(monkeypatch, stop, failure, w
     points = crowded_ring()
     ring = no_usable_point(points) if why == "unusable" else None
     planner = Stubbed(monkeypatch, points, np.full(9, 50.0), static=flagged(stop=stop), ring=ring)
-    result, state = planner.first_plan(CROWD_CAMERA, base.default_params())
+    result, state = planner.first_plan(CROWD_CAMERA, catalog.default_params())
     dropped = base.CAND_SIMILAR if why == "similar" else base.CAND_UNREACHABLE
     assert np.all(result.info.status == dropped)  # all five samplings ran
     assert int(result.failure) == failure and not bool(result.moved)

@@ -16,7 +16,7 @@ import pytest  # noqa: E402
 
 from gsnbv_jax import geometry, trial
 from gsnbv_jax.perception import scores as perception  # noqa: E402
-from gsnbv_jax.planners import base  # noqa: E402
+from gsnbv_jax.planners import base, catalog  # noqa: E402
 from gsnbv_jax.viz import notebook as notebook_plots
 from gsnbv_jax.viz import topdown
 
@@ -101,7 +101,7 @@ def _ring_point(center, deg, r=0.2):
 
 
 def test_excluded_azimuths_rear_arc_and_minor_obstacle_arcs():
-    params = base.preset("quick").params
+    params = catalog.preset("quick").params
     center = np.array([0.0, -0.4, 0.5])
     axis = np.array([0.0, 0.0, 1.0])
     # Arm base straight toward +y of the fruit: the rear arc is centred on 270 deg.
@@ -113,6 +113,7 @@ def test_excluded_azimuths_rear_arc_and_minor_obstacle_arcs():
         np.array([0.0, 0.0, 0.5]),
         params.gsnbv.rear_arc_deg,
         _obstacles([pair_a, pair_b]),
+        obstacle_arcs=catalog.obstacle_arcs_of("gsnbv"),
     )
     rear_deg = deg[rear]
     assert abs(rear_deg.min() - 225) <= ANGLE_TOL_DEG and abs(rear_deg.max() - 315) <= ANGLE_TOL_DEG
@@ -170,11 +171,16 @@ def _fake_log(views=3, capacity=4):
 
 def test_top_down_draws_taken_plans_by_status(paper_scenes):
     log = _fake_log()
-    params = base.preset("quick").params
+    params = catalog.preset("quick").params
     fig, ax = plt.subplots()
     try:
         drawn = topdown.top_down(
-            ax, paper_scenes[2].scene, log, params.gsnbv.ring_radius, params.gsnbv.rear_arc_deg
+            ax,
+            paper_scenes[2].scene,
+            log,
+            params.gsnbv.ring_radius,
+            params.gsnbv.rear_arc_deg,
+            planner="gsnbv",
         )
         labels = set(ax.get_legend_handles_labels()[1])
     finally:
@@ -194,7 +200,6 @@ def test_top_down_draws_taken_plans_by_status(paper_scenes):
             params.gsnbv.ring_radius,
             params.gsnbv.rear_arc_deg,
             plans=[2],
-            gsnbv_ring=False,
         )
         labels = set(ax.get_legend_handles_labels()[1])
     finally:

@@ -25,7 +25,12 @@ def test_the_old_names_are_the_knobs_was_metadata():
     assert table["ring_radius"] == "gsnbv.ring_radius"
     assert table["gnbv_learning_rate"] == "gnbv.learning_rate"
     assert table["scnbvp_lambda"] == "scnbvp.motion_lambda"
-    assert all("." in new and "." not in old for old, new in table.items())
+    # Static fields too: a planner's moved into its group, one shared field renamed.
+    assert table["ring_points"] == "gsnbv.ring_points"
+    assert table["scnbvp_roi_lattice"] == "scnbvp.roi_lattice"
+    assert table["gnbv_undiscovered_pickable"] == "undiscovered_pickable"
+    assert all("." not in old for old in table)
+    assert all("." in new for old, new in table.items() if old != "gnbv_undiscovered_pickable")
 
 
 def _close(a: str, b: str) -> bool:
@@ -58,7 +63,7 @@ def test_report_redraws_each_committed_sweep_folder(name, tmp_path, capsys):
         for k in swept:
             assert _close(got[k], want[k]), (k, got[k], want[k])
     assert (out / "summary.md").stat().st_size > 0
-    for new in mapped.values():  # each trial keeps its swept value, under today's name
+    for new in (n for n in mapped.values() if n in swept):  # a swept value, today's name
         assert all(row[new] != "" for row in io.read_csv(out / "trials.csv"))
     noted = "old flat names" in printed, "old flat names" in (out / "index.html").read_text()
     assert noted == (bool(mapped), bool(mapped))

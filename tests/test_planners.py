@@ -8,16 +8,16 @@ import numpy as np
 import pytest
 
 from gsnbv_jax import config, trial
-from gsnbv_jax.planners import base, gnbv, gsnbv, scnbvp
+from gsnbv_jax.planners import base, catalog, gnbv, gsnbv, scnbvp
 
 # Small shapes keep compiles short; the planners' logic does not depend on them.
-TEST_STATIC = dict(ik_iterations=30, ik_restarts=4, scnbvp_pool=16, gnbv_ray_stride=4)
+TEST_STATIC = {"ik_iterations": 30, "ik_restarts": 4, "scnbvp.pool": 16, "gnbv.ray_stride": 4}
 
 
-@pytest.fixture(scope="module", params=base.planner_names())
+@pytest.fixture(scope="module", params=catalog.planner_names())
 def planner_setup(request, paper_scenes):
     name = request.param
-    cfg = base.preset("quick", planner=name, **TEST_STATIC)
+    cfg = catalog.preset("quick", planner=name, **TEST_STATIC)
     loaded = paper_scenes[1]
     ctx = trial.make_context(cfg.static, loaded.scene)
     state = jax.jit(lambda k, s, p: trial.reset(k, ctx, s, p))(
@@ -40,7 +40,9 @@ def _perturbed(params: config.Params) -> config.Params:
 
 def test_plan_outputs_are_finite_and_shaped(planner_setup):
     name, cfg, ctx, state, obs, plan = planner_setup
-    result, new_state = plan(jax.random.key(1), state.planner_state, obs, state.vmap, cfg.params)
+    result, new_state = plan(
+        jax.random.key(1), state.planner_state, obs, state.voxel_map, cfg.params
+    )
     cap = ctx.planner.candidate_capacity
     assert result.info.positions.shape == (cap, 3)
     assert result.info.status.shape == (cap,)
@@ -55,40 +57,42 @@ def test_plan_outputs_are_finite_and_shaped(planner_setup):
 
 def test_plan_is_deterministic_per_key(planner_setup):
     _, cfg, _, state, obs, plan = planner_setup
-    a = plan(jax.random.key(3), state.planner_state, obs, state.vmap, cfg.params)
-    b = plan(jax.random.key(3), state.planner_state, obs, state.vmap, cfg.params)
+    a = plan(jax.random.key(3), state.planner_state, obs, state.voxel_map, cfg.params)
+    b = plan(jax.random.key(3), state.planner_state, obs, state.voxel_map, cfg.params)
     for x, y in zip(jax.tree.leaves(a), jax.tree.leaves(b), strict=True):
         assert np.array_equal(np.asarray(x), np.asarray(y))
 
 
 def test_new_traced_values_do_not_recompile(planner_setup):
     _, cfg, _, state, obs, plan = planner_setup
-    plan(jax.random.key(1), state.planner_state, obs, state.vmap, cfg.params)
+    plan(jax.random.key(1), state.planner_state, obs, state.voxel_map, cfg.params)
     before = plan._cache_size()
-    out = plan(jax.random.key(2), state.planner_state, obs, state.vmap, _perturbed(cfg.params))
+    out = plan(jax.random.key(2), state.planner_state, obs, state.voxel_map, _perturbed(cfg.params))
     jax.block_until_ready(out)
     assert plan._cache_size() == before
 
 
 def test_registry_holds_the_three_planners():
-    assert {"gnbv", "gsnbv", "scnbvp"} <= set(base.planner_names())
+    assert {"gnbv", "gsnbv", "scnbvp"} <= set(catalog.planner_names())
     with pytest.raises(ValueError, match="planner must be one of gnbv, gsnbv, scnbvp"):
-        base.preset("quick", planner="no_such_planner")
+        catalog.preset("quick", planner="no_such_planner")
     with pytest.raises(ValueError, match="planner must be one of"):
-        base.make_planner(base.PlanContext(config.StaticConfig(planner="nope"), None, None))
+        catalog.make_planner(base.PlanContext(config.StaticConfig(planner="nope"), None, None))
 
 
 def test_each_planner_owns_its_params_group():
-    params = base.default_params()
+    params = catalog.default_params()
     assert {"gnbv", "gsnbv", "scnbvp"} <= set(params.groups)
     assert isinstance(params.gsnbv, gsnbv.GsnbvParams)
     assert float(params.gnbv.learning_rate) == pytest.approx(0.065)
     assert float(params.scnbvp.motion_lambda) == pytest.approx(1.0)
     # Shared defaults travel with the registration (SPEC §4, §6).
-    assert float(base.preset("quick", planner="gnbv").params.semantic_kappa) == 1.0
-    assert float(base.preset("quick", planner="gnbv").params.fruit_update_gain) == 1.0
-    assert float(base.preset("quick", planner="scnbvp").params.semantic_kappa) == pytest.approx(0.9)
-    assert float(base.preset("quick").params.fruit_update_gain) == pytest.approx(0.7)
+    assert float(catalog.preset("quick", planner="gnbv").params.semantic_kappa) == 1.0
+    assert float(catalog.preset("quick", planner="gnbv").params.fruit_update_gain) == 1.0
+    assert float(catalog.preset("quick", planner="scnbvp").params.semantic_kappa) == pytest.approx(
+        0.9
+    )
+    assert float(catalog.preset("quick").params.fruit_update_gain) == pytest.approx(0.7)
     moved = params.replace_dotted({"gsnbv.ring_radius": 0.3, "near": 0.04})
     assert float(moved.gsnbv.ring_radius) == pytest.approx(0.3)
     assert float(moved.near) == pytest.approx(0.04)
@@ -100,8 +104,10 @@ def test_each_planner_owns_its_params_group():
     with pytest.raises(ValueError, match="gnbv.clamp_z must be in"):
         config.check_params(params.replace_dotted({"gnbv.clamp_z": [-0.1, 3.0]}))
     # A planner-owned static field declares its owner.
-    assert config.static_owner("scnbvp_pool") == "scnbvp"
-    assert config.static_owner("image_size") is None
+    names = catalog.static_field_names()
+    assert "scnbvp.pool" in names and "scnbvp_pool" not in names
+    assert catalog.static_renamed()["scnbvp_pool"] == "scnbvp.pool"
+    assert "image_size" in catalog.static_field_names()
 
 
 # ----------------------------------------------------------------------------- GS-NBV
@@ -109,7 +115,7 @@ def test_each_planner_owns_its_params_group():
 
 @pytest.fixture(scope="module")
 def gsnbv_setup(paper_scenes):
-    cfg = base.preset("quick", planner="gsnbv", **TEST_STATIC)
+    cfg = catalog.preset("quick", planner="gsnbv", **TEST_STATIC)
     loaded = paper_scenes[1]
     ctx = trial.make_context(cfg.static, loaded.scene)
     state = jax.jit(lambda k, s, p: trial.reset(k, ctx, s, p))(
@@ -121,7 +127,7 @@ def gsnbv_setup(paper_scenes):
 def test_rear_arc_is_never_usable(gsnbv_setup):
     cfg, ctx, state, obs = gsnbv_setup
     ring = jax.jit(lambda o, p: gsnbv.ring_samples(ctx.plan, o, p))(obs, cfg.params)
-    n = cfg.static.ring_points
+    n = gsnbv.own(cfg.static).ring_points
     theta = np.arange(n) * 360.0 / n
     theta_base = np.degrees(
         float(base.arm_azimuth(obs.fruit.position, obs.fruit.axis, obs.scene.arm_base))
@@ -154,7 +160,7 @@ def test_obstacle_arcs_follow_the_fruit_estimate():
 def test_similar_candidates_are_dropped_and_queue_refreshes(gsnbv_setup):
     cfg, ctx, state, obs = gsnbv_setup
     plan = jax.jit(ctx.planner.plan)
-    result, st1 = plan(jax.random.key(0), state.planner_state, obs, state.vmap, cfg.params)
+    result, st1 = plan(jax.random.key(0), state.planner_state, obs, state.voxel_map, cfg.params)
     status = np.asarray(result.info.status)
     positions = np.asarray(result.info.positions)
     sampled = status != base.CAND_EMPTY
@@ -166,12 +172,12 @@ def test_similar_candidates_are_dropped_and_queue_refreshes(gsnbv_setup):
     queued_before = np.asarray(st1.queue.valid)
     gains_before = np.asarray(st1.queue.gain)
     obs2 = obs._replace(pose=result.pose, q=result.q)
-    _, st2 = plan(jax.random.key(1), st1, obs2, state.vmap, cfg.params)
+    _, st2 = plan(jax.random.key(1), st1, obs2, state.voxel_map, cfg.params)
     still = queued_before & np.asarray(st2.queue.valid)
     np.testing.assert_array_equal(np.asarray(st2.queue.gain)[still], gains_before[still])
     # Every new sample of the second call is far from every earlier sampled viewpoint.
     hist = np.asarray(st1.history)[np.asarray(st1.history_valid)]
-    res2, _ = plan(jax.random.key(1), st1, obs2, state.vmap, cfg.params)
+    res2, _ = plan(jax.random.key(1), st1, obs2, state.voxel_map, cfg.params)
     new = np.asarray(res2.info.status) == base.CAND_QUEUED
     for p in np.asarray(res2.info.positions)[new]:
         assert np.min(np.linalg.norm(hist - p, axis=1)) >= float(
@@ -199,7 +205,9 @@ def test_active_samples_space_like_a_smaller_capacity():
                 )
                 np.testing.assert_array_equal(big[:n], small)
     n_of = lambda v: int(  # noqa: E731
-        gsnbv.active_samples(9, base.default_params().replace_dotted({"gsnbv.active_samples": v}))
+        gsnbv.active_samples(
+            9, catalog.default_params().replace_dotted({"gsnbv.active_samples": v})
+        )
     )
     assert [n_of(v) for v in (0.0, 2.0, 4.4, 9.0, 12.0)] == [9, 2, 4, 9, 9]
 
@@ -207,12 +215,12 @@ def test_active_samples_space_like_a_smaller_capacity():
 def test_inactive_sample_slots_never_become_candidates(gsnbv_setup):
     cfg, ctx, state, obs = gsnbv_setup  # capacity n = 4
     plan = jax.jit(ctx.planner.plan)
-    full, _ = plan(jax.random.key(0), state.planner_state, obs, state.vmap, cfg.params)
+    full, _ = plan(jax.random.key(0), state.planner_state, obs, state.voxel_map, cfg.params)
     two, _ = plan(
         jax.random.key(0),
         state.planner_state,
         obs,
-        state.vmap,
+        state.voxel_map,
         cfg.params.replace_dotted({"gsnbv.active_samples": 2.0}),
     )
     status = np.asarray(two.info.status).reshape(-1, 4)  # (tries, n)
@@ -230,7 +238,7 @@ def test_inactive_sample_slots_never_become_candidates(gsnbv_setup):
 
 
 def test_rrt_nodes_stay_out_of_the_canopy(paper_scenes):
-    cfg = base.preset("quick", planner="scnbvp", **TEST_STATIC)
+    cfg = catalog.preset("quick", planner="scnbvp", **TEST_STATIC)
     scene = paper_scenes[1].scene
     ctx = trial.make_context(cfg.static, scene)
     rrt = jax.jit(
@@ -251,7 +259,7 @@ def test_rrt_nodes_stay_out_of_the_canopy(paper_scenes):
 
 
 def test_gnbv_clamps_hold(paper_scenes):
-    params = base.default_params()
+    params = catalog.default_params()
     fruit = jnp.array([0.01, -0.36, 0.559])
     rng = np.random.default_rng(0)
     for p in rng.uniform(-1.0, 1.0, (50, 3)):
@@ -266,7 +274,7 @@ def test_gnbv_clamps_hold(paper_scenes):
 @pytest.fixture(scope="module")
 def gnbv_trial(paper_scenes):
     """One 3-iteration GNBV trial on the quick preset, paper scene Group 1 (seed 0)."""
-    cfg = base.preset("quick", planner="gnbv", **TEST_STATIC, max_iterations=3)
+    cfg = catalog.preset("quick", planner="gnbv", **TEST_STATIC, max_iterations=3)
     loaded = paper_scenes[1]
     ctx = trial.make_context(cfg.static, loaded.scene)
     run = jax.jit(lambda k, s, p: trial.run_trial(k, ctx, s, p))

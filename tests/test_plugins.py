@@ -21,7 +21,7 @@ import numpy as np
 import pytest
 
 from gsnbv_jax import config, runner, trial
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import base, catalog
 from gsnbv_jax.study import spec as sweep_spec
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -34,14 +34,23 @@ PLUGIN_SOURCE = textwrap.dedent('''
     import jax.numpy as jnp
 
     from gsnbv_jax import geometry
-    from gsnbv_jax.config import knob, params_group
-    from gsnbv_jax.planners import base
+    from gsnbv_jax.config import knob, params_group, setting, static_group
+    from gsnbv_jax.planners import base, catalog
     from gsnbv_jax.sim import arm as arm_mod
 
 
     @params_group
     class RandomParams:
         radius: jax.Array = knob(0.25, 0.05, 0.6)  # m, the sphere about the fruit
+
+
+    @static_group
+    class RandomStatic:
+        draws: int = setting(1, lo=1, hi=64)  # points drawn a plan: the nearest is taken
+
+
+    def own(static):
+        return static.group("random", RandomStatic)
 
 
     def make(ctx):
@@ -52,10 +61,13 @@ PLUGIN_SOURCE = textwrap.dedent('''
         def plan(key, state, obs, voxel_map, params):
             del voxel_map
             k_az, k_z = jax.random.split(key)
-            az = jax.random.uniform(k_az, (1,), minval=0.0, maxval=2 * jnp.pi)
-            polar = jnp.arccos(jax.random.uniform(k_z, (1,), minval=-0.5, maxval=0.5))
+            n = own(ctx.static).draws  # a capacity the plugin owns
+            az = jax.random.uniform(k_az, (n,), minval=0.0, maxval=2 * jnp.pi)
+            polar = jnp.arccos(jax.random.uniform(k_z, (n,), minval=-0.5, maxval=0.5))
             centre = obs.first_fruit.position
-            position = geometry.sphere_points(centre, params.random.radius, az, polar)[0]
+            drawn = geometry.sphere_points(centre, params.random.radius, az, polar)
+            nearest = jnp.argmin(jnp.linalg.norm(drawn - obs.pose.position[None], axis=1))
+            position = drawn[nearest]
             ik = arm_mod.solve_ik(
                 ctx.arm,
                 position,
@@ -89,10 +101,11 @@ PLUGIN_SOURCE = textwrap.dedent('''
 
     def plugin():
         """The entry point's object: registers the planner."""
-        base.register(
+        catalog.register(
             "random",
             params=RandomParams,
             shared_defaults={"pick_threshold": 0.85},
+            static=RandomStatic,
             title="Random view",
             colour="tab:purple",
         )(make)
@@ -118,26 +131,28 @@ def _import_plugin(tmp_path: pathlib.Path):
 def registered(tmp_path):
     """The plugin registered with register() directly; removed again afterwards."""
     module = _import_plugin(tmp_path)
-    base.register(
+    catalog.register(
         "random",
         params=module.RandomParams,
         shared_defaults={"pick_threshold": 0.85},
+        static=module.RandomStatic,
+        static_presets={"quick": {"draws": 2}},
         title="Random view",
         colour="tab:purple",
     )(module.make)
     yield module
-    base._REGISTRY.pop("random", None)
+    catalog._REGISTRY.pop("random", None)
 
 
 def test_register_validates_the_plugin():
     with pytest.raises(ValueError, match="identifier"):
-        base.register("not-a-name")
+        catalog.register("not-a-name")
     with pytest.raises(ValueError, match="shared knob's name"):
-        base.register("near")
+        catalog.register("near")
     with pytest.raises(ValueError, match="bogus is not a shared knob"):
-        base.register("x", shared_defaults={"bogus": 1.0})
+        catalog.register("x", shared_defaults={"bogus": 1.0})
     with pytest.raises(TypeError, match="params_group"):
-        base.register("x", params=dict)
+        catalog.register("x", params=dict)
     with pytest.raises(TypeError, match="knob"):
 
         @config.params_group
@@ -146,12 +161,12 @@ def test_register_validates_the_plugin():
 
 
 def test_registered_plugin_has_its_group_and_defaults(registered):
-    assert "random" in base.planner_names()
-    params = base.preset("quick", planner="random").params
+    assert "random" in catalog.planner_names()
+    params = catalog.preset("quick", planner="random").params
     assert float(params.random.radius) == pytest.approx(0.25)
     assert float(params.pick_threshold) == pytest.approx(0.85)  # its shared default
-    assert float(base.preset("quick").params.pick_threshold) == pytest.approx(0.9)
-    assert isinstance(params.gsnbv, type(base.default_params().gsnbv))  # every group
+    assert float(catalog.preset("quick").params.pick_threshold) == pytest.approx(0.9)
+    assert isinstance(params.gsnbv, type(catalog.default_params().gsnbv))  # every group
     with pytest.raises(ValueError, match=r"random.radius must be in \[0.05, 0.6\]"):
         config.check_params(params.replace_dotted({"random.radius": 2.0}))
     # Sweeps name it and its knob like a built-in's.
@@ -167,6 +182,29 @@ def test_registered_plugin_has_its_group_and_defaults(registered):
         sweep_spec.parse("planners = ['random']\n[params]\nrandom.radius = { values = [9.0] }\n")
 
 
+def test_a_plugin_owns_its_capacities(registered):
+    """Its static group is set by its preset values, dotted overrides and sweep files,
+    range-checked by name, like a built-in's; other planners' configs carry it unchanged."""
+    own = registered.own
+    assert own(catalog.preset("paper", planner="random").static).draws == 1
+    assert own(catalog.preset("quick", planner="random").static).draws == 2  # its preset
+    static = catalog.preset("quick", planner="random", **{"random.draws": 4}).static
+    assert own(static).draws == 4 and static.ik_restarts == 8
+    with pytest.raises(ValueError, match=r"random.draws must be in \[1, 64\]"):
+        catalog.preset("quick", planner="random", **{"random.draws": 0})
+    with pytest.raises(ValueError, match="random.dreams: no such static field"):
+        catalog.preset("quick", planner="random", **{"random.dreams": 2})
+    spec = sweep_spec.parse(
+        'planners = ["random"]\n[static]\nrandom.draws = { values = [1, 3] }\n',
+        "plugin.toml",
+        preset_override="quick",
+    )
+    assert [own(spec.static_for(p)).draws for p in spec.points] == [1, 3]
+    assert sweep_spec.owner_of("random.draws") == "random"
+    with pytest.raises(sweep_spec.SweepFileError, match=r"static.random.draws.values\[0\]"):
+        sweep_spec.parse('planners = ["random"]\n[static]\nrandom.draws = { values = [99] }\n')
+
+
 def test_a_plugin_owns_how_tables_and_figures_show_it(registered):
     """Its title and colour come from its registration; the paper has no numbers for it;
     a name nothing registers (an old folder's plugin) is shown as it is."""
@@ -175,21 +213,21 @@ def test_a_plugin_owns_how_tables_and_figures_show_it(registered):
 
     assert tables._title("random") == style.planner_title("random") == "Random view"
     assert style.planner_colour("random") == "tab:purple"
-    assert base.paper_table3_of("random", 1) == {} and base.paper_table2_of("random") == {}
-    assert base.paper_table3_of("gsnbv", 1)["success"] == 1.0
+    assert catalog.paper_table3_of("random", 1) == {} and catalog.paper_table2_of("random") == {}
+    assert catalog.paper_table3_of("gsnbv", 1)["success"] == 1.0
     assert style.planner_title("gone") == "gone" and style.planner_colour("gone", "k") == "k"
 
 
 def test_unregistered_names_are_refused_naming_the_registry():
     with pytest.raises(ValueError, match="planner must be one of gnbv, gsnbv, scnbvp, got 'rnd'"):
-        base.preset("quick", planner="rnd")
+        catalog.preset("quick", planner="rnd")
     with pytest.raises(sweep_spec.SweepFileError, match="planners: must be a non-empty list of"):
         sweep_spec.parse("planners = ['rnd']\n[params]\nnoise_on = { values = [1.0] }\n")
 
 
 @pytest.mark.slow  # CI time: 44 s cold; the CLI plugin test stays
 def test_registered_plugin_runs_through_the_runner(registered, paper_scenes):
-    cfg = base.preset("quick", planner="random", max_iterations=2, ik_restarts=4)
+    cfg = catalog.preset("quick", planner="random", max_iterations=2, ik_restarts=4)
     loaded = paper_scenes[1]
     ctx = trial.make_context(cfg.static, loaded.scene)
     items = [runner.BatchItem(seed=s, scene=0) for s in (0, 1)]

@@ -18,7 +18,7 @@ import jax
 import pytest
 
 from gsnbv_jax import cli, trial
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import catalog
 from gsnbv_jax.study import compile_cache, estimate, scene_stats, timing, workers
 from gsnbv_jax.study import run as run_mod
 from gsnbv_jax.study import spec as spec_mod
@@ -152,7 +152,7 @@ def test_table2_programs_share_the_first_view_where_shapes_and_knobs_agree(paper
     loaded = paper_scenes[1]
     planners = {}
     for name in ("gsnbv", "scnbvp", "gnbv"):
-        cfg = base.preset("quick", planner=name)
+        cfg = catalog.preset("quick", planner=name)
         planners[name] = (trial.make_context(cfg.static, loaded.scene), cfg.params)
     stage_set = timing.StageSet(planners, loaded.scene)  # traces, compiles nothing
     firsts = [k for k in stage_set.jobs() if k[0] == "first"]

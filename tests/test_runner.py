@@ -13,13 +13,13 @@ import numpy as np
 import pytest
 
 from gsnbv_jax import runner, trial
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import catalog
 from gsnbv_jax.study import records
 
 # DESIGN.md: across batch layouts floats agree within 1e-5 (read as relative for values
 # above 1, e.g. an axis error of 25 degrees).
 FLOAT_TOL = 1e-5
-SMALL = dict(max_iterations=2, ik_iterations=30, ik_restarts=4, scnbvp_pool=16)
+SMALL = {**dict(max_iterations=2, ik_iterations=30, ik_restarts=4), "scnbvp.pool": 16}
 DISCRETE = ("success", "iterations", "failure_reason")
 
 
@@ -49,7 +49,7 @@ def _same(a: list[dict], b: list[dict]):
 
 @pytest.fixture(scope="module")
 def setup(paper_scenes):
-    cfg = base.preset("quick", planner="gsnbv", **SMALL)
+    cfg = catalog.preset("quick", planner="gsnbv", **SMALL)
     from gsnbv_jax.sim.stack import stacked_scenes
 
     loaded = (paper_scenes[1], paper_scenes[2])
@@ -120,7 +120,7 @@ SCRIPT = textwrap.dedent("""
     from gsnbv_jax.study import records
     import jax
     assert jax.local_device_count() == 4, jax.local_device_count()
-    cfg = base.preset("quick", planner="gsnbv", **json.loads(sys.argv[1]))
+    cfg = catalog.preset("quick", planner="gsnbv", **json.loads(sys.argv[1]))
     loaded = (scene.load_paper_scene(1), scene.load_paper_scene(2))
     ctx = trial.make_context(cfg.static, loaded[0].scene)
     items = [runner.BatchItem(seed=s, scene=g) for g in (0, 1) for s in (0, 1)]
@@ -172,7 +172,7 @@ DIST_SCRIPT = textwrap.dedent("""
     from gsnbv_jax.sim.stack import stacked_scenes
     from gsnbv_jax.study import records
     import jax
-    cfg = base.preset("quick", planner="gsnbv", **json.loads(sys.argv[1]))
+    cfg = catalog.preset("quick", planner="gsnbv", **json.loads(sys.argv[1]))
     loaded = (scene.load_paper_scene(1), scene.load_paper_scene(2))
     ctx = trial.make_context(cfg.static, loaded[0].scene)
     items = [runner.BatchItem(seed=s, scene=g) for g in (0, 1) for s in (0, 1, 2)]
@@ -244,7 +244,7 @@ def test_keys_are_drawn_per_scene_and_seed(paper_scenes):
     from gsnbv_jax.sim.stack import stacked_scenes
 
     stacked = stacked_scenes([paper_scenes[1], paper_scenes[2]])
-    params = runner.stack([base.default_params()])
+    params = runner.stack([catalog.default_params()])
     items = [runner.BatchItem(4, 0, 0, s1), runner.BatchItem(4, 1, 0, s2)]
     keys = runner._chunk_args(stacked, params, items, np.arange(2), 2)[0]
     got = np.asarray(jax.random.key_data(keys))
@@ -256,7 +256,7 @@ def test_memory_budget_comes_from_the_measured_figure():
     preset is scaled by the work-size model; the manifest says both and the run's peak."""
     from gsnbv_jax.study import run as run_mod
 
-    paper, quick = base.preset("paper").static, base.preset("quick").static
+    paper, quick = catalog.preset("paper").static, catalog.preset("quick").static
     measured = runner.MEASURED_BYTES_PER_TRIAL * runner.MEMORY_MARGIN
     assert runner.bytes_per_trial(paper) == pytest.approx(measured)
     assert runner.bytes_per_trial(quick) < runner.bytes_per_trial(paper) / 4

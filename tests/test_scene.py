@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from gsnbv_jax import config
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import catalog
 from gsnbv_jax.sim import family as scene_family
 from gsnbv_jax.sim import scene
 from gsnbv_jax.sim.builder import layout_to_mjcf
@@ -109,7 +109,7 @@ def _initial_stats(loaded, cfg):
 @pytest.mark.parametrize("preset", ["quick", pytest.param("paper", marks=pytest.mark.slow)])
 def test_paper_initial_view_meets_spec(paper_scenes, preset):
     for group in (1, 2):
-        fraction, seen = _initial_stats(paper_scenes[group], base.preset(preset))
+        fraction, seen = _initial_stats(paper_scenes[group], catalog.preset(preset))
         assert abs(fraction - 0.28) <= 0.03  # SPEC §1: 27.98 % in the paper
         assert 0.6 <= float(seen.unoccluded) <= 0.8
         assert not bool(seen.pickable)
@@ -121,7 +121,7 @@ def test_paper_oracle_meets_spec(paper_scenes, preset):
     from gsnbv_jax.sim import arm
     from gsnbv_jax.study import oracle
 
-    cfg = base.preset(preset)
+    cfg = catalog.preset(preset)
     views = {}
     for group in (1, 2):
         s = paper_scenes[group].scene

@@ -21,14 +21,14 @@ import pytest
 from gsnbv_jax import cli, runner, trial
 from gsnbv_jax.mapping import line_of_sight as visibility
 from gsnbv_jax.mapping import march, traversal, voxel_map
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import catalog
 from gsnbv_jax.sim import scene as scene_mod
 from gsnbv_jax.sim.stack import stacked_scenes
 from gsnbv_jax.study import run as study_run
 from gsnbv_jax.study import spec as study_spec
 from gsnbv_jax.types import AVOCADO, BACKGROUND, Pose
 
-SMALL = dict(max_iterations=2, ik_iterations=30, ik_restarts=4, scnbvp_pool=16)
+SMALL = {**dict(max_iterations=2, ik_iterations=30, ik_restarts=4), "scnbvp.pool": 16}
 # Moves that keep the 6 mm grid at 71 x 76 x 141 voxels (none is a whole number of voxels
 # on every axis), so the three scenes share one shape at three places.
 MOVES = ((0.017, 0.023, 0.011), (-0.021, -0.013, 0.029), (-0.05, 0.02, -0.01))
@@ -73,7 +73,7 @@ def assert_same(a, b) -> None:
 
 
 def test_moved_scenes_run_in_one_compile_each_as_it_runs_alone(moved, monkeypatch):
-    cfg = base.preset("quick", planner="gsnbv", **SMALL)
+    cfg = catalog.preset("quick", planner="gsnbv", **SMALL)
     ctx = trial.make_context(cfg.static, moved[0].scene)
     keys = {trial.frame_key(cfg.static, s.scene) for s in moved}
     assert len(keys) == 1, keys  # one grid shape, one arm base ...
@@ -102,7 +102,7 @@ def test_moved_scenes_run_in_one_compile_each_as_it_runs_alone(moved, monkeypatc
 
 
 def test_a_scene_of_another_shape_is_refused_by_the_batch(moved, tmp_path):
-    cfg = base.preset("quick", planner="gsnbv", **SMALL)
+    cfg = catalog.preset("quick", planner="gsnbv", **SMALL)
     ctx = trial.make_context(cfg.static, moved[0].scene)
     other = scene_mod.load_scene(write_scene(tmp_path, "wide", 0.0, 0.0, 0.0, WIDE))
     stacked = stacked_scenes([*moved, other])
@@ -112,7 +112,7 @@ def test_a_scene_of_another_shape_is_refused_by_the_batch(moved, tmp_path):
 
 
 def test_scenes_are_grouped_by_voxel_counts_and_arm_base(moved, tmp_path):
-    cfg = base.preset("quick", planner="gsnbv")
+    cfg = catalog.preset("quick", planner="gsnbv")
     paper = scene_mod.load_paper_scene(1)  # 70 voxels across: its box lies on voxel walls
     wide = scene_mod.load_scene(write_scene(tmp_path, "wide", 0.0, 0.0, 0.0, WIDE))
     based = dataclasses.replace(
@@ -144,7 +144,7 @@ def test_a_placed_grid_gives_the_static_grids_bits(move, tmp_path):
     gradient) on a grid placed by data give the bits of the same grid as constants, each
     jitted under vmap as in a trial: the place as data changes what is compiled only."""
     loaded = scene_mod.load_scene(write_scene(tmp_path, "s", *move))
-    cfg = base.preset("quick")
+    cfg = catalog.preset("quick")
     static, params, scene = cfg.static, cfg.params, loaded.scene
     spec = traversal.grid_spec(scene.map_min, scene.map_max, static.voxel_size)
     frame = jax.tree.map(lambda a: jnp.asarray(a)[None], traversal.map_frame(spec))
@@ -164,10 +164,10 @@ def test_a_placed_grid_gives_the_static_grids_bits(move, tmp_path):
         targets = visibility.semantic_targets(vmap_, grid, static, capacity=64)
         away = Pose(pose.position + jnp.asarray([0.0, -0.05, 0.02]), pose.rotation)
         gain = visibility.semantic_gain(targets, occupied, grid, away, static, params)
-        fields = march.gnbv_fields(vmap_)
+        fields = march.march_fields(vmap_)
         loss, grad = jax.value_and_grad(
-            lambda p: march.gnbv_gain(
-                fields, grid, p, scene.fruit_position, static, params, 20.0, 0.5, 8
+            lambda p: march.march_loss(
+                fields, grid, p, scene.fruit_position, static, params, 20.0, 0.5, 8, 128
             )  # fmt: skip
         )(away.position)
         return walked, vmap_, targets, gain, loss, grad

@@ -23,7 +23,7 @@ import pytest
 from gsnbv_jax import config
 from gsnbv_jax.mapping import voxel_map
 from gsnbv_jax.mapping.traversal import grid_spec
-from gsnbv_jax.planners import base, scnbvp
+from gsnbv_jax.planners import base, catalog, scnbvp
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.types import AVOCADO, BACKGROUND, PEDUNCLE, UNKNOWN, Pose
 
@@ -32,8 +32,8 @@ DIMS = (10, 10, 10)
 LATTICE = (3, 4, 4)
 ROI_CENTER = np.array([0.225, 0.15, 0.15])
 ROI_SIZE = np.array([0.09, 0.2, 0.2])
-STATIC = config.StaticConfig(
-    voxel_size=R, scnbvp_roi_lattice=LATTICE, kernels="xla", scnbvp_candidates_per_sphere=2
+STATIC = config.StaticConfig(voxel_size=R, kernels="xla").with_group(
+    "scnbvp", scnbvp.ScnbvpStatic(roi_lattice=LATTICE, candidates_per_sphere=2)
 )
 GRID = grid_spec(np.zeros(3), np.full(3, 0.3), R)
 CTX = base.PlanContext(static=STATIC, grid=GRID, arm=None)
@@ -188,7 +188,7 @@ def test_utility_is_sc_drop_times_motion_factor(monkeypatch, paper_scenes, lam):
     camera, candidates = CAMERA, CANDIDATES
     ok = np.array([True, True, True, True])
     plan = stubbed_plan(monkeypatch, candidates, ok)
-    params = base.default_params("scnbvp").replace_dotted({"scnbvp.motion_lambda": lam})
+    params = catalog.default_params("scnbvp").replace_dotted({"scnbvp.motion_lambda": lam})
     obs = base.Observation(
         pose=Pose(jnp.asarray(camera, jnp.float32), jnp.eye(3)),
         q=jnp.zeros(6),
@@ -235,12 +235,12 @@ def test_utility_sign_and_reachability_decide_the_choice(monkeypatch, paper_scen
         paper_scenes[1].scene,
     )
     state = scnbvp.SCNBVPState(jnp.asarray(ROI_CENTER, jnp.float32))
-    result, _ = jax.jit(plan)(jax.random.key(0), state, obs, hand_map(), base.default_params())
+    result, _ = jax.jit(plan)(jax.random.key(0), state, obs, hand_map(), catalog.default_params())
     second = int(np.argmax(np.where(ok, near, -np.inf)))
     np.testing.assert_allclose(np.asarray(result.pose.position), candidates[second], atol=1e-6)
     assert np.asarray(result.info.status)[np.argmax(near)] == base.CAND_UNREACHABLE
 
     plan = stubbed_plan(monkeypatch, candidates, np.zeros(4, bool))
-    result, _ = jax.jit(plan)(jax.random.key(0), state, obs, hand_map(), base.default_params())
+    result, _ = jax.jit(plan)(jax.random.key(0), state, obs, hand_map(), catalog.default_params())
     assert not bool(result.moved)
     np.testing.assert_allclose(np.asarray(result.pose.position), camera, atol=1e-6)

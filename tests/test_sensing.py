@@ -19,14 +19,14 @@ import pytest
 from gsnbv_jax import config, trial
 from gsnbv_jax.perception import detector, realistic, scores
 from gsnbv_jax.perception import sense as sense_mod
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import catalog
 from gsnbv_jax.sim import render, sensor
 from gsnbv_jax.study import spec as sweep_spec
 
 SIZE = 64  # px of the hand-built images (the kernels take any shape)
-STATIC = base.preset("quick").static  # 320 px: lengths at 640 px scale by 1/2
+STATIC = catalog.preset("quick").static  # 320 px: lengths at 640 px scale by 1/2
 REALISTIC = dataclasses.replace(STATIC, sensor="realistic", detector="realistic")
-PARAMS = base.preset("quick").params
+PARAMS = catalog.preset("quick").params
 # Every random effect but the one under test off.
 QUIET = PARAMS.replace(
     stereo_subpixel=0.0,
@@ -263,7 +263,7 @@ def test_realistic_sense_on_the_paper_scene(paper_scenes):
     with pytest.raises(ValueError, match="silhouette_geoms"):
         trial.make_context(dataclasses.replace(REALISTIC, silhouette_geoms=2), scene)
     with pytest.raises(ValueError, match="detector must be one of"):
-        base.preset("quick", detector="yolo")
+        catalog.preset("quick", detector="yolo")
 
 
 # ----------------------------------------------------------------- sweeps

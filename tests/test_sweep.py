@@ -98,7 +98,7 @@ def _parse(text: str) -> sweep_spec.SweepSpec:
             "static.image_size.values[0]: image_size must be an integer >= 320",
         ),
         (
-            "[static]\nsamples_per_iteration = 4\n[params]\n"
+            "[static]\ngsnbv.samples_per_iteration = 4\n[params]\n"
             "gsnbv.active_samples = { values = [3, 6] }\n",
             "gsnbv.active_samples must be 0 (all) or in [2, samples_per_iteration=4]",
         ),
@@ -322,10 +322,11 @@ def test_summary_hides_the_other_planners_knobs():
     assert not tables.uses("gnbv", "scnbvp.rrt_step") and tables.uses("gsnbv", "gsnbv.ring_radius")
     assert not tables.uses("gnbv", "gsnbv.ring_radius") and tables.uses("gnbv", "noise_on")
     # Static fields: ownership declared in their metadata.
-    assert not tables.uses("gsnbv", "scnbvp_pool") and tables.uses("scnbvp", "rrt_nodes")
-    assert tables.uses("gnbv", "image_size") and not tables.uses("gnbv", "samples_per_iteration")
+    assert not tables.uses("gsnbv", "scnbvp.pool") and tables.uses("scnbvp", "scnbvp.rrt_nodes")
+    assert tables.uses("gnbv", "image_size")
+    assert not tables.uses("gnbv", "gsnbv.samples_per_iteration")
     assert sweep_spec.owner_of("gsnbv.ring_radius") == "gsnbv"
-    assert sweep_spec.owner_of("gnbv_ray_stride") == "gnbv" and sweep_spec.owner_of("near") is None
+    assert sweep_spec.owner_of("gnbv.ray_stride") == "gnbv" and sweep_spec.owner_of("near") is None
 
 
 def test_dotted_keys_as_tables_and_quoted_keys():

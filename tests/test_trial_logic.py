@@ -22,7 +22,7 @@ from gsnbv_jax import config, trial
 from gsnbv_jax.mapping.traversal import grid_spec
 from gsnbv_jax.perception import scores as perception
 from gsnbv_jax.perception.sense import SensedView
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import base, catalog
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.types import Pose
 
@@ -86,7 +86,7 @@ def scripted(monkeypatch, paper_scenes):
     """run(script, max_iterations, failure_at) -> (TrialResult, ViewLog, calls) as numpy."""
     scene = paper_scenes[1].scene
     start = np.asarray(scene.initial_pose.position)
-    params = base.default_params()
+    params = catalog.default_params()
 
     def fake_ik(arm, position, axis, q_seed, static, params, scene=None):
         return arm_mod.IKResult(

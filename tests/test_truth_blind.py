@@ -22,7 +22,7 @@ import numpy as np
 import pytest
 
 from gsnbv_jax import geometry, trial
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import catalog
 from gsnbv_jax.types import Pose
 
 TURN_DEG = 50.0  # past the 34.7 deg half field of view: the fruit is out of the first view
@@ -57,13 +57,13 @@ def three_truths(scene):
 
 
 def run_three(scene, planner: str, sensor: str, **static):
-    cfg = base.preset(
+    cfg = catalog.preset(
         "quick",
         planner,
         max_iterations=MAX_ITERATIONS,
         sensor=sensor,
         detector=sensor,
-        gnbv_ray_stride=4,
+        **{"gnbv.ray_stride": 4},
         **static,
     )
     ctx = trial.make_context(cfg.static, scene)

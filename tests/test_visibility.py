@@ -16,7 +16,7 @@ from gsnbv_jax.mapping import line_of_sight as vis
 from gsnbv_jax.mapping import march, walks
 from gsnbv_jax.mapping import voxel_map as vm
 from gsnbv_jax.mapping.traversal import grid_spec, ray_voxels
-from gsnbv_jax.planners.base import default_params
+from gsnbv_jax.planners.catalog import default_params
 from gsnbv_jax.types import AVOCADO, BACKGROUND, PEDUNCLE, UNKNOWN
 
 # The JAX walk runs in float32, the reference in float64 on the same float32 end
@@ -30,7 +30,8 @@ GNBV_LOSS_RTOL = 1e-4
 GNBV_GRAD_RTOL = 1e-2  # vs central differences of the float64 loop (brief: < 1e-2)
 FD_STEP = 1e-5  # m; the loop is in float64, so the truncation error dominates, ~1e-10
 
-STATIC = StaticConfig(image_size=320, voxel_size=0.01, gnbv_samples_per_ray=48)
+STATIC = StaticConfig(image_size=320, voxel_size=0.01)
+SAMPLES_PER_RAY = 48  # GNBV's march, fewer samples than its default 128
 PARAMS = Params()
 GRID = grid_spec((0.0, 0.0, 0.0), (0.2, 0.2, 0.2), 0.01)  # 20^3 voxels of 1 cm
 # ROI faces fall on voxel faces, so float32 and float64 agree on membership.
@@ -344,14 +345,14 @@ def _gnbv_setup(beta):
         roi_size=(0.1, 0.1, 0.1),
     )
     params = default_params().replace_dotted({"gnbv.beta": beta})
-    return log_odds, conf, march.gnbv_fields(vmap_), params
+    return log_odds, conf, march.march_fields(vmap_), params
 
 
 @pytest.mark.parametrize("beta", [20.0, 1e7])
 def test_gnbv_loss_matches_numpy(beta):
     log_odds, conf, fields, params = _gnbv_setup(beta)
     loss = jax.jit(
-        lambda p: march.gnbv_gain(
+        lambda p: march.march_loss(
             fields,
             GNBV_GRID,
             p,
@@ -360,10 +361,11 @@ def test_gnbv_loss_matches_numpy(beta):
             params,
             *_opacity_knobs(params),
             GNBV_STRIDE,
+            SAMPLES_PER_RAY,
         )
     )(jnp.asarray(GNBV_EYE))
     pose = geometry.look_at(jnp.asarray(GNBV_EYE), jnp.asarray(GNBV_TARGET))
-    rays = march.gnbv_rays(GNBV_STATIC, params, GNBV_STRIDE)
+    rays = march.strided_rays(GNBV_STATIC, params, GNBV_STRIDE)
     ref = reference_gnbv_loss(
         log_odds,
         conf,
@@ -371,7 +373,7 @@ def test_gnbv_loss_matches_numpy(beta):
         GNBV_EYE,
         pose.rotation,
         rays,
-        GNBV_STATIC.gnbv_samples_per_ray,
+        SAMPLES_PER_RAY,
         params,
     )
     assert np.isfinite(ref) and 0.5 < ref < 10
@@ -383,7 +385,7 @@ def test_gnbv_gradient_matches_finite_differences_and_stops_at_the_rotation():
     eye = jnp.asarray(GNBV_EYE)
     value, grad = jax.jit(
         jax.value_and_grad(
-            lambda p: march.gnbv_gain(
+            lambda p: march.march_loss(
                 fields,
                 GNBV_GRID,
                 p,
@@ -392,15 +394,16 @@ def test_gnbv_gradient_matches_finite_differences_and_stops_at_the_rotation():
                 params,
                 *_opacity_knobs(params),
                 GNBV_STRIDE,
+                SAMPLES_PER_RAY,
             )
         )
     )(eye)
     rotation = geometry.look_at(eye, jnp.asarray(GNBV_TARGET)).rotation
-    rays = march.gnbv_rays(GNBV_STATIC, params, GNBV_STRIDE)
+    rays = march.strided_rays(GNBV_STATIC, params, GNBV_STRIDE)
 
     def ref(p):
         return reference_gnbv_loss(
-            log_odds, conf, GNBV_GRID, p, rotation, rays, GNBV_STATIC.gnbv_samples_per_ray, params
+            log_odds, conf, GNBV_GRID, p, rotation, rays, SAMPLES_PER_RAY, params
         )
 
     p0 = GNBV_EYE.astype(np.float64)
@@ -414,9 +417,16 @@ def test_gnbv_gradient_matches_finite_differences_and_stops_at_the_rotation():
     # Stop-gradient: the same gradient as with the rotation held constant.
     fixed = jax.jit(
         jax.value_and_grad(
-            lambda p: march.gnbv_loss_from_rays(
-                fields, GNBV_GRID, p, rotation, rays, GNBV_STATIC, params, *_opacity_knobs(params)
-            )
+            lambda p: march.march_loss_from_rays(
+                fields,
+                GNBV_GRID,
+                p,
+                rotation,
+                rays,
+                params,
+                *_opacity_knobs(params),
+                SAMPLES_PER_RAY,
+            )  # fmt: skip
         )
     )(eye)
     np.testing.assert_allclose(float(fixed[0]), float(value), rtol=1e-6)
@@ -427,7 +437,7 @@ def test_gnbv_refuses_gradients_it_does_not_compute():
     _, _, fields, params = _gnbv_setup(20.0)
 
     def loss(beta):
-        return march.gnbv_gain(
+        return march.march_loss(
             fields,
             GNBV_GRID,
             jnp.asarray(GNBV_EYE),
@@ -437,6 +447,7 @@ def test_gnbv_refuses_gradients_it_does_not_compute():
             beta,
             params.gnbv.opacity_threshold,
             GNBV_STRIDE,
+            SAMPLES_PER_RAY,
         )
 
     with pytest.raises(NotImplementedError, match="position only"):

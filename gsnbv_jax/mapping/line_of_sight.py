@@ -8,9 +8,9 @@ the map only is computed once per map and shared by every candidate:
   to each of them with the one traversal (``traversal.ray_start`` /
   ``ray_advance``, the walk inside ``ray_voxels``), stopping a segment at its first
   occupied voxel and the whole walk once every segment has stopped.
-* ``gnbv_fields`` pads the occupancy probability and the semantic confidence with a
+* ``march_fields`` pads the occupancy probability and the semantic confidence with a
   layer of zeros (the value outside the grid) and packs them, so one gather per
-  trilinear corner fetches both; ``gnbv_gain`` marches the candidate image's rays
+  trilinear corner fetches both; ``march_loss`` marches the candidate image's rays
   through them. Its derivative w.r.t. the camera position is computed in the same
   single march (forward mode: the position is 3 numbers), with O(rays) state and
   no reverse pass through a cumprod: on the 2-core CPU value + grad measured 3-4x

@@ -1,8 +1,8 @@
-"""GNBV's gain (SPEC §6): rays marched through trilinear occupancy and confidence fields.
+"""The ray-marched gain (SPEC §6, GNBV's): rays through trilinear occupancy and confidence.
 
-``gnbv_fields`` pads the occupancy probability and the semantic confidence with a
+``march_fields`` pads the occupancy probability and the semantic confidence with a
 layer of zeros (the value outside the grid) and packs them, so one gather per
-trilinear corner fetches both; ``gnbv_gain`` marches the candidate image's rays
+trilinear corner fetches both; ``march_loss`` marches the candidate image's rays
 through them. Its derivative w.r.t. the camera position is computed in the same
 single march (forward mode: the position is 3 numbers), with O(rays) state and no
 reverse pass through a cumprod: on the 2-core CPU value + grad measured 3-4x the
@@ -30,20 +30,20 @@ _LOSS_EPS = 1e-7  # SPEC §6: loss = -log(mean gain + 1e-7)
 
 @jax.tree_util.register_dataclass
 @dataclasses.dataclass(frozen=True)
-class GnbvFields:
+class MarchFields:
     """p_o = sigmoid(log-odds) and p_s, padded by one zero voxel on every side, packed."""
 
     values: Float[Array, "X2 Y2 Z2 2"]  # [..., 0] = p_o, [..., 1] = p_s; X2 = X + 2
 
 
-def gnbv_fields(vmap_: vm.VoxelMap) -> GnbvFields:
-    """Precompute GNBV's lookup fields once per map (zero outside the grid, SPEC §6)."""
+def march_fields(vmap_: vm.VoxelMap) -> MarchFields:
+    """Precompute the march's lookup fields once per map (zero outside the grid, SPEC §6)."""
     packed = jnp.stack([jax.nn.sigmoid(vmap_.log_odds), vmap_.confidence], axis=-1)
-    return GnbvFields(values=jnp.pad(packed.astype(jnp.float32), ((1, 1),) * 3 + ((0, 0),)))
+    return MarchFields(values=jnp.pad(packed.astype(jnp.float32), ((1, 1),) * 3 + ((0, 0),)))
 
 
 def trilinear(
-    fields: GnbvFields, grid: Grid, x: Float[Array, "R 3"], with_gradient: bool
+    fields: MarchFields, grid: Grid, x: Float[Array, "R 3"], with_gradient: bool
 ) -> tuple[Float[Array, "R 2"], Float[Array, "R 3 2"] | None]:
     """Trilinear (p_o, p_s) at world points and, optionally, their gradient (per metre).
 
@@ -54,7 +54,7 @@ def trilinear(
     return _trilinear(fields, jnp.asarray(grid.origin, x.dtype), grid.voxel_size, x, with_gradient)
 
 
-def _trilinear(fields: GnbvFields, origin, voxel_size: float, x, with_gradient: bool):
+def _trilinear(fields: MarchFields, origin, voxel_size: float, x, with_gradient: bool):
     dims = fields.values.shape[:3]
     flat = fields.values.reshape(-1, 2)
     u = (x - origin[None]) / voxel_size + 0.5
@@ -93,7 +93,7 @@ def _trilinear(fields: GnbvFields, origin, voxel_size: float, x, with_gradient: 
 
 
 def _march(
-    fields: GnbvFields,
+    fields: MarchFields,
     origin: Float[Array, " 3"],
     voxel_size: float,
     position: Float[Array, " 3"],
@@ -162,7 +162,7 @@ def _march_loss_jvp(voxel_size, primals, tangents):
     for name, t in zip(names, (*tangents[:2], *tangents[3:]), strict=True):
         if not _is_symbolic_zero(t):
             raise NotImplementedError(
-                f"gnbv_gain is differentiable w.r.t. the camera position only, not {name}"
+                f"march_loss is differentiable w.r.t. the camera position only, not {name}"
             )
     mean, d_mean = _march(fields, origin, voxel_size, position, rays_world, depths, beta,
                           threshold, True)  # fmt: skip
@@ -176,30 +176,28 @@ def _march_loss_jvp(voxel_size, primals, tangents):
 _march_loss.defjvp(_march_loss_jvp, symbolic_zeros=True)
 
 
-def gnbv_rays(static: StaticConfig, params: Params, ray_stride: int = 0) -> Float[Array, "R 3"]:
-    """Camera-frame pixel rays (unit z) of every ``ray_stride``-th row and column.
-
-    ``ray_stride`` 0 takes ``static.gnbv_ray_stride``; the kept pixels start at
-    stride // 2 so the subsample is centred.
-    """
-    stride = ray_stride or static.gnbv_ray_stride
+def strided_rays(static: StaticConfig, params: Params, ray_stride: int) -> Float[Array, "R 3"]:
+    """Camera-frame pixel rays (unit z) of every ``ray_stride``-th row and column; the
+    kept pixels start at stride // 2 so the subsample is centred."""
+    stride = ray_stride
     rays = camera.pixel_rays_cam(static, params)[stride // 2 :: stride, stride // 2 :: stride]
     return rays.reshape(-1, 3)
 
 
-def gnbv_loss_from_rays(
-    fields: GnbvFields,
+def march_loss_from_rays(
+    fields: MarchFields,
     grid: Grid,
     position: Float[Array, " 3"],
     rotation: Float[Array, "3 3"],
     rays_cam: Float[Array, "R 3"],
-    static: StaticConfig,
     params: Params,
     beta: Float[Array, ""],
     opacity_threshold: Float[Array, ""],
+    samples_per_ray: int,
 ) -> Float[Array, ""]:
-    """GNBV's loss for given camera-frame rays (unit z) and R_world_cam, held constant."""
-    s = static.gnbv_samples_per_ray
+    """The march's loss for given camera-frame rays (unit z) and R_world_cam, held
+    constant: ``samples_per_ray`` samples uniform in z-depth from near to far."""
+    s = samples_per_ray
     depths = params.near + (params.far - params.near) * (
         jnp.arange(s, dtype=jnp.float32) / max(s - 1, 1)
     )
@@ -210,8 +208,8 @@ def gnbv_loss_from_rays(
     )
 
 
-def gnbv_gain(
-    fields: GnbvFields,
+def march_loss(
+    fields: MarchFields,
     grid: Grid,
     position: Float[Array, " 3"],
     target: Float[Array, " 3"],
@@ -219,19 +217,21 @@ def gnbv_gain(
     params: Params,
     beta: Float[Array, ""],
     opacity_threshold: Float[Array, ""],
-    ray_stride: int = 0,
+    ray_stride: int,
+    samples_per_ray: int,
 ) -> Float[Array, ""]:
-    """GNBV's loss (SPEC §6): -log(mean over rays x samples of T_k H(p_s) + 1e-7).
+    """The ray-marched loss (SPEC §6): -log(mean over rays x samples of T_k H(p_s) + 1e-7).
 
-    The camera sits at ``position`` looking at ``target`` (``geometry.look_at``),
-    the rotation under a stop-gradient; samples are uniform in z-depth from near
-    to far, ``static.gnbv_samples_per_ray`` per ray; ``beta`` and ``opacity_threshold``
-    shape the opacity sigmoid (GNBV's knobs, ``params.gnbv``). Differentiable w.r.t.
-    ``position`` only (other tangents raise): ``jax.value_and_grad`` runs one march
-    that carries d/dp along.
+    The camera sits at ``position`` looking at ``target`` (``geometry.look_at``), the
+    rotation under a stop-gradient; every ``ray_stride``-th pixel row and column casts a
+    ray, sampled ``samples_per_ray`` times uniformly in z-depth from near to far; ``beta``
+    and ``opacity_threshold`` shape the opacity sigmoid. The caller (a planner) owns the
+    four. Differentiable w.r.t. ``position`` only (other tangents raise):
+    ``jax.value_and_grad`` runs one march that carries d/dp along.
     """
     pose = geometry.look_at(position, jax.lax.stop_gradient(target))
-    rays_cam = gnbv_rays(static, params, ray_stride)
-    return gnbv_loss_from_rays(
-        fields, grid, position, pose.rotation, rays_cam, static, params, beta, opacity_threshold
-    )
+    rays_cam = strided_rays(static, params, ray_stride)
+    return march_loss_from_rays(
+        fields, grid, position, pose.rotation, rays_cam, params, beta, opacity_threshold,
+        samples_per_ray,
+    )  # fmt: skip

@@ -260,7 +260,7 @@ def perceive(
         unoccluded=1.0 - s_occ,
         s_pick=s_pick,
         pickable=(s_pick > params.pick_threshold)
-        | (static.gnbv_undiscovered_pickable & (s_dis == 0.0) & (s_occ >= 1.0)),
+        | (static.undiscovered_pickable & (s_dis == 0.0) & (s_occ >= 1.0)),
         d_fmin=d_fmin,
         fruit_visible=fruit_visible,
         fruit_position_new=position,

@@ -1,9 +1,8 @@
-"""Next-best-view planners behind one interface (``base.Planner``), found by name."""
+"""Next-best-view planners behind one interface (``base.Planner``), found by name in the
+registry (``catalog.registry``: the built-ins' table ``catalog.BUILTIN``, then plugins)."""
 
-from gsnbv_jax.planners import gnbv, gsnbv, scnbvp  # noqa: F401  (register themselves)
-from gsnbv_jax.planners.base import (
-    PlanContext,
-    Planner,
+from gsnbv_jax.planners.base import PlanContext, Planner
+from gsnbv_jax.planners.catalog import (
     check_planner,
     default_params,
     make_planner,

@@ -1,21 +1,16 @@
-"""The planner interface (optax-style: a NamedTuple of pure functions) and its registry.
+"""The planner interface (optax-style: a NamedTuple of pure functions), what a planner
+registers (``Registration``), and the helpers the planners share.
 
 A planner is made for one static context (config, grid, arm) by a factory; its
 ``init`` and ``plan`` are pure functions of traced values, so the trial can
 ``jit``/``vmap`` them and a new value of any traced parameter does not recompile.
-
-The registry is the one list of planner names. A planner brings its own params
-group (``register(name, params=...)``, read as ``params.<name>.<knob>``) and its
-defaults of shared knobs; a third-party package registers through the entry-point
-group ``gsnbv_jax.planners``. ``preset`` builds a config for any registered planner.
+Each planner module builds its ``Registration`` (``registration``); the registry of
+them, built-ins and plugins, is ``planners.catalog``.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import importlib.metadata
-import types
-import warnings
 from collections.abc import Callable, Mapping
 from types import MappingProxyType
 from typing import Any, NamedTuple
@@ -25,11 +20,10 @@ import jax.numpy as jnp
 from jaxtyping import Array, Bool, Float, Int
 
 from gsnbv_jax import config, geometry
-from gsnbv_jax.config import Config, Params, StaticConfig
+from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.mapping import traversal
 from gsnbv_jax.mapping.traversal import GridSpec
 from gsnbv_jax.mapping.voxel_map import VoxelMap
-from gsnbv_jax.perception import detector
 from gsnbv_jax.perception.scores import FruitEstimate, ObstacleBuffer, Perception
 from gsnbv_jax.sim.arm import Arm
 from gsnbv_jax.types import Pose, Scene
@@ -111,14 +105,11 @@ class Planner(NamedTuple):
     candidate_capacity: int  # C of PlanInfo
 
 
-ENTRY_POINT_GROUP = "gsnbv_jax.planners"  # third-party planners register through it
-
-
 class Table2Stages(NamedTuple):
     """A planner's Table II sub-processes (SPEC §8), each timed as its own program on the
     state after the initial view (``study.timing``). ``stages``: {stage: (fn, args_of)},
     ``args_of(start, obs, extra, params)`` giving ``fn``'s arguments from the start
-    (``.vmap``, ``.planner_state``), the observation and ``extra``: ``extra_of(start,
+    (``.voxel_map``, ``.planner_state``), the observation and ``extra``: ``extra_of(start,
     obs, params)``'s values (None: none) and the output of each stage named in ``feeds``,
     by name. ``same``: {stage: the stage whose compiled program it reuses}."""
 
@@ -130,7 +121,13 @@ class Table2Stages(NamedTuple):
 
 @dataclasses.dataclass(frozen=True)
 class Registration:
-    """A planner as registered: its factory, its params group and its shared defaults."""
+    """A planner as registered: everything the package knows about it, in one place.
+
+    Its factory; its traced params group (``params.<name>``, knobs with ranges and units)
+    and its defaults of shared knobs where they differ; its static group (capacities and
+    flags, ``StaticConfig.group``), that group's values in each named preset and in each
+    study variant; its Table II stages; how tables and figures show it; and the paper's
+    reported numbers, where it has them (SPEC §9)."""
 
     name: str
     factory: Callable[[PlanContext], Planner]
@@ -140,48 +137,62 @@ class Registration:
     table2: Callable[[PlanContext], Table2Stages] | None = None
     title: str = ""  # how tables and figures name it (default: its name)
     colour: str | None = None  # its matplotlib colour in figures (None: the cycle's)
-    samples_ring: bool = False  # the top-down figure draws its picking ring and arcs
-    # The paper's reported numbers, where it has them (SPEC §9): Table III by scene group
-    # (success, iterations, pos_err_m, axis_err_deg) and Table II by stage, in seconds.
+    # The ring it samples about its fruit estimate, for the top-down figure: (radius in m,
+    # rear arc width in deg) from its knobs (None: it samples no ring).
+    ring: Callable[[Params], tuple[float, float]] | None = None
+    # Its test of the ring azimuths excluded by the obstacle pairs seen, drawn on that ring:
+    # (theta (N,), centre, axis, obstacles) -> (N,) bool.
+    obstacle_arcs: Callable | None = None
+    # Table III by scene group (success, iterations, pos_err_m, axis_err_deg) and Table II
+    # by stage, in seconds.
     paper_table3: Mapping[int, Mapping[str, float]] = MappingProxyType({})
     paper_table2: Mapping[str, float] = MappingProxyType({})
+    static: type | None = None  # its ``config.static_group`` class (None: nothing static)
+    static_presets: Mapping[str, Mapping[str, Any]] = MappingProxyType({})  # preset -> values
+    # Study variants -> its static values there (``variants()``; "authors": its part of the
+    # authors' code, which ``gsnbv bench --variant authors`` turns on with the shared flags).
+    variants: Mapping[str, Mapping[str, Any]] = MappingProxyType({})
+
+    @property
+    def samples_ring(self) -> bool:
+        return self.ring is not None
 
 
-# The one list of planner names. Built-ins register when their modules import (the
-# package ``gsnbv_jax.planners`` imports them before this module can be used from
-# outside); plugins load on the first look-up (``registry``).
-_REGISTRY: dict[str, Registration] = {}
-_plugins_loaded = False
-
-
-def register(
+def registration(
     name: str,
+    factory: Callable[[PlanContext], Planner],
     params: type | None = None,
     shared_defaults: Mapping[str, float] | None = None,
     *,
+    static: type | None = None,
+    static_presets: Mapping[str, Mapping[str, Any]] | None = None,
+    variants: Mapping[str, Mapping[str, Any]] | None = None,
     table2: Callable[[PlanContext], Table2Stages] | None = None,
     title: str | None = None,
     colour: str | None = None,
-    samples_ring: bool = False,
+    ring: Callable[[Params], tuple[float, float]] | None = None,
+    obstacle_arcs: Callable | None = None,
     paper_table3: Mapping[int, Mapping[str, float]] | None = None,
     paper_table2: Mapping[str, float] | None = None,
-):
-    """Decorator: register a planner factory under ``name``.
+) -> Registration:
+    """A checked ``Registration`` (``register``'s and the built-in table's).
 
-    ``params`` is the planner's own params group (``params.<name>`` in every
-    preset); ``shared_defaults`` its defaults of shared knobs where they differ
-    from ``config.Params``'s (GNBV: ``semantic_kappa = 1``). ``table2`` builds its Table II
-    stages (``Table2Stages``) for a context; without it only its planning step is timed.
-    ``title`` and ``colour`` are how tables and figures show it (``samples_ring``: the
-    top-down figure draws the ring about the fruit estimate it samples, and the arcs it
-    excludes); ``paper_table3`` / ``paper_table2`` the paper's reported numbers, printed
-    beside ours where a study has them.
+    ``params`` is the planner's own params group (``params.<name>`` in every preset);
+    ``shared_defaults`` its defaults of shared knobs where they differ from
+    ``config.Params``'s (GNBV: ``semantic_kappa = 1``). ``static`` its static group
+    (``config.static_group``): ``static_presets`` gives its values in a named preset,
+    ``variants`` in a study variant, by field name. ``table2`` builds its Table II stages
+    (``Table2Stages``) for a context; without it only its planning step is timed.
+    ``title`` and ``colour`` are how tables and figures show it; ``ring`` and
+    ``obstacle_arcs`` what the top-down figure draws of a ring-sampling planner;
+    ``paper_table3`` / ``paper_table2`` the paper's reported numbers, printed beside ours
+    where a study has them.
     """
     if not name.isidentifier():
         raise ValueError(
             f"planner name must be an identifier (it prefixes its knobs), got {name!r}"
         )
-    if name in config.shared_knob_names():
+    if name in config.shared_knob_names() or name in shared_static_names():
         raise ValueError(f"planner name {name!r} is a shared knob's name")
     if params is not None and not (
         dataclasses.is_dataclass(params)
@@ -192,118 +203,42 @@ def register(
     unknown = sorted(set(shared) - set(config.shared_knob_names()))
     if unknown:
         raise ValueError(f"register({name!r}): {unknown[0]} is not a shared knob")
-
-    def wrap(factory: Callable[[PlanContext], Planner]):
-        _REGISTRY[name] = Registration(
-            name,
-            factory,
-            params,
-            MappingProxyType(shared),
-            table2=table2,
-            title=title or name,
-            colour=colour,
-            samples_ring=samples_ring,
-            paper_table3=MappingProxyType(
-                {g: MappingProxyType(dict(v)) for g, v in (paper_table3 or {}).items()}
-            ),
-            paper_table2=MappingProxyType(dict(paper_table2 or {})),
-        )
-        return factory
-
-    return wrap
-
-
-def _load_plugins() -> None:
-    """Import every ``gsnbv_jax.planners`` entry point, once; each registers itself.
-
-    An entry point names a module (importing it calls ``register``) or a callable
-    (called with no arguments). One that fails is reported and skipped.
-    """
-    global _plugins_loaded
-    if _plugins_loaded:
-        return
-    _plugins_loaded = True
-    for ep in importlib.metadata.entry_points(group=ENTRY_POINT_GROUP):
+    own_values = {**(static_presets or {}), **(variants or {})}
+    if static is not None:
         try:
-            obj = ep.load()
-            if callable(obj) and not isinstance(obj, types.ModuleType):
-                obj()
-        except Exception as err:  # noqa: BLE001  (a broken plugin must not stop the rest)
-            warnings.warn(
-                f"planner plugin {ep.name} ({ep.value}) failed to load: {err!r}", stacklevel=2
-            )
+            static()
+            for values in own_values.values():
+                static(**values)
+        except (TypeError, ValueError) as err:
+            raise ValueError(f"register({name!r}): static group: {err}") from None
+    elif any(own_values.values()):
+        raise ValueError(f"register({name!r}): static values given without a static group")
+    return Registration(
+        name,
+        factory,
+        params,
+        MappingProxyType(shared),
+        table2=table2,
+        title=title or name,
+        colour=colour,
+        ring=ring,
+        obstacle_arcs=obstacle_arcs,
+        paper_table3=MappingProxyType(
+            {g: MappingProxyType(dict(v)) for g, v in (paper_table3 or {}).items()}
+        ),
+        paper_table2=MappingProxyType(dict(paper_table2 or {})),
+        static=static,
+        static_presets=_frozen_values(static_presets),
+        variants=_frozen_values(variants),
+    )
 
 
-def registry() -> Mapping[str, Registration]:
-    """Every registered planner by name, plugins included."""
-    _load_plugins()
-    return MappingProxyType(_REGISTRY)
+def _frozen_values(table: Mapping[str, Mapping[str, Any]] | None) -> Mapping:
+    return MappingProxyType({k: MappingProxyType(dict(v)) for k, v in (table or {}).items()})
 
 
-def planner_names() -> tuple[str, ...]:
-    return tuple(sorted(registry()))
-
-
-def title_of(name: str) -> str:
-    """A planner's title in tables and figures; an unregistered name (a results folder
-    from a plugin not installed here) is shown as it is."""
-    found = registry().get(name)
-    return found.title if found else name
-
-
-def samples_ring(name: str) -> bool:
-    """Whether a planner samples a picking ring about the fruit estimate (figures)."""
-    found = registry().get(name)
-    return bool(found and found.samples_ring)
-
-
-def colour_of(name: str, default: str | None = None) -> str | None:
-    found = registry().get(name)
-    return found.colour if found and found.colour else default
-
-
-def paper_table3_of(name: str, group: int | None) -> Mapping[str, float]:
-    """The paper's Table III row of a planner on a paper scene group ({} if none)."""
-    found = registry().get(name)
-    return found.paper_table3.get(group, {}) if found else {}
-
-
-def paper_table2_of(name: str) -> Mapping[str, float]:
-    """The paper's Table II stage times of a planner, seconds ({} if none)."""
-    found = registry().get(name)
-    return found.paper_table2 if found else {}
-
-
-def check_planner(name: str, field: str = "planner") -> None:
-    """Reject an unregistered planner name, naming ``field`` and the registered names."""
-    if name not in registry():
-        raise ValueError(f"{field} must be one of {', '.join(planner_names())}, got {name!r}")
-
-
-def default_params(planner: str | None = None) -> Params:
-    """Every registered planner's params group at its defaults; with ``planner``, that
-    planner's defaults of shared knobs applied."""
-    groups = {n: r.params() for n, r in registry().items() if r.params is not None}
-    params = Params(groups=groups)
-    if planner is not None:
-        check_planner(planner)
-        params = params.replace(**_REGISTRY[planner].shared_defaults)
-    return params
-
-
-def preset(name: str, planner: str = "gsnbv", **static_changes: Any) -> Config:
-    """Named presets: ``paper`` (640 px, 3 mm voxels) and ``quick`` (320 px, 6 mm),
-    for ``planner``: its static config and every registered planner's params group."""
-    check_planner(planner)
-    static = config.preset_static(name, planner=planner, **static_changes)
-    detector.check_detector(static.detector)
-    return Config(static=static, params=default_params(planner))
-
-
-def make_planner(ctx: PlanContext) -> Planner:
-    """The planner named by ``ctx.static.planner``, built for this context."""
-    check_planner(ctx.static.planner)
-    return _REGISTRY[ctx.static.planner].factory(ctx)
+def shared_static_names() -> tuple[str, ...]:
+    return tuple(f.name for f in dataclasses.fields(StaticConfig) if f.name != "groups")
 
 
 def empty_info(capacity: int) -> PlanInfo:

@@ -4,7 +4,7 @@ The camera position p is optimised (the look-at rotation is a stop-gradient),
 clamped to a box around the first fruit estimate; the look-at target follows the
 (unsmoothed) fruit estimate, clamped near the first one. One candidate an
 iteration; if its IK fails the camera stays and the iteration still counts. That IK
-tries every restart seed the arm has (``StaticConfig.gnbv_ik_restarts``).
+tries every restart seed the arm has (``gnbv.ik_restarts``).
 """
 
 from __future__ import annotations
@@ -18,11 +18,31 @@ import optax
 from jaxtyping import Array, Float
 
 from gsnbv_jax import geometry
-from gsnbv_jax.config import Params, knob, params_group
+from gsnbv_jax.config import Params, StaticConfig, knob, params_group, setting, static_group
 from gsnbv_jax.mapping import march
 from gsnbv_jax.mapping.voxel_map import VoxelMap
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import arm as arm_mod
+
+NAME = "gnbv"
+
+
+@static_group
+class GnbvStatic:
+    """GNBV's capacities (SPEC §6): ``gnbv.<field>`` in a study's [static]."""
+
+    samples_per_ray: int = setting(128, was="gnbv_samples_per_ray")
+    ray_stride: int = setting(1, lo=1, was="gnbv_ray_stride")  # every k-th pixel row and column
+    # Restarts of the IK of its one candidate an iteration; 0 = every seed the arm has. Its
+    # first AdamW target (one 6.5 cm step on each axis from the initial camera) lies past a
+    # wrist singularity of the initial configuration's branch: reachable only by a
+    # reconfiguration that none of the first 8 seeds finds.
+    ik_restarts: int = setting(0, lo=0, was="gnbv_ik_restarts")
+
+
+def own(static: StaticConfig) -> GnbvStatic:
+    """GNBV's static group of ``static``."""
+    return static.group(NAME, GnbvStatic)
 
 
 @params_group
@@ -75,10 +95,10 @@ def clamp_target(t, first_fruit, params: Params):
 def gain_and_grad(vmap_: VoxelMap, grid, position, target, static, params: Params):
     """The ray-marched gain at the camera ``position`` looking at ``target``, and its
     gradient with respect to the position (SPEC §6)."""
-    fields = march.gnbv_fields(vmap_)
+    fields = march.march_fields(vmap_)
 
     def gain(p):
-        return march.gnbv_gain(
+        return march.march_loss(
             fields,
             grid,
             p,
@@ -87,6 +107,8 @@ def gain_and_grad(vmap_: VoxelMap, grid, position, target, static, params: Param
             params,
             params.gnbv.beta,
             params.gnbv.opacity_threshold,
+            ray_stride=own(static).ray_stride,
+            samples_per_ray=own(static).samples_per_ray,
         )
 
     return jax.value_and_grad(gain)(position)
@@ -103,9 +125,9 @@ def make(ctx: base.PlanContext) -> base.Planner:
     static = ctx.static
     # One target an iteration, so IK affords every restart asked for (0 = all the arm's
     # seeds): the first AdamW target is reachable only by a reconfiguration that the
-    # default 8 restarts miss (StaticConfig.gnbv_ik_restarts).
+    # default 8 restarts miss (gnbv.ik_restarts).
     ik_static = dataclasses.replace(
-        static, ik_restarts=static.gnbv_ik_restarts or ctx.arm.seeds.shape[0] + 1
+        static, ik_restarts=own(static).ik_restarts or ctx.arm.seeds.shape[0] + 1
     )
 
     def init(key, obs: base.Observation, params: Params) -> GNBVState:
@@ -165,7 +187,7 @@ def table2_stages(ctx: base.PlanContext) -> base.Table2Stages:
         return adamw_step(grad, opt_state, p, first_fruit, p[1], params)
 
     def evaluation(s, o, x, p):
-        return (s.vmap, o.pose.position, o.fruit.position, p)
+        return (s.voxel_map, o.pose.position, o.fruit.position, p)
 
     # GNBV evaluates one view at a time: "all" is the same program (SPEC §8).
     return base.Table2Stages(
@@ -190,9 +212,14 @@ def table2_stages(ctx: base.PlanContext) -> base.Table2Stages:
 
 # Re-estimated fruit, no smoothing; semantic kappa 1 (SPEC §4, §6). The paper's numbers
 # (SPEC §9): Table III, 10 trials a group; Table II, seconds.
-base.register(
-    "gnbv",
+REGISTRATION = base.registration(
+    NAME,
+    make,
     params=GnbvParams,
+    static=GnbvStatic,
+    # GNBV's gain on every 2nd pixel row and column at 320 px: its gradient is the CPU's
+    # costliest kernel (1.3 s at 320² vs 0.17 s at 160², 2 cores).
+    static_presets={"quick": {"ray_stride": 2}},
     shared_defaults={"semantic_kappa": 1.0, "fruit_update_gain": 1.0},
     table2=table2_stages,
     title="GNBV",
@@ -208,4 +235,4 @@ base.register(
         selection=0.328,
         planning_step=0.461,
     ),
-)(make)
+)

@@ -6,7 +6,7 @@ filtered by reach and batched IK; n points are sampled at equal arc spacing,
 dissimilar ones are scored by G_sem and queued (zero gains too), and the queue's best
 (``select_best``: motion factor refreshed, gain not re-evaluated) is the next view.
 An empty queue after re-sampling keeps the camera (``base.STAYED``). Two flags give
-the authors' code: ``gsnbv_discard_low_gain`` and ``gsnbv_stop_on_empty_queue``.
+the authors' code: ``gsnbv.discard_low_gain`` and ``gsnbv.stop_on_empty_queue``.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ import jax.numpy as jnp
 from jaxtyping import Array, Bool, Float, Int
 
 from gsnbv_jax import geometry
-from gsnbv_jax.config import Params, StaticConfig, knob, params_group
+from gsnbv_jax.config import Params, StaticConfig, knob, params_group, setting, static_group
 from gsnbv_jax.mapping import line_of_sight as visibility
 from gsnbv_jax.mapping import voxel_map
 from gsnbv_jax.planners import base
@@ -26,6 +26,33 @@ from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.types import Pose
 
 RESAMPLE_OFFSETS = (0.0, 0.5, 0.25, 0.75, 0.125)  # fractions of a sample spacing (SPEC §5)
+NAME = "gsnbv"
+
+
+@static_group
+class GsnbvStatic:
+    """GS-NBV's capacities and flags (SPEC §5): ``gsnbv.<field>`` in a study's [static]."""
+
+    ring_points: int = setting(440, lo=1, was="ring_points")  # round(2*pi*0.21 / 0.003)
+    samples_per_iteration: int = setting(4, lo=2, was="samples_per_iteration")  # n
+    # offsets 1/2, 1/4, 3/4, 1/8 of a spacing
+    resample_tries: int = setting(4, was="resample_tries")
+    queue_capacity: int = setting(4 * 5 * 10, lo=1, was="queue_capacity")
+    # The authors' code (docs/planners.md), each off by default: the rear arc hard-coded as
+    # gsnbv.rear_arc_fixed_deg in world azimuth (the paper's [225, 315] deg) instead of
+    # centred on the direction from the arm base;
+    rear_arc_fixed: bool = setting(False, was="rear_arc_fixed")
+    # candidates with G_sem <= gsnbv.gain_min dropped (the code's 10 bits; the paper
+    # queues every gain, a zero gain ranked below every positive one);
+    discard_low_gain: bool = setting(False, was="gsnbv_discard_low_gain")
+    # the queue empty after re-sampling ends the trial ("no_candidate"; the paper: the
+    # camera stays, senses again and plans anew until max_iterations).
+    stop_on_empty_queue: bool = setting(False, was="gsnbv_stop_on_empty_queue")
+
+
+def own(static: StaticConfig) -> GsnbvStatic:
+    """GS-NBV's static group of ``static``."""
+    return static.group(NAME, GsnbvStatic)
 
 
 @params_group
@@ -35,21 +62,21 @@ class GsnbvParams:
     ring_radius: jax.Array = knob(0.21, 0.05, 0.6, was="ring_radius", unit="m")
     rear_arc_deg: jax.Array = knob(90.0, 0.0, 359.0, was="rear_arc_deg", unit="deg")
     motion_lambda: jax.Array = knob(-1.0, -20.0, 20.0, was="motion_lambda", unit="1/m")
-    # Read only under StaticConfig.gsnbv_discard_low_gain: the authors' code's 10 bits.
+    # Read only under gsnbv.discard_low_gain (static): the authors' code's 10 bits.
     gain_min: jax.Array = knob(10.0, 0.0, 1e9, was="gain_min", unit="bits")
     dissimilarity_radius: jax.Array = knob(0.1, 0.0, 1.0, was="dissimilarity_radius", unit="m")
-    # n as a traced count under StaticConfig.samples_per_iteration (0 = all of it), so a
+    # n as a traced count under gsnbv.samples_per_iteration (0 = all of it), so a
     # sweep over n shares one compile.
     active_samples: jax.Array = knob(0.0, 0.0, 1000.0, was="active_samples")
-    # The authors' code's hard-coded rear arc, world ring azimuths (StaticConfig.rear_arc_fixed).
+    # The authors' code's hard-coded rear arc, world ring azimuths (gsnbv.rear_arc_fixed).
     rear_arc_fixed_deg: jax.Array = knob([225.0, 315.0], 0.0, 360.0, unit="deg")
 
     def check(self, static: StaticConfig) -> None:
         active = float(self.active_samples)
-        if active != 0 and not 2 <= active <= static.samples_per_iteration:
+        if active != 0 and not 2 <= active <= own(static).samples_per_iteration:
             raise ValueError(
                 f"gsnbv.active_samples must be 0 (all) or in [2, samples_per_iteration="
-                f"{static.samples_per_iteration}], got {active:g}"
+                f"{own(static).samples_per_iteration}], got {active:g}"
             )
 
 
@@ -99,10 +126,10 @@ def rear_arc(
     """The ring azimuths GS-NBV never samples: (mask, the arc's centre, its half width).
 
     The paper centres ``gsnbv.rear_arc_deg`` on the direction from the arm base to the
-    fruit; with ``static.rear_arc_fixed`` (the authors' code) the arc is the fixed world
+    fruit; with ``gsnbv.rear_arc_fixed`` (the authors' code) the arc is the fixed world
     azimuths ``gsnbv.rear_arc_fixed_deg``.
     """
-    if static.rear_arc_fixed:
+    if own(static).rear_arc_fixed:
         lo, hi = params.gsnbv.rear_arc_fixed_deg[0], params.gsnbv.rear_arc_fixed_deg[1]
         centre, width = jnp.deg2rad((lo + hi) / 2), hi - lo
     else:
@@ -112,7 +139,7 @@ def rear_arc(
 
 def ring_samples(ctx: base.PlanContext, obs: base.Observation, params: Params) -> RingSamples:
     """Build the current ring and filter it (rear arc, obstacle arcs, reach, IK)."""
-    n_ring = ctx.static.ring_points
+    n_ring = own(ctx.static).ring_points
     center, axis = obs.fruit.position, geometry.normalize(obs.fruit.axis)
     theta = jnp.arange(n_ring, dtype=jnp.float32) * (2 * jnp.pi / n_ring)
     points = geometry.ring_points(center, axis, params.gsnbv.ring_radius, theta)
@@ -208,7 +235,7 @@ def candidate_status(
 
 def empty_queue_failure(static: StaticConfig) -> int:
     """Nothing to choose: the paper stays and plans anew; the authors' code ends the trial."""
-    return base.NO_CANDIDATE if static.gsnbv_stop_on_empty_queue else base.STAYED
+    return base.NO_CANDIDATE if own(static).stop_on_empty_queue else base.STAYED
 
 
 def candidate_gains(targets, blocking, grid, positions, rotations, static, params: Params):
@@ -251,7 +278,7 @@ def dissimilar_to_history(positions, exists, history, history_valid, radius):
 def low_gain_mask(gains, static: StaticConfig, params: Params):
     """The paper discards nothing for its gain; the authors' code keeps G > g_min only
     (written as the old code's test, so a NaN gain is dropped as before)."""
-    if static.gsnbv_discard_low_gain:
+    if own(static).discard_low_gain:
         return ~(gains > params.gsnbv.gain_min)
     return jnp.zeros(gains.shape[0], bool)
 
@@ -280,7 +307,7 @@ class _Round(NamedTuple):
 def sampling_round(ring: RingSamples, gain_of, current, static, params, r: _Round) -> _Round:
     """One sampling of n ring points at round ``r.t``'s offset: dissimilarity against the
     history, G_sem of each (``gain_of(positions, rotations)``), the survivors queued."""
-    n = static.samples_per_iteration
+    n = own(static).samples_per_iteration
     offset = jnp.asarray(RESAMPLE_OFFSETS)[r.t]
     n_active = active_samples(n, params)
     idx = ring.order[sample_indices(ring.count, n, offset, n_active)]
@@ -328,7 +355,7 @@ def move_to(queue: Queue, best, found, obs: base.Observation, info, static) -> b
 
 
 def empty_state(static: StaticConfig, history_size: int) -> GSNBVState:
-    qcap = static.queue_capacity
+    qcap = own(static).queue_capacity
     queue = Queue(
         jnp.zeros((qcap, 3)),
         jnp.tile(jnp.eye(3), (qcap, 1, 1)),
@@ -342,10 +369,10 @@ def empty_state(static: StaticConfig, history_size: int) -> GSNBVState:
 
 def make(ctx: base.PlanContext) -> base.Planner:
     static = ctx.static
-    n = static.samples_per_iteration
-    tries = min(static.resample_tries, len(RESAMPLE_OFFSETS) - 1) + 1
+    n = own(static).samples_per_iteration
+    tries = min(own(static).resample_tries, len(RESAMPLE_OFFSETS) - 1) + 1
     capacity = n * tries
-    history_size = static.queue_capacity + capacity * static.max_iterations + static.views
+    history_size = own(static).queue_capacity + capacity * static.max_iterations + static.views
 
     def init(key, obs: base.Observation, params: Params) -> GSNBVState:
         del key, obs, params
@@ -384,7 +411,7 @@ def make(ctx: base.PlanContext) -> base.Planner:
 def table2_stages(ctx: base.PlanContext) -> base.Table2Stages:
     """Table II's sub-processes of GS-NBV (SPEC §8), each its own program."""
     static, grid = ctx.static, ctx.grid
-    n = static.samples_per_iteration
+    n = own(static).samples_per_iteration
 
     def sampling(obs, params):  # the ring's samples: their indices and poses
         ring = ring_samples(ctx, obs, params)
@@ -406,8 +433,8 @@ def table2_stages(ctx: base.PlanContext) -> base.Table2Stages:
         None,
         {
             "sampling": (sampling, lambda s, o, x, p: (o, p)),
-            "one_evaluation": (evaluate, lambda s, o, x, p: (s.vmap, poses(x, 1), p)),
-            "all_evaluations": (evaluate, lambda s, o, x, p: (s.vmap, poses(x), p)),
+            "one_evaluation": (evaluate, lambda s, o, x, p: (s.voxel_map, poses(x, 1), p)),
+            "all_evaluations": (evaluate, lambda s, o, x, p: (s.voxel_map, poses(x), p)),
             "selection": (
                 select_best,
                 lambda s, o, x, p: (s.planner_state.queue, o.pose.position, p),
@@ -417,15 +444,28 @@ def table2_stages(ctx: base.PlanContext) -> base.Table2Stages:
     )
 
 
+def drawn_ring(params: Params) -> tuple[float, float]:
+    """The ring the top-down figure draws about the estimate: (radius m, rear arc deg)."""
+    return float(params.gsnbv.ring_radius), float(params.gsnbv.rear_arc_deg)
+
+
 # The paper's numbers (SPEC §9): Table III, 10 trials a group; Table II, seconds on an
 # i7-9750H + RTX 2070.
-base.register(
-    "gsnbv",
+REGISTRATION = base.registration(
+    NAME,
+    make,
     params=GsnbvParams,
+    static=GsnbvStatic,
+    variants={
+        "authors": {"rear_arc_fixed": True, "discard_low_gain": True, "stop_on_empty_queue": True},
+        # GS-NBV's two queue flags alone, to measure what the paper's queue rule changes
+        "authors-gsnbv": {"discard_low_gain": True, "stop_on_empty_queue": True},
+    },
     table2=table2_stages,
     title="GS-NBV",
     colour="tab:red",
-    samples_ring=True,
+    ring=drawn_ring,
+    obstacle_arcs=excluded_by_obstacles,
     paper_table3={
         1: dict(success=1.0, iterations=1.5, pos_err_m=0.04, axis_err_deg=22.6),
         2: dict(success=1.0, iterations=1.2, pos_err_m=0.02, axis_err_deg=30.0),
@@ -437,4 +477,4 @@ base.register(
         selection=0.000,
         planning_step=1.576,
     ),
-)(make)
+)

@@ -15,12 +15,34 @@ import jax.numpy as jnp
 from jaxtyping import Array, Bool, Float
 
 from gsnbv_jax import geometry
-from gsnbv_jax.config import Params, knob, params_group
+from gsnbv_jax.config import Params, StaticConfig, knob, params_group, setting, static_group
 from gsnbv_jax.mapping import voxel_map, walks
 from gsnbv_jax.mapping.voxel_map import VoxelMap
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.types import BACKGROUND
+
+NAME = "scnbvp"
+
+
+@static_group
+class ScnbvpStatic:
+    """SC-NBVP's capacities and flags (SPEC §6): ``scnbvp.<field>`` in a study's [static]."""
+
+    pool: int = setting(64, lo=1, was="scnbvp_pool")  # candidates drawn per sphere, then filtered
+    candidates_per_sphere: int = setting(2, was="scnbvp_candidates_per_sphere")
+    roi_lattice: tuple[int, int, int] = setting((8, 8, 12), was="scnbvp_roi_lattice")  # SC's sample
+    rrt_nodes: int = setting(10, was="rrt_nodes")
+    rrt_pool: int = setting(64, was="rrt_pool")  # random samples per RRT extension, then rejected
+    # The implementation's choices, off by default: global azimuths drawn from [225, 315] deg;
+    rear_wedge: bool = setting(False, was="scnbvp_rear_wedge")
+    # RRT points rejected only near Q inside the box.
+    rrt_local_reject: bool = setting(False, was="scnbvp_rrt_local_reject")
+
+
+def own(static: StaticConfig) -> ScnbvpStatic:
+    """SC-NBVP's static group of ``static``."""
+    return static.group(NAME, ScnbvpStatic)
 
 
 @params_group
@@ -92,11 +114,11 @@ def local_candidates(key, camera, pool: int, params: Params):
 def rrt_toward(key, start, goal, canopy_min, canopy_max, q_point, ctx, params: Params):
     """Grow an RRT from start toward goal; return the goal if reached, else the last node."""
     static = ctx.static
-    n_nodes = static.rrt_nodes + 1
+    n_nodes = own(static).rrt_nodes + 1
 
     def allowed(p):
         inside = in_box(p, canopy_min, canopy_max)
-        if static.scnbvp_rrt_local_reject:  # the implementation: only near Q counts
+        if own(static).rrt_local_reject:  # the implementation: only near Q counts
             inside = inside & (jnp.linalg.norm(p - q_point, axis=-1) < params.scnbvp.sphere_radius)
         return ~inside
 
@@ -105,7 +127,7 @@ def rrt_toward(key, start, goal, canopy_min, canopy_max, q_point, ctx, params: P
         k_pool, k_bias = jax.random.split(key_k)
         pool = jax.random.uniform(
             k_pool,
-            (static.rrt_pool, 3),
+            (own(static).rrt_pool, 3),
             minval=params.scnbvp.rrt_bounds_min,
             maxval=params.scnbvp.rrt_bounds_max,
         )
@@ -133,7 +155,7 @@ def rrt_toward(key, start, goal, canopy_min, canopy_max, q_point, ctx, params: P
         jnp.linalg.norm(start - goal) <= params.scnbvp.rrt_goal_radius,
     )
     (nodes, count, last, reached), _ = jax.lax.scan(
-        extend, init, jax.random.split(key, static.rrt_nodes)
+        extend, init, jax.random.split(key, own(static).rrt_nodes)
     )
     return jnp.where(reached, goal, last), nodes, count
 
@@ -167,7 +189,7 @@ def first_reachable(
 
 def make(ctx: base.PlanContext) -> base.Planner:
     static = ctx.static
-    per_sphere = static.scnbvp_candidates_per_sphere
+    per_sphere = own(static).candidates_per_sphere
     capacity = 2 * per_sphere
 
     def init(key, obs: base.Observation, params: Params) -> SCNBVPState:
@@ -181,16 +203,16 @@ def make(ctx: base.PlanContext) -> base.Planner:
         k_global, k_local, k_rrt = jax.random.split(key, 3)
         q_point = state.picking_point
         blocking = background_blocking(vmap_)
-        targets = roi_lattice(vmap_, static.scnbvp_roi_lattice)
+        targets = roi_lattice(vmap_, own(static).roi_lattice)
         pool_g = global_candidates(
             k_global,
             q_point,
             obs.scene.arm_base,
-            static.scnbvp_pool,
-            static.scnbvp_rear_wedge,
+            own(static).pool,
+            own(static).rear_wedge,
             params,
         )
-        pool_l = local_candidates(k_local, obs.pose.position, static.scnbvp_pool, params)
+        pool_l = local_candidates(k_local, obs.pose.position, own(static).pool, params)
         cand_g, ok_g = first_reachable(ctx, pool_g, obs, q_point, per_sphere, params)
         cand_l, ok_l = first_reachable(ctx, pool_l, obs, q_point, per_sphere, params)
         positions = jnp.concatenate([cand_g, cand_l])
@@ -241,10 +263,10 @@ def table2_stages(ctx: base.PlanContext) -> base.Table2Stages:
     def sampling(key, q_point, obs, params):
         kg, kl = jax.random.split(key)
         pg = global_candidates(
-            kg, q_point, obs.scene.arm_base, static.scnbvp_pool, static.scnbvp_rear_wedge, params
+            kg, q_point, obs.scene.arm_base, own(static).pool, own(static).rear_wedge, params
         )
-        pl = local_candidates(kl, obs.pose.position, static.scnbvp_pool, params)
-        per_sphere = static.scnbvp_candidates_per_sphere
+        pl = local_candidates(kl, obs.pose.position, own(static).pool, params)
+        per_sphere = own(static).candidates_per_sphere
         return (
             first_reachable(ctx, pg, obs, q_point, per_sphere, params),
             first_reachable(ctx, pl, obs, q_point, per_sphere, params),
@@ -252,7 +274,7 @@ def table2_stages(ctx: base.PlanContext) -> base.Table2Stages:
 
     def evaluate(vmap_, positions):
         blocking = background_blocking(vmap_)
-        targets = roi_lattice(vmap_, static.scnbvp_roi_lattice)
+        targets = roi_lattice(vmap_, own(static).roi_lattice)
         return jax.vmap(lambda p: shielding(blocking, ctx, ctx.grid, targets, p))(positions)
 
     def extra(start, obs, params):  # five sphere views and the stages' keys
@@ -283,8 +305,8 @@ def table2_stages(ctx: base.PlanContext) -> base.Table2Stages:
         extra,
         {
             "sampling": (sampling, lambda s, o, x, p: (x["keys"][0], q(s), o, p)),
-            "one_evaluation": (evaluate, lambda s, o, x, p: (s.vmap, x["positions"][:1])),
-            "all_evaluations": (evaluate, lambda s, o, x, p: (s.vmap, x["positions"])),
+            "one_evaluation": (evaluate, lambda s, o, x, p: (s.voxel_map, x["positions"][:1])),
+            "all_evaluations": (evaluate, lambda s, o, x, p: (s.voxel_map, x["positions"])),
             "selection": (
                 select,
                 lambda s, o, x, p: (x["keys"][1], q(s), x["positions"][0], o, p),
@@ -294,9 +316,11 @@ def table2_stages(ctx: base.PlanContext) -> base.Table2Stages:
 
 
 # The paper's numbers (SPEC §9): Table III, 10 trials a group; Table II, seconds.
-base.register(
-    "scnbvp",
+REGISTRATION = base.registration(
+    NAME,
+    make,
     params=ScnbvpParams,
+    static=ScnbvpStatic,
     shared_defaults={"semantic_kappa": 0.9},
     table2=table2_stages,
     title="SC-NBVP",
@@ -312,4 +336,4 @@ base.register(
         selection=0.072,
         planning_step=4.054,
     ),
-)(make)
+)

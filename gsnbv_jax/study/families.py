@@ -15,7 +15,7 @@ from collections.abc import Callable
 import numpy as np
 
 from gsnbv_jax import geometry
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import catalog
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import family, scene
 from gsnbv_jax.sim.builder import layout_to_mjcf
@@ -83,7 +83,7 @@ def write_family(
     family``).
     """
 
-    cfg = base.preset(preset)
+    cfg = catalog.preset(preset)
     folder = io.prepare_out_dir(folder)
     generated = 0
 

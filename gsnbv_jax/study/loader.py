@@ -117,7 +117,7 @@ def read_text(path: pathlib.Path, fix: str) -> str:
 
 # Column renames ``load`` applies to CSV headers inside ``renamed_columns``; none outside.
 _RENAMED: contextvars.ContextVar[dict[str, str] | None] = contextvars.ContextVar(
-    "gsnbv_renamed_columns", default=None
+    "gsnbv_jax.renamed_columns", default=None
 )
 
 

@@ -30,10 +30,10 @@ from gsnbv_jax import config as config_mod
 from gsnbv_jax import geometry, trial
 from gsnbv_jax.camera import intrinsics
 from gsnbv_jax.perception.sense import sense
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import base, catalog
 from gsnbv_jax.sim import render
 from gsnbv_jax.sim import scene as scene_mod
-from gsnbv_jax.study import io, records, timing, workers
+from gsnbv_jax.study import io, oracle, records, timing, workers
 from gsnbv_jax.types import Pose
 
 TRIAL_FILE = "trial.json"
@@ -148,6 +148,7 @@ def write_run(
     ctx, result, log, took = run_one(loaded, cfg, seed)
     static, params = cfg.static, cfg.params
     planner = static.planner
+    ring = catalog.ring_of(planner, params)
     row = records.trial_row(result, planner, loaded.name, seed)
     views = records.view_rows(log, planner, loaded.name, seed)
     arrays = {**log_arrays(log), **replay_views(loaded, ctx, cfg, log, seed)}
@@ -163,9 +164,10 @@ def write_run(
         noise=bool(float(params.noise_on) > 0.5),
         image_size=static.image_size,
         focal_px=float(intrinsics(static, params)[0]),
-        # What the figures draw: the picking ring and GS-NBV's rear arc.
-        ring_radius_m=float(params.gsnbv.ring_radius),
-        rear_arc_deg=float(params.gsnbv.rear_arc_deg),
+        # What the figures draw: the ring the planner samples about its estimate and its
+        # rear arc (a planner that samples none: the true picking ring, no arc).
+        ring_radius_m=ring[0] if ring else oracle.TRUE_RING_RADIUS_M,
+        rear_arc_deg=ring[1] if ring else 0.0,
         static=dataclasses.asdict(static),
         params=params_record(params),
         timing=took,

@@ -42,7 +42,7 @@ from typing import Any
 import numpy as np
 
 from gsnbv_jax import config
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import catalog
 from gsnbv_jax.study import io, loader
 from gsnbv_jax.study import suite as suite_mod
 
@@ -59,7 +59,6 @@ TOP_KEYS = {
     "static",
 }
 AXIS_KINDS = ("values", "range", "uniform", "log_uniform", "choice")
-STATIC_FIELDS = tuple(f.name for f in dataclasses.fields(config.StaticConfig))
 # Static fields a sweep may not set: they name the planner or come from the preset name.
 STATIC_RESERVED = ("planner",)
 MAX_POINTS = 100_000
@@ -113,11 +112,11 @@ class Point:
 
     @property
     def static_values(self) -> dict[str, Any]:
-        return {k: v for k, v in self.values if k in STATIC_FIELDS}
+        return {k: v for k, v in self.values if k in static_fields()}
 
     @property
     def traced_values(self) -> dict[str, Any]:
-        return {k: v for k, v in self.values if k not in STATIC_FIELDS}
+        return {k: v for k, v in self.values if k not in static_fields()}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -138,11 +137,11 @@ class SweepSpec:
     kind: str = "sweep"  # "sweep" (a file) or "study" (``study_spec``: no axes)
 
     def static_for(self, point: Point) -> config.StaticConfig:
-        cfg = base.preset(self.preset, point.planner, **self.fixed_static, **point.static_values)
+        cfg = catalog.preset(self.preset, point.planner, **self.fixed_static, **point.static_values)
         return cfg.static
 
     def params_for(self, point: Point) -> config.Params:
-        params = base.preset(self.preset, point.planner).params
+        params = catalog.preset(self.preset, point.planner).params
         return params.replace_dotted({**self.fixed_params, **point.traced_values})
 
     def group_key(self, point: Point) -> tuple:
@@ -173,7 +172,7 @@ def study_spec(
     if not planners:
         raise _fail("--planners", "give at least one planner")
     for name in planners:
-        base.check_planner(name, "--planners")
+        catalog.check_planner(name, "--planners")
     if len(set(planners)) != len(planners):
         raise _fail("--planners", f"lists a planner twice: {', '.join(planners)}")
     if not 1 <= trials <= 100_000:
@@ -261,10 +260,20 @@ def check_seed(value: Any, key: str, count: int = 1) -> int:
 
 
 def owner_of(key: str) -> str | None:
-    """The planner whose knob ``key`` is: its dotted prefix (``gsnbv.ring_radius``) or a
-    static field's declared owner; None for a knob every planner reads."""
+    """The planner whose knob or static field ``key`` is: its dotted prefix
+    (``gsnbv.ring_radius``, ``gnbv.ray_stride``); None for one every planner reads."""
     group, dot, _ = key.partition(".")
-    return group if dot else config.static_owner(key)
+    return group if dot else None
+
+
+def static_fields() -> tuple[str, ...]:
+    """Every static field a sweep may name: the shared ones, each planner's dotted."""
+    return _static_fields_of(tuple(catalog.registry()))
+
+
+@functools.lru_cache(maxsize=8)
+def _static_fields_of(planners: tuple[str, ...]) -> tuple[str, ...]:
+    return catalog.static_field_names()
 
 
 def unit_of(key: str) -> str:
@@ -285,13 +294,13 @@ def with_unit(key: str) -> str:
 def _knobs() -> dict[str, tuple[dataclasses.Field, Any]]:
     """Every traced knob by (dotted) name, at its default: the registered planners' too
     (read only; made once for each registry, as a parse asks for it once a value)."""
-    return _knobs_of(tuple((name, r.params) for name, r in base.registry().items()))
+    return _knobs_of(tuple((name, r.params) for name, r in catalog.registry().items()))
 
 
 @functools.lru_cache(maxsize=8)
 def _knobs_of(planners: tuple) -> dict[str, tuple[dataclasses.Field, Any]]:
     # default_params makes device arrays: about 15 ms, once a value of a 10 000-point range
-    return {name: (field, value) for name, field, value in config.knobs(base.default_params())}
+    return {name: (field, value) for name, field, value in config.knobs(catalog.default_params())}
 
 
 def _old_names() -> dict[str, list[str]]:
@@ -309,18 +318,20 @@ def _renamed() -> dict[str, str]:
 
 
 def aliases() -> dict[str, str]:
-    """The alias table for stored results: old flat knob name -> its one dotted name.
+    """The alias table for stored results: old flat name -> its one name now.
 
-    It is the knobs' ``was=`` metadata (config.knob), nothing else; an old name shared
-    by two knobs maps to neither. Only ``old_names_read`` applies it: a new sweep file
-    with an old name is refused ("renamed; use ...").
+    It is the knobs' and the static fields' ``was=`` metadata (config.knob,
+    config.setting), nothing else; an old name shared by two knobs maps to neither. Only
+    ``old_names_read`` applies it: a new sweep file with an old name is refused
+    ("renamed; use ...").
     """
-    return {old: new[0] for old, new in _old_names().items() if len(new) == 1}
+    knobs = {old: new[0] for old, new in _old_names().items() if len(new) == 1}
+    return {**knobs, **catalog.static_renamed()}
 
 
 # The (old, new) names mapped while reading stored files (old_names_read); None outside.
 _MAPPED: contextvars.ContextVar[list[tuple[str, str]] | None] = contextvars.ContextVar(
-    "gsnbv_old_names_mapped", default=None
+    "gsnbv_jax.old_names_mapped", default=None
 )
 
 
@@ -410,7 +421,7 @@ def _check_traced_value(name: str, value: Any, key: str) -> Any:
 
 
 def _check_static_value(name: str, value: Any, key: str) -> Any:
-    default = getattr(config.StaticConfig(), name)
+    default = catalog.get_static(config.StaticConfig(), name)
     if isinstance(default, bool):
         ok = isinstance(value, bool)
     elif isinstance(default, int):
@@ -427,7 +438,7 @@ def _check_static_value(name: str, value: Any, key: str) -> Any:
             key, f"must be like the default {default!r} ({type(default).__name__}), got {value!r}"
         )
     try:
-        config.StaticConfig(**{name: value})
+        catalog.replace_static(config.StaticConfig(), {name: value})
     except ValueError as err:
         raise _fail(key, str(err)) from None
     return value
@@ -437,8 +448,9 @@ def _classify(name: str, section: str) -> bool:
     """True for a static name; errors for unknown names or the wrong section."""
     knob_names = tuple(_knobs())
     traced = name in knob_names
-    static = name in STATIC_FIELDS
-    renamed = _renamed().get(name) if not traced and not static else None
+    static = name in static_fields()
+    moved = {**_renamed(), **catalog.static_renamed()}
+    renamed = moved.get(name) if not traced and not static else None
     if renamed:
         raise _fail(f"{section}.{name}", f"renamed; use {renamed}")
     if section == "params":
@@ -460,7 +472,7 @@ def _classify(name: str, section: str) -> bool:
             "is a traced parameter; put it under [params], where its values share one compile",
         )
     if not static or name in STATIC_RESERVED:
-        allowed = [f for f in STATIC_FIELDS if f not in STATIC_RESERVED]
+        allowed = [f for f in static_fields() if f not in STATIC_RESERVED]
         raise _fail(
             f"static.{name}",
             f"unknown static parameter; static parameters are {', '.join(allowed)}",
@@ -476,7 +488,7 @@ def _dotted_items(body: dict) -> list[tuple[str, Any]]:
         is_group = (
             isinstance(value, dict)
             and key not in _knobs()
-            and key not in STATIC_FIELDS
+            and key not in static_fields()
             and not any(k in AXIS_KINDS for k in value)
         )
         if is_group:
@@ -639,8 +651,8 @@ def parse(text: str, source: str = "<sweep>", preset_override: str | None = None
     name = data.get("name", pathlib.Path(source).stem)
     if not isinstance(name, str):
         raise _fail("name", f"must be a string, got {name!r}")
-    planners = data.get("planners", ["gsnbv"])
-    registered = base.registry()
+    planners = data.get("planners", list(catalog.default_planners()[:1]))
+    registered = catalog.registry()
     if (
         not isinstance(planners, list)
         or not planners
@@ -648,7 +660,7 @@ def parse(text: str, source: str = "<sweep>", preset_override: str | None = None
     ):
         raise _fail(
             "planners",
-            f"must be a non-empty list of {', '.join(base.planner_names())}, got {planners!r}",
+            f"must be a non-empty list of {', '.join(catalog.planner_names())}, got {planners!r}",
         )
     if len(set(planners)) != len(planners):
         raise _fail("planners", f"lists a planner twice: {planners!r}")
@@ -701,8 +713,7 @@ def parse(text: str, source: str = "<sweep>", preset_override: str | None = None
     if not axes:
         raise _fail(
             "params",
-            "no parameter to vary: give at least one axis, e.g. "
-            "gsnbv.ring_radius = { values = [0.18, 0.21] }",
+            "no parameter to vary: give at least one axis, e.g. near = { values = [0.03, 0.05] }",
         )
 
     if search == "grid":

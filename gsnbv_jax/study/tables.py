@@ -8,7 +8,7 @@ import pathlib
 
 import numpy as np
 
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import catalog
 from gsnbv_jax.study import io, loader, metrics, records
 from gsnbv_jax.study.spec import SweepSpec, owner_of, value_label, with_unit
 from gsnbv_jax.study.timing import STAGES
@@ -45,7 +45,7 @@ def table3(rows: list[dict]) -> str:
     ]
     summaries = metrics.summarise(rows)
     for s in sorted(summaries, key=lambda r: (r["scene"], r["planner"])):
-        ref = base.paper_table3_of(s["planner"], _group_of(s["scene"]))
+        ref = catalog.paper_table3_of(s["planner"], _group_of(s["scene"]))
         true = _rate(s["success_rate"], s["success_lo"], s["success_hi"])
         lines.append(
             f"| {s['scene']} | {_title(s['planner'])} | {s['trials']} | "
@@ -81,7 +81,7 @@ def table2(manifest: dict) -> str:
         "|---|---|---|---|---|---|",
     ]
     for planner, stages in manifest.get("stage_times", {}).items():
-        ref = base.paper_table2_of(planner)
+        ref = catalog.paper_table2_of(planner)
         for stage in (s for s in STAGES if s in stages):  # a plugin's: planning_step only
             ours = stages[stage]["run_s"]
             paper = ref.get(stage)
@@ -90,7 +90,7 @@ def table2(manifest: dict) -> str:
                 r = paper / ours
                 ratio = f"{r:,.0f}×" if r >= 10 else f"{r:.2f}×"
             lines.append(
-                f"| {base.title_of(planner)} | "
+                f"| {catalog.title_of(planner)} | "
                 f"{STAGE_TITLES[stage]} | {1e3 * ours:.3f} | "
                 f"{stages[stage]['compile_s']:.2f} | "
                 f"{_fmt(1e3 * paper if paper is not None else None, 0)} | {ratio} |"
@@ -106,7 +106,7 @@ def table2(manifest: dict) -> str:
         n = t.get("trials", 0)
         busy = f" ({t['occupancy']:.0%} busy)" if "occupancy" in t else ""
         lines.append(
-            f"| {base.title_of(planner)} | {n} | "
+            f"| {catalog.title_of(planner)} | {n} | "
             f"{t['chunks']} × {t['chunk_size']}{busy} | {t['compile_s']:.1f} | "
             f"{t['run_s']:.1f} | {n / t['run_s'] if t['run_s'] else 0:.2f} |"
         )
@@ -328,7 +328,7 @@ def _mean(values: list[float], digits: int) -> str:
 
 
 def _title(planner: str) -> str:
-    return base.title_of(planner)
+    return catalog.title_of(planner)
 
 
 PAIRED_NOTE = (
@@ -497,7 +497,7 @@ def detection_table(views: list[dict], manifest: dict | None = None) -> str:
             trials = {(r["scene"], r["seed"]) for r in rows}
             hit = {(r["scene"], r["seed"]) for r in missed}
             lines.append(
-                f"| {scene} | {base.title_of(planner)} | {len(rows)} | "
+                f"| {scene} | {catalog.title_of(planner)} | {len(rows)} | "
                 f"{len(missed)} ({100 * len(missed) / len(rows):.0f} %) | {len(trials)} | "
                 f"{len(hit)} ({100 * len(hit) / len(trials):.0f} %) |"
             )

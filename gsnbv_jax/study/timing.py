@@ -16,7 +16,7 @@ from typing import Any, NamedTuple
 import jax
 import numpy as np
 
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import base, catalog
 from gsnbv_jax.trial import TrialContext, observation, reset
 
 STAGES = ("sampling", "one_evaluation", "all_evaluations", "selection", "planning_step")
@@ -47,20 +47,20 @@ def timed(fn, *args, repeats: int = 5, warm: bool = True) -> Timed:
 class Start(NamedTuple):
     """What the stages read of the state after the initial view."""
 
-    vmap: Any
+    voxel_map: Any
     planner_state: Any
 
 
 def _plan_step(ctx):
     def args_of(s, o, x, p):
-        return (jax.random.key(2), s.planner_state, o, s.vmap, p)
+        return (jax.random.key(2), s.planner_state, o, s.voxel_map, p)
 
     return ctx.planner.plan, args_of
 
 
 def _own_stages(ctx) -> base.Table2Stages:
     """ctx's planner's registered Table II stages (none for a planner without them)."""
-    found = base.registry().get(ctx.static.planner)
+    found = catalog.registry().get(ctx.static.planner)
     if found is None or found.table2 is None:
         return base.Table2Stages(None, {})
     return found.table2(ctx.plan)
@@ -87,7 +87,7 @@ def stage_calls(ctx, obs, state, params) -> dict:
 def _first_view(ctx):
     def first(key, scene, params):  # the map and the observation after the initial view
         state = reset(key, ctx, scene, params)
-        return state.vmap, observation(state, scene)
+        return state.voxel_map, observation(state, scene)
 
     return first
 

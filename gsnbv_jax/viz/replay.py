@@ -25,7 +25,6 @@ import numpy as np
 from PIL import Image
 
 from gsnbv_jax import geometry
-from gsnbv_jax.planners import base
 from gsnbv_jax.sim.arm.model import ARM_XML, N_JOINTS
 from gsnbv_jax.study import io, single
 from gsnbv_jax.viz.run import obstacles_seen, view_image
@@ -145,7 +144,7 @@ def top_down_frame(record: single.RunRecord, scene, view: int, height: int) -> n
             meta["rear_arc_deg"],
             obstacles=obstacles_seen(record, view),
             view=view,
-            gsnbv_ring=base.samples_ring(meta["planner"]),
+            planner=meta["planner"],
             title=f"{planner_title(meta['planner'])}, seed {meta['seed']}: up to view {view}",
         )
         fig.tight_layout()

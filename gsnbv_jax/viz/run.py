@@ -18,7 +18,6 @@ import jax.numpy as jnp
 import numpy as np
 
 from gsnbv_jax.perception.scores import ObstacleBuffer
-from gsnbv_jax.planners import base
 from gsnbv_jax.study import io, single
 from gsnbv_jax.viz.rgb import render_rgb
 from gsnbv_jax.viz.style import overlay_contour_ring, planner_title, pyplot, save_figure
@@ -82,7 +81,7 @@ def top_down_figure(record: single.RunRecord, scene, path: pathlib.Path) -> None
             meta["ring_radius_m"],
             meta["rear_arc_deg"],
             obstacles=obstacles_seen(record, last),
-            gsnbv_ring=base.samples_ring(meta["planner"]),  # the ring and arcs it samples
+            planner=meta["planner"],  # the ring and arcs it samples, if any
             title=f"{planner_title(meta['planner'])} on {meta['scene']}, seed {meta['seed']}",
         )
         ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0))

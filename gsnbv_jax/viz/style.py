@@ -9,7 +9,7 @@ import sys
 
 import numpy as np
 
-from gsnbv_jax.planners import base
+from gsnbv_jax.planners import base, catalog
 
 __all__ = [
     "CONTOUR_RGB",
@@ -35,11 +35,11 @@ RING_RGB = (255, 40, 255)  # ring R over a view
 
 def planner_title(name: str) -> str:
     """The planner's registered title (planners/: each planner owns how it is shown)."""
-    return base.title_of(name)
+    return catalog.title_of(name)
 
 
 def planner_colour(name: str, default: str | None = None) -> str | None:
-    return base.colour_of(name, default)
+    return catalog.colour_of(name, default)
 
 
 def overlay_contour_ring(rgb: np.ndarray, seen) -> np.ndarray:

@@ -3,8 +3,8 @@
 ``top_down`` draws onto axes it is given from plain arrays: a scene (truth, arm base,
 canopy and obstacle boxes), a ``ViewLog`` (camera path, fruit estimates, every plan's
 candidates) and, optionally, the obstacle pairs seen so far. The rear arc and the
-obstacle arcs are the planner's own tests (``base.in_rear_arc``,
-``gsnbv.excluded_by_obstacles``), not a re-implementation.
+obstacle arcs are the planner's own tests (``base.in_rear_arc`` and the test its
+registration names, ``catalog.obstacle_arcs_of``), not a re-implementation.
 """
 
 from __future__ import annotations
@@ -13,8 +13,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from gsnbv_jax import geometry
-from gsnbv_jax.planners import base
-from gsnbv_jax.planners.gsnbv import excluded_by_obstacles
+from gsnbv_jax.planners import base, catalog
 from gsnbv_jax.types import GEOM_BOX
 from gsnbv_jax.viz.style import STATUS_STYLE
 
@@ -31,14 +30,21 @@ def _ring_xy(center, axis, radius, theta) -> np.ndarray:
 
 
 def excluded_azimuths(
-    center, axis, arm_base, rear_arc_deg: float, obstacles=None, points: int = 720
+    center,
+    axis,
+    arm_base,
+    rear_arc_deg: float,
+    obstacles=None,
+    points: int = 720,
+    obstacle_arcs=None,
 ):
-    """Ring azimuths (deg) GS-NBV excludes: (deg, rear arc, obstacle arcs) over ``points``.
+    """Ring azimuths (deg) a ring-sampling planner excludes: (deg, rear arc, obstacle
+    arcs) over ``points``.
 
     The rear arc is ``rear_arc_deg`` wide, centred on the direction from the arm base
-    to the fruit (``base.in_rear_arc``); the obstacle arcs are the minor arcs between
-    each view's obstacle pair (``planners.gsnbv.excluded_by_obstacles``). Both are the
-    planner's own tests.
+    to the fruit (``base.in_rear_arc``); the obstacle arcs are those the planner's test
+    ``obstacle_arcs(theta, center, axis, obstacles)`` excludes (its registration's,
+    ``catalog.obstacle_arcs_of``; none without it). Both are the planner's own tests.
     """
     center, axis = (
         jnp.asarray(center, jnp.float32),
@@ -47,10 +53,10 @@ def excluded_azimuths(
     theta = jnp.arange(points, dtype=jnp.float32) * (2 * jnp.pi / points)
     theta_base = base.arm_azimuth(center, axis, jnp.asarray(arm_base, jnp.float32))
     rear = np.asarray(base.in_rear_arc(theta, theta_base, jnp.asarray(rear_arc_deg, jnp.float32)))
-    if obstacles is None:
+    if obstacles is None or obstacle_arcs is None:
         blocked = np.zeros(points, bool)
     else:
-        blocked = np.asarray(excluded_by_obstacles(theta, center, axis, obstacles))
+        blocked = np.asarray(obstacle_arcs(theta, center, axis, obstacles))
     return np.degrees(np.asarray(theta)), rear, blocked
 
 
@@ -78,14 +84,15 @@ def top_down(
     plans=None,
     view: int | None = None,
     ring_view: int | None = None,
-    gsnbv_ring: bool = True,
+    planner: str | None = None,
     title: str = "",
 ) -> dict:
     """A trial seen from above (like the paper's Fig. 5), up to ``view`` (default: the last).
 
     ``ring_radius`` (m) and ``rear_arc_deg`` are the trial's picking-ring parameters.
-    Draws the true picking ring and, with ``gsnbv_ring``, GS-NBV's ring about the fruit
-    estimate of ``ring_view`` (default ``view``) with the arcs it excludes there: the
+    Draws the true picking ring and, for a ``planner`` that samples a ring about its fruit
+    estimate (its registration's ``ring``), that ring at the estimate of ``ring_view``
+    (default ``view``) with the arcs it excludes there: the
     rear arc and, given the obstacle pairs seen up to that view (an ``ObstacleBuffer``
     or anything with ``pairs`` (K, 2, 3) and ``valid`` (K,)), the obstacle arcs.
     Then the candidates of the plans in ``plans`` (default: every plan up to ``view``;
@@ -105,7 +112,7 @@ def top_down(
     truth = _ring_xy(scene.fruit_position, scene.fruit_axis, radius, theta)
     ax.plot(truth[:, 0], truth[:, 1], color="magenta", lw=1, label="true ring")
     excluded = {"rear": np.zeros(0), "obstacle": np.zeros(0)}
-    if gsnbv_ring:
+    if planner is not None and catalog.samples_ring(planner):
         fruit = np.asarray(log.fruit_position)[ring_view]
         axis = np.asarray(log.fruit_axis)[ring_view]
         est = _ring_xy(fruit, axis, radius, theta)
@@ -116,7 +123,10 @@ def top_down(
             lw=1.5,
             label=f"ring about the estimate (view {ring_view})",
         )
-        deg, rear, blocked = excluded_azimuths(fruit, axis, scene.arm_base, rear_arc_deg, obstacles)
+        deg, rear, blocked = excluded_azimuths(
+            fruit, axis, scene.arm_base, rear_arc_deg, obstacles,
+            obstacle_arcs=catalog.obstacle_arcs_of(planner),
+        )  # fmt: skip
         pts = _ring_xy(fruit, axis, radius, np.deg2rad(deg))
         for mask, colour, label, key in (
             (rear, "black", "excluded: rear arc", "rear"),
