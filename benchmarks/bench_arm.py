@@ -28,9 +28,9 @@ import numpy as np
 
 from gsnbv_jax import geometry
 from gsnbv_jax.config import StaticConfig
+from gsnbv_jax.files import output
 from gsnbv_jax.planners.base import default_params
 from gsnbv_jax.sim import arm as arm_lib
-from gsnbv_jax.study import io
 from gsnbv_jax.study.timing import timed
 from gsnbv_jax.types import GEOM_BOX, NO_GEOM, Pose, Scene
 
@@ -153,7 +153,7 @@ def main():
         "platform": device.platform,
         "cpu_count": os.cpu_count(),
         "machine": platform.processor() or platform.machine(),
-        "versions": io.package_versions(("jax", "jaxlib", "numpy", "mujoco", "mujoco-mjx")),
+        "versions": output.package_versions(("jax", "jaxlib", "numpy", "mujoco", "mujoco-mjx")),
         "python": platform.python_version(),
         "results": rows,
     }

@@ -26,13 +26,13 @@ import numpy as np
 
 from gsnbv_jax import config, geometry, runner, trial
 from gsnbv_jax.backend import use_pallas
+from gsnbv_jax.files import output
 from gsnbv_jax.mapping import line_of_sight as visibility
 from gsnbv_jax.mapping import voxel_map
 from gsnbv_jax.perception import detector, sense
 from gsnbv_jax.perception import scores as perception
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import render, scene
-from gsnbv_jax.study import io
 from gsnbv_jax.study.timing import timed
 from gsnbv_jax.types import Pose  # noqa: E402
 
@@ -275,7 +275,7 @@ def main() -> None:
         "loop_unroll": args.loop_unroll,
         "kernels": args.kernels,
         "pallas": use_pallas(static),
-        **io.environment(),
+        **output.environment(),
     }
     path = (
         args.out
@@ -287,7 +287,7 @@ def main() -> None:
 
     def save() -> None:
         # Written after every section, so a run cut off by a time limit keeps what it measured.
-        io.write_json(path, out)
+        output.write_json(path, out)
 
     if "kernels" in sections:
         kernels(out, ctx, loaded, static, params)

@@ -25,12 +25,12 @@ import render_scaling
 from bench_perf import SMOKE_STATIC, c_multiray_s, ring_poses  # noqa: E402
 
 from gsnbv_jax import config
+from gsnbv_jax.files import output
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import (
     render,
     scene,  # noqa: E402
 )
-from gsnbv_jax.study import io
 from gsnbv_jax.study.timing import timed
 
 
@@ -66,15 +66,15 @@ def main() -> None:
         root = pathlib.Path(__file__).resolve().parent.parent
         path = args.out or root / "results" / f"perf-{device}" / "render_scaling.json"
         path.parent.mkdir(parents=True, exist_ok=True)
-        env = {**io.environment(), "quick": args.quick, "kernels": args.kernels}
+        env = {**output.environment(), "quick": args.quick, "kernels": args.kernels}
         env.update(c_stride=args.c_stride, mjx_stride=args.mjx_stride, repeats=args.repeats)
-        args.save = lambda out: io.write_json(path, {**env, **out})
+        args.save = lambda out: output.write_json(path, {**env, **out})
         args.save(render_scaling.scaling(args))
         print(f"wrote {path}")
         return
     loaded = scene.load_paper_scene(1)
     s = loaded.scene
-    out = {**io.environment(), "geoms": int(loaded.model.ngeom), "batch": args.batch}
+    out = {**output.environment(), "geoms": int(loaded.model.ngeom), "batch": args.batch}
     one_repeats, many_repeats, c_calls = (1, 1, 1) if args.smoke else (5, 3, 3)
     for size in (320,) if args.smoke else (320, 640):
         cfg = base.preset("paper")
@@ -104,7 +104,7 @@ def main() -> None:
         )
     path = args.out or pathlib.Path("results") / f"foundation-{device}" / "render.json"
     path.parent.mkdir(parents=True, exist_ok=True)
-    io.write_json(path, out)
+    output.write_json(path, out)
     print(f"wrote {path}")
 
 

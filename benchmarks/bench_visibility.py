@@ -26,6 +26,7 @@ import numpy as np
 from bench_perf import SMOKE_STATIC
 
 from gsnbv_jax import geometry
+from gsnbv_jax.files import output
 from gsnbv_jax.mapping import line_of_sight as vis
 from gsnbv_jax.mapping import march, walks
 from gsnbv_jax.mapping import voxel_map as vm
@@ -33,7 +34,6 @@ from gsnbv_jax.mapping.traversal import grid_spec
 from gsnbv_jax.perception import detector
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import render, scene
-from gsnbv_jax.study import io
 from gsnbv_jax.study.timing import timed
 
 BUILD_AZIMUTHS_DEG = (45.0, 135.0, 0.0, 180.0)
@@ -209,14 +209,14 @@ def main() -> None:
     rows = [bench_profile(p, args.repeats, args.group, args.smoke) for p in args.profiles]
     payload = {
         "benchmark": "visibility",
-        "environment": io.environment(),
+        "environment": output.environment(),
         "scene": f"paper_group{args.group}",
         "repeats": args.repeats,
         "profiles": rows,
     }
     out = pathlib.Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    io.write_json(out, payload)
+    output.write_json(out, payload)
     print(f"wrote {out}")
 
 

@@ -24,10 +24,10 @@ import jax.numpy as jnp
 import numpy as np
 
 from gsnbv_jax import backend, camera, geometry
+from gsnbv_jax.files import output
 from gsnbv_jax.mapping import voxel_map as vm
 from gsnbv_jax.mapping.traversal import grid_spec
 from gsnbv_jax.planners import base
-from gsnbv_jax.study import io
 from gsnbv_jax.study.timing import timed
 
 MAP_MIN = (-0.21, -0.61, 0.23)  # SPEC §4 map box
@@ -128,7 +128,7 @@ def main():
         "platform": device.platform,
         "cpu_count": os.cpu_count(),
         "machine": platform.processor() or platform.machine(),
-        "versions": io.package_versions(("jax", "jaxlib", "numpy", "pyoctomap")),
+        "versions": output.package_versions(("jax", "jaxlib", "numpy", "pyoctomap")),
         "python": platform.python_version(),
         "results": rows,
     }

@@ -24,11 +24,11 @@ import numpy as np
 
 from gsnbv_jax import trial
 from gsnbv_jax.backend import use_pallas
+from gsnbv_jax.files import output
 from gsnbv_jax.mapping import line_of_sight as visibility
 from gsnbv_jax.mapping import voxel_map  # noqa: E402
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import render, scene
-from gsnbv_jax.study import io
 from gsnbv_jax.study.timing import timed
 from gsnbv_jax.types import Pose  # noqa: E402
 
@@ -92,7 +92,7 @@ def main() -> None:
     }
     out = {
         "preset": "quick" if args.quick else "paper",
-        **io.environment(),
+        **output.environment(),
         "identical": same,
         "render": agree,
         "xla": xla_t,
@@ -100,7 +100,7 @@ def main() -> None:
         "visible_targets": int(np.asarray(pallas["gain"][-2]).sum()),
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    io.write_json(args.out, out)
+    output.write_json(args.out, out)
     print(
         f"identical {same}; render {agree}; G_sem x{CANDIDATES}: "
         f"xla {1e3 * xla_t['gain_batch_64']['run_s']:.3f} ms, "

@@ -34,13 +34,13 @@ import bench_perf  # noqa: E402
 import jax
 
 from gsnbv_jax import config, trial
+from gsnbv_jax.files import output
 from gsnbv_jax.mapping import line_of_sight as visibility
 from gsnbv_jax.mapping import voxel_map
 from gsnbv_jax.perception import detector
 from gsnbv_jax.perception import scores as perception
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import render, scene
-from gsnbv_jax.study import io
 from gsnbv_jax.study import timing as stage_timing
 from gsnbv_jax.study.timing import timed
 from gsnbv_jax.types import Pose  # noqa: E402
@@ -210,7 +210,7 @@ def main() -> None:
     out: dict = {
         "preset": "quick" if args.quick else "paper",
         "traced_calls": traced_calls,
-        **io.environment(),
+        **output.environment(),
         "runs": {},
     }
     loaded = scene.load_paper_scene(1)
@@ -238,7 +238,7 @@ def main() -> None:
                 f"compile {r['compile_s']:6.1f} s  {busy}  ({time.perf_counter() - t0:.0f} s)",
                 flush=True,
             )
-            io.write_json(path, out)  # after every stage: a cut-off run keeps what it measured
+            output.write_json(path, out)  # after every stage: a cut-off run keeps what it measured
     print(f"wrote {path}")
 
 

@@ -23,8 +23,8 @@ import time
 
 import jax
 
+from gsnbv_jax.files import output
 from gsnbv_jax.sim import arm as arm_mod
-from gsnbv_jax.study import io
 from gsnbv_jax.study import suite as suite_mod
 
 
@@ -62,7 +62,7 @@ def main() -> None:
     the_suite, _ = suite_mod.load(args.name)
     if args.ring_points:
         the_suite = dataclasses.replace(the_suite, ring_points=args.ring_points)
-    out_dir = io.prepare_out_dir(args.out)
+    out_dir = output.prepare_out_dir(args.out)
     arm = arm_mod.load_arm()
     rows = []
     entries = chosen(manifest, args.per_stratum, args.last)
@@ -99,7 +99,7 @@ def main() -> None:
             f"{'same' if row['same_stratum'] else 'DIFFERENT'} ({row['seconds']} s)",
             flush=True,
         )
-    payload = io.manifest(
+    payload = output.manifest(
         "python benchmarks/suite_recheck.py " + " ".join(f"{k}={v}" for k, v in vars(args).items()),
         suite=args.name,
         device_here=jax.devices()[0].device_kind,
@@ -108,7 +108,7 @@ def main() -> None:
         same_stratum=sum(r["same_stratum"] for r in rows),
         same_counts=sum(r["built"]["pickable"] == r["here"]["pickable"] for r in rows),
     )
-    io.write_json(out_dir / "recheck.json", payload)
+    output.write_json(out_dir / "recheck.json", payload)
     print(f"wrote {out_dir}/recheck.json")
 
 

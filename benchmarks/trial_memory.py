@@ -25,9 +25,9 @@ import jax
 from bench_perf import SMOKE_STATIC
 
 from gsnbv_jax import runner, trial
+from gsnbv_jax.files import output
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import scene
-from gsnbv_jax.study import io
 
 GPU_BUDGET_FRACTION = 0.5  # runner.default_chunk_size's share of the device memory
 
@@ -106,12 +106,12 @@ def main() -> None:
     gpu = jax.default_backend() != "cpu"
     default = "1,2" if args.smoke else "8,64" if gpu else "1,4"
     sizes = tuple(int(x) for x in (args.sizes or default).split(","))
-    out: dict = {**io.environment(), "sizes": list(sizes), "results": {}}
+    out: dict = {**output.environment(), "sizes": list(sizes), "results": {}}
     args.out.parent.mkdir(parents=True, exist_ok=True)
     for preset in args.presets.split(","):
         for planner in args.planners.split(","):
             out["results"][f"{preset}/{planner}"] = measure(preset, planner, sizes, gpu, args.smoke)
-            io.write_json(args.out, out)
+            output.write_json(args.out, out)
     for key, r in out["results"].items():
         print(
             f"{key}: {r['bytes_per_trial'] / 1e6:.1f} MB a trial (+{r['bytes_fixed'] / 1e6:.1f} MB"

@@ -24,6 +24,7 @@ import numpy as np
 from bench_perf import SMOKE_STATIC, map_after_views, ring_poses  # noqa: E402
 
 from gsnbv_jax import trial
+from gsnbv_jax.files import output
 from gsnbv_jax.mapping import line_of_sight as vis  # noqa: E402
 from gsnbv_jax.mapping import voxel_map as vm  # noqa: E402
 from gsnbv_jax.mapping import walks
@@ -33,7 +34,6 @@ from gsnbv_jax.sim import (
     render,
     scene,  # noqa: E402
 )
-from gsnbv_jax.study import io
 
 
 def _lengths(grid, starts, ends, max_steps: int) -> np.ndarray:
@@ -69,7 +69,7 @@ def main() -> None:
     ctx = trial.make_context(static, s)
     grid = ctx.plan.grid
     pose = s.initial_pose
-    out: dict = {"preset": preset, "computed_on": io.environment()["device_kind"]}
+    out: dict = {"preset": preset, "computed_on": output.environment()["device_kind"]}
 
     rays_n = static.image_size**2
     geoms = int(loaded.model.ngeom)
@@ -105,7 +105,7 @@ def main() -> None:
         "block_walk_steps": _block_steps(seg, walks.LOS_STEPS_PER_CHUNK),
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    io.write_json(args.out, out)
+    output.write_json(args.out, out)
     print(out)
 
 

@@ -21,6 +21,8 @@ import typer  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
 from gsnbv_jax import backend, config, runner  # noqa: E402
+from gsnbv_jax.files import loader, output  # noqa: E402
+from gsnbv_jax.files.output import OutputError  # noqa: E402
 from gsnbv_jax.planners import base  # noqa: E402
 from gsnbv_jax.sim import canopy, paper  # noqa: E402
 from gsnbv_jax.sim import scene as scene_mod  # noqa: E402
@@ -30,8 +32,6 @@ from gsnbv_jax.study import (  # noqa: E402
     estimate,
     families,
     folder,
-    io,
-    loader,
     records,
     scene_stats,
     single,
@@ -40,7 +40,6 @@ from gsnbv_jax.study import (  # noqa: E402
 )
 from gsnbv_jax.study import run as run_mod  # noqa: E402
 from gsnbv_jax.study import suite as suite_mod  # noqa: E402
-from gsnbv_jax.study.io import OutputError  # noqa: E402
 from gsnbv_jax.viz import figures, html  # noqa: E402
 from gsnbv_jax.viz import replay as replay_mod  # noqa: E402
 from gsnbv_jax.viz import run as run_figures  # noqa: E402
@@ -147,7 +146,7 @@ def _stamped(stem: str) -> pathlib.Path:
 def _claim(out, kind: str, name: str, preset: str, force: bool, scene_file, **what):
     """``out`` claimed for one scene or run command (bench's and sweep's check): the same
     command's folder is rewritten; any other result is refused unless --force."""
-    definition = {"scene_sha256": io.sha256_file(scene_file), **what}  # preset: its own key
+    definition = {"scene_sha256": output.sha256_file(scene_file), **what}  # preset: its own key
     text = json.dumps(definition, sort_keys=True)
     state = {"kind": kind, "name": name, "hash": hashlib.sha256(text.encode()).hexdigest()}
     return folder.claim_folder(out, {**state, "preset": preset}, force)
@@ -403,7 +402,7 @@ def _draw_figures(
         drawn = sweep_figures.write_sweep_figures(run_spec, out_dir)
     manifest = loader.load_json(out_dir / "manifest.json", records.MANIFEST)
     manifest["figures"] = drawn
-    io.write_json(out_dir / "manifest.json", manifest)
+    output.write_json(out_dir / "manifest.json", manifest)
     return [*drawn, html.write_index(out_dir)]
 
 
@@ -707,7 +706,7 @@ def _scene_of(name: str, manifest: dict):
             scene_mod.SCENES_DIR / path.name,
             *([suite_mod.SUITES_DIR / suite / path.name] if suite else []),
         ):
-            if candidate.is_file() and io.sha256_file(candidate) == recorded.get("sha256"):
+            if candidate.is_file() and output.sha256_file(candidate) == recorded.get("sha256"):
                 return scene_mod.load_scene(candidate)
         raise OutputError(
             f"scene {name}: {path} not found (or changed since the study; sha256 "

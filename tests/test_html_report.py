@@ -15,7 +15,8 @@ import numpy as np
 import pytest
 
 from gsnbv_jax import cli
-from gsnbv_jax.study import io, records, scene_stats
+from gsnbv_jax.files import output
+from gsnbv_jax.study import records, scene_stats
 from gsnbv_jax.viz import html
 
 CHROMIUM = next(
@@ -46,7 +47,7 @@ TABLE2 = """# Table II: times
 def _png(path: pathlib.Path, value: int = 120) -> None:
     img = np.full((24, 32, 3), value, np.uint8)
     img[4:20, 4:28] = (200, 40, 40)
-    io.write_png(path, img)
+    output.write_png(path, img)
 
 
 def _manifest(**extra) -> dict:
@@ -74,7 +75,7 @@ def make_study(folder: pathlib.Path, gnbv: str = "90 % (60–98)") -> pathlib.Pa
     _png(folder / "fig_unoccluded.png")
     _png(folder / "fig_views.png", 60)
     figures = ["fig_unoccluded.png", "fig_views.png"]
-    io.write_json(folder / "manifest.json", _manifest(kind="study", figures=figures))
+    output.write_json(folder / "manifest.json", _manifest(kind="study", figures=figures))
     return folder
 
 
@@ -89,14 +90,14 @@ def make_sweep(folder: pathlib.Path) -> pathlib.Path:
         "point,planner,ring_radius,success_rate\n0,gsnbv,0.24,1\n1,gsnbv,0.26,0.9\n"
     )
     _png(folder / "fig_ring_radius.png")
-    io.write_json(folder / "manifest.json", _manifest(figures=["fig_ring_radius.png"]))
+    output.write_json(folder / "manifest.json", _manifest(figures=["fig_ring_radius.png"]))
     return folder
 
 
 def make_run(folder: pathlib.Path) -> pathlib.Path:
     folder.mkdir(parents=True, exist_ok=True)
-    io.write_json(folder / "trial.json", {"planner": "gsnbv", "seed": 0, "success": 1})
-    io.write_json(
+    output.write_json(folder / "trial.json", {"planner": "gsnbv", "seed": 0, "success": 1})
+    output.write_json(
         folder / "run.json",
         _manifest(planner="gsnbv", scene="paper_group1", seed=0, command="gsnbv run"),
     )
@@ -114,9 +115,9 @@ def make_run(folder: pathlib.Path) -> pathlib.Path:
 
 def make_scene(folder: pathlib.Path) -> pathlib.Path:
     folder.mkdir(parents=True, exist_ok=True)
-    io.write_json(folder / "scene.json", _manifest(scene="paper_group1", command="gsnbv scene"))
+    output.write_json(folder / "scene.json", _manifest(scene="paper_group1", command="gsnbv scene"))
     stats = {"scene": "paper_group1", "visible_fraction": 0.28, "pickable": False}
-    io.write_json(folder / "stats.json", {**stats, "fields": scene_stats.FIELDS})
+    output.write_json(folder / "stats.json", {**stats, "fields": scene_stats.FIELDS})
     (folder / "oracle_views.csv").write_text(
         "theta_deg,reachable,s_pick,unoccluded,pickable\n0,1,0.98,0.98,1\n"
     )
@@ -276,11 +277,11 @@ def test_markdown_tables_read_our_tables():
 def test_a_study_page_is_titled_by_its_folder_not_its_spec_name(tmp_path):
     # Every study's spec is named "study": the page read "Study study".
     folder = make_study(tmp_path / "paper-quick-cpu")
-    io.write_json(folder / "manifest.json", _manifest(kind="study", name="study"))
+    output.write_json(folder / "manifest.json", _manifest(kind="study", name="study"))
     html.write_index(folder)
     assert "<title>Study paper-quick-cpu</title>" in (folder / "index.html").read_text()
     suite = {"name": "hard-v1", "strata": []}
-    io.write_json(folder / "manifest.json", _manifest(kind="study", name="study", suite=suite))
+    output.write_json(folder / "manifest.json", _manifest(kind="study", name="study", suite=suite))
     html.write_index(folder)
     assert "<h1>Study paper-quick-cpu (suite hard-v1)</h1>" in (folder / "index.html").read_text()
 

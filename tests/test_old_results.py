@@ -11,7 +11,7 @@ import shutil
 import pytest
 
 from gsnbv_jax import cli
-from gsnbv_jax.study import io
+from gsnbv_jax.files import output
 from gsnbv_jax.study import spec as sweep_spec
 
 SWEEPS = pathlib.Path(__file__).resolve().parent.parent / "results" / "sweeps"
@@ -43,13 +43,13 @@ def test_report_redraws_each_committed_sweep_folder(name, tmp_path, capsys):
     printed = capsys.readouterr().out
     assert (out / "sweep.toml").read_bytes() == (given / "sweep.toml").read_bytes()
     mapped = dict(sweep_spec.old_names((given / "sweep.toml").read_text()))
-    swept = [mapped.get(k, k) for k in io.read_csv(given / "points.csv")[0] if k not in KEPT]
-    swept = [k for k in swept if k in io.read_csv(out / "points.csv")[0]]
+    swept = [mapped.get(k, k) for k in output.read_csv(given / "points.csv")[0] if k not in KEPT]
+    swept = [k for k in swept if k in output.read_csv(out / "points.csv")[0]]
     assert swept, "the swept columns are in the redrawn points.csv"
     before = [
-        {mapped.get(k, k): v for k, v in r.items()} for r in io.read_csv(given / "points.csv")
+        {mapped.get(k, k): v for k, v in r.items()} for r in output.read_csv(given / "points.csv")
     ]
-    after = io.read_csv(out / "points.csv")
+    after = output.read_csv(out / "points.csv")
     assert [[r[k] for k in KEPT] for r in after] == [[r[k] for k in KEPT] for r in before]
     # A summary redrawn from trials.csv averages its 6-digit values, the first write the
     # unrounded ones: they part by the rounding of a trial's value (a mean near zero, as
@@ -59,7 +59,7 @@ def test_report_redraws_each_committed_sweep_folder(name, tmp_path, capsys):
             assert _close(got[k], want[k]), (k, got[k], want[k])
     assert (out / "summary.md").stat().st_size > 0
     for new in mapped.values():  # each trial keeps its swept value, under today's name
-        assert all(row[new] != "" for row in io.read_csv(out / "trials.csv"))
+        assert all(row[new] != "" for row in output.read_csv(out / "trials.csv"))
     noted = "old flat names" in printed, "old flat names" in (out / "index.html").read_text()
     assert noted == (bool(mapped), bool(mapped))
 

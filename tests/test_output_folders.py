@@ -15,8 +15,9 @@ import subprocess
 import pytest
 
 from gsnbv_jax import cli
+from gsnbv_jax.files import output
 from gsnbv_jax.sim import scene
-from gsnbv_jax.study import folder, io
+from gsnbv_jax.study import folder
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 SUITES = ROOT / "suites"
@@ -155,7 +156,7 @@ def _lscpu() -> dict[str, str]:
 def test_manifests_name_the_host_cpu_as_lscpu_does():
     """XLA compiles for the host CPU, so a result's last digits may differ between hosts:
     every manifest names the CPU model and its widest vector instruction set."""
-    env, ref = io.environment(), _lscpu()
+    env, ref = output.environment(), _lscpu()
     if "model name" in pathlib.Path("/proc/cpuinfo").read_text():
         assert env["cpu_model"] == ref["Model name"]
     flags = ref.get("Flags", "").split()

@@ -1,6 +1,6 @@
 """Results files are validated on read (issue 25, item 2): every CSV part, trials.csv,
 views.csv, manifest, state, study definition, stored sweep file, suite manifest and
-progress file goes through study/loader.py, which checks its schema. A bad file is one
+progress file goes through files/loader.py, which checks its schema. A bad file is one
 line naming the file, the line or key, and the fix; a damaged parts/ chunk is dropped
 with a notice and its trials run again. Every committed results folder still reads.
 No test here compiles a trial (the re-run of a dropped chunk is stubbed)."""
@@ -15,7 +15,8 @@ import shutil
 import pytest
 
 from gsnbv_jax import cli
-from gsnbv_jax.study import estimate, families, folder, loader, records, suite
+from gsnbv_jax.files import loader
+from gsnbv_jax.study import estimate, families, folder, records, suite
 from gsnbv_jax.study import run as run_mod
 from gsnbv_jax.study import spec as spec_mod
 

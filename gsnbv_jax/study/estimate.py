@@ -18,7 +18,8 @@ import pathlib
 import jax
 
 from gsnbv_jax import backend
-from gsnbv_jax.study import compile_cache, families, folder, io, loader, records
+from gsnbv_jax.files import loader, output
+from gsnbv_jax.study import compile_cache, families, folder, records
 from gsnbv_jax.study.spec import SweepSpec, value_label
 
 RATES_FILE = "rates.json"
@@ -45,7 +46,7 @@ def read_rates() -> dict:
 def _write_rates(rates: dict) -> None:
     path = compile_cache.cache_dir()
     path.mkdir(parents=True, exist_ok=True)
-    io.write_json(path / RATES_FILE, rates)
+    output.write_json(path / RATES_FILE, rates)
 
 
 def record(preset: str, groups: list[dict]) -> None:

@@ -15,11 +15,12 @@ from collections.abc import Callable
 import numpy as np
 
 from gsnbv_jax import geometry
+from gsnbv_jax.files import loader, output
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import family, scene
 from gsnbv_jax.sim.builder import layout_to_mjcf
-from gsnbv_jax.study import io, loader, oracle
+from gsnbv_jax.study import oracle
 
 
 @dataclasses.dataclass(frozen=True)
@@ -84,7 +85,7 @@ def write_family(
     """
 
     cfg = base.preset(preset)
-    folder = io.prepare_out_dir(folder)
+    folder = output.prepare_out_dir(folder)
     generated = 0
 
     def progress(name: str, views: int) -> None:
@@ -106,7 +107,7 @@ def write_family(
             "trees have an oracle view"
         )
     for item in kept:
-        io.atomic_write_text(folder / f"{item.name}.xml", item.xml)
+        output.atomic_write_text(folder / f"{item.name}.xml", item.xml)
     meta = {
         "seed": seed,
         "generated": generated,
@@ -114,7 +115,7 @@ def write_family(
         "preset": preset,
         "scenes": [{k: v for k, v in vars(item).items() if k != "xml"} for item in kept],
     }
-    io.write_json(folder / "family.json", meta)
+    output.write_json(folder / "family.json", meta)
     return meta
 
 

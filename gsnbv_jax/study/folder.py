@@ -13,8 +13,9 @@ import pathlib
 import shutil
 from collections.abc import Callable
 
-from gsnbv_jax.study import io, loader, records
-from gsnbv_jax.study.loader import STR, Doc, ResultsFileError
+from gsnbv_jax.files import loader, output
+from gsnbv_jax.files.loader import STR, Doc, ResultsFileError
+from gsnbv_jax.study import records
 
 STATE_FILE = "state.json"  # what this folder is a run of (kind, name, spec hash, preset)
 LEGACY_STATE_FILE = "sweep_state.json"  # sweep folders written before the one driver
@@ -62,7 +63,7 @@ def prepare_folder(spec, text: str, spec_file: str, out_dir: pathlib.Path, force
     Call it only once every input is checked: a refused run must leave no claim.
     """
     out_dir = claim_folder(out_dir, state_of(spec), force)
-    io.atomic_write_text(out_dir / spec_file, text)
+    output.atomic_write_text(out_dir / spec_file, text)
 
 
 # What a folder of no state.json holds, by the file each command writes.
@@ -122,7 +123,7 @@ def claim_folder(
     holding only such files is the same. ``record``: write ``state`` as its state.json.
     ``flag`` and ``fix`` word the refusal.
     """
-    out_dir = io.prepare_out_dir(out_dir)
+    out_dir = output.prepare_out_dir(out_dir)
     try:
         old = read_state(out_dir)
     except ResultsFileError:
@@ -139,7 +140,7 @@ def claim_folder(
             raise FolderStateError(f"{where}: {_refusal(out_dir, old, state, fix)}")
         clear_folder(out_dir)
     if record:
-        io.write_json(out_dir / STATE_FILE, state)
+        output.write_json(out_dir / STATE_FILE, state)
         (out_dir / LEGACY_STATE_FILE).unlink(missing_ok=True)
     return out_dir
 
@@ -205,8 +206,8 @@ def write_part(
     """One finished chunk: views first, so a trial part always has its views."""
     (out_dir / PARTS).mkdir(exist_ok=True)
     trials_path, views_path = part_paths(out_dir, group, int(trial_rows[0]["item"]))
-    io.atomic_write_text(views_path, records.csv_text(view_rows, view_fields))
-    io.atomic_write_text(trials_path, records.csv_text(trial_rows, trial_fields))
+    output.atomic_write_text(views_path, records.csv_text(view_rows, view_fields))
+    output.atomic_write_text(trials_path, records.csv_text(trial_rows, trial_fields))
 
 
 def chunk_fix(path: pathlib.Path) -> str:
@@ -288,7 +289,7 @@ def read_sessions(out_dir: pathlib.Path) -> list[dict]:
 
 
 def append_session(out_dir: pathlib.Path, session: dict) -> None:
-    io.write_json(out_dir / SESSIONS_FILE, {"sessions": [*read_sessions(out_dir), session]})
+    output.write_json(out_dir / SESSIONS_FILE, {"sessions": [*read_sessions(out_dir), session]})
 
 
 def remove_parts(out_dir: pathlib.Path) -> None:

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from gsnbv_jax.files import loader
+from gsnbv_jax.files.loader import STR, Cell, Doc, Table
+from gsnbv_jax.files.output import csv_text as csv_text  # re-exported: records.csv_text
+from gsnbv_jax.files.output import read_csv as read_csv  # no schema: points.csv and such
 from gsnbv_jax.planners.base import FAILURE_NAMES
-from gsnbv_jax.study import loader
-from gsnbv_jax.study.io import csv_text as csv_text  # re-exported: records.csv_text
-from gsnbv_jax.study.io import read_csv as read_csv  # no schema: points.csv and such
-from gsnbv_jax.study.loader import STR, Cell, Doc, Table
 from gsnbv_jax.trial import VIEW0_STATES
 
 TRIAL_FIELDS = (
@@ -50,7 +50,7 @@ VIEW_FIELDS = (
 )
 
 
-# ---------------------------------------------------------------- schemas (study/loader.py)
+# ---------------------------------------------------------------- schemas (files/loader.py)
 
 _NUMBER = Cell("float", empty=True)  # "" is NaN: not measured
 # Every column a trials, views or parts file may have, with its cell type: DESIGN.md's

@@ -25,6 +25,7 @@ import jax
 import numpy as np
 
 from gsnbv_jax import backend, runner, trial
+from gsnbv_jax.files import loader, output
 from gsnbv_jax.mapping.traversal import grid_spec
 from gsnbv_jax.planners.base import CAND_EMPTY
 from gsnbv_jax.sim import scene as scene_mod
@@ -35,8 +36,6 @@ from gsnbv_jax.study import (
     estimate,
     families,
     folder,
-    io,
-    loader,
     metrics,
     records,
     tables,
@@ -484,7 +483,7 @@ def _run_todo(spec, scenes, todo, out_dir, chunk_size, time_stages, total, progr
     # on before the run ends (the manifest is written then).
     session = {
         "started": time.strftime("%Y-%m-%dT%H:%M:%S"),
-        "git_commit": io.git_commit(),
+        "git_commit": output.git_commit(),
         "trials": len(todo),
         "groups": [],
     }
@@ -673,8 +672,12 @@ def assemble(spec: SweepSpec, out_dir: pathlib.Path, items, scenes, command: str
         raise RuntimeError(f"{len(missing)} trials missing after the run (first item {missing[0]})")
     trial_rows = [rows[it.id] for it in items]
     view_rows = [v for it in items for v in views.get(it.id, [])]
-    io.atomic_write_text(out_dir / "trials.csv", records.csv_text(trial_rows, trial_fields(spec)))
-    io.atomic_write_text(out_dir / "views.csv", records.csv_text(view_rows, records.VIEW_FIELDS))
+    output.atomic_write_text(
+        out_dir / "trials.csv", records.csv_text(trial_rows, trial_fields(spec))
+    )
+    output.atomic_write_text(
+        out_dir / "views.csv", records.csv_text(view_rows, records.VIEW_FIELDS)
+    )
     manifest = write_manifest(spec, out_dir, scenes, command, len(trial_rows))
     write_tables(spec, out_dir, trial_rows)
     folder.remove_parts(out_dir)
@@ -698,7 +701,7 @@ def write_manifest(spec, out_dir, scenes, command: str, n_trials: int) -> dict:
         if "stage_times" in g:
             stage_times[g["planner"]] = g["stage_times"]
     static = spec.static_for(spec.points[0])
-    manifest = io.manifest(
+    manifest = output.manifest(
         command,
         **run_commit(sessions),
         kind=spec.kind,
@@ -733,7 +736,7 @@ def write_manifest(spec, out_dir, scenes, command: str, n_trials: int) -> dict:
             else None
         ),
         scene_files={
-            s.loaded.name: {"path": str(s.path), "sha256": io.sha256_file(s.path)}
+            s.loaded.name: {"path": str(s.path), "sha256": output.sha256_file(s.path)}
             for s in scenes
             if s.path is not None
         },
@@ -765,7 +768,7 @@ def write_manifest(spec, out_dir, scenes, command: str, n_trials: int) -> dict:
         "the batch axis is sharded over all local devices; under jax.distributed process p "
         "runs items p, p + P, ...; occupancy: busy / offered slot-iterations",
     )
-    io.write_json(out_dir / "manifest.json", manifest)
+    output.write_json(out_dir / "manifest.json", manifest)
     return manifest
 
 
@@ -833,7 +836,7 @@ def report(out_dir: pathlib.Path) -> dict:
     trial_rows = [metrics.derive_regret(r) for r in records.read_trials(out_dir / "trials.csv")]
     # Today's columns, less those an older file lacks (never written back empty).
     fields = tuple(f for f in trial_fields(spec) if not trial_rows or f in trial_rows[0])
-    io.atomic_write_text(out_dir / "trials.csv", records.csv_text(trial_rows, fields))
+    output.atomic_write_text(out_dir / "trials.csv", records.csv_text(trial_rows, fields))
     tables.write_sweep_tables(spec, out_dir, trial_rows)
     return manifest
 

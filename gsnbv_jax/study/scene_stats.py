@@ -20,12 +20,13 @@ from jaxtyping import Array, Float, Int
 
 from gsnbv_jax import backend, camera, config
 from gsnbv_jax.camera import intrinsics
+from gsnbv_jax.files import output
 from gsnbv_jax.perception import scores
 from gsnbv_jax.perception.sense import sense
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import render
 from gsnbv_jax.sim.scene import LoadedScene
-from gsnbv_jax.study import io, oracle
+from gsnbv_jax.study import oracle
 from gsnbv_jax.types import AVOCADO, BACKGROUND, NO_GEOM, PEDUNCLE, Scene
 
 STATS_FILE = "stats.json"
@@ -236,11 +237,11 @@ def write_scene_record(
     static, params = config.preset_static(preset_name), config.Params()
     pose = loaded.scene.initial_pose
     scene_file = pathlib.Path(scene_file).resolve()
-    meta = io.manifest(
+    meta = output.manifest(
         command,
         scene=loaded.name,
         scene_file=str(scene_file),
-        scene_sha256=io.sha256_file(scene_file),
+        scene_sha256=output.sha256_file(scene_file),
         preset=preset_name,
         image_size=static.image_size,
         focal_px=float(intrinsics(static, params)[0]),
@@ -248,11 +249,13 @@ def write_scene_record(
         camera_rotation=np.asarray(pose.rotation).tolist(),  # R_world_cam (SPEC §2)
         pick_threshold=float(params.pick_threshold),
     )
-    io.write_npz(out_dir / ARRAYS_FILE, arrays)
+    output.write_npz(out_dir / ARRAYS_FILE, arrays)
     if oracle_on:
-        io.atomic_write_text(out_dir / ORACLE_FILE, io.csv_text(oracle_views, ORACLE_FIELDS))
+        output.atomic_write_text(
+            out_dir / ORACLE_FILE, output.csv_text(oracle_views, ORACLE_FIELDS)
+        )
     else:
         (out_dir / ORACLE_FILE).unlink(missing_ok=True)  # not this record's
-    io.write_json(out_dir / STATS_FILE, stats)
-    io.write_json(out_dir / SCENE_FILE, meta)
+    output.write_json(out_dir / STATS_FILE, stats)
+    output.write_json(out_dir / SCENE_FILE, meta)
     return stats

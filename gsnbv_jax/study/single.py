@@ -29,11 +29,12 @@ import numpy as np
 from gsnbv_jax import config as config_mod
 from gsnbv_jax import geometry, trial
 from gsnbv_jax.camera import intrinsics
+from gsnbv_jax.files import output
 from gsnbv_jax.perception.sense import sense
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import render
 from gsnbv_jax.sim import scene as scene_mod
-from gsnbv_jax.study import io, records, timing, workers
+from gsnbv_jax.study import records, timing, workers
 from gsnbv_jax.types import Pose
 
 TRIAL_FILE = "trial.json"
@@ -152,12 +153,12 @@ def write_run(
     views = records.view_rows(log, planner, loaded.name, seed)
     arrays = {**log_arrays(log), **replay_views(loaded, ctx, cfg, log, seed)}
     scene_file = pathlib.Path(scene_file).resolve()
-    meta = io.manifest(
+    meta = output.manifest(
         command,
         planner=planner,
         scene=loaded.name,
         scene_file=str(scene_file),
-        scene_sha256=io.sha256_file(scene_file),
+        scene_sha256=output.sha256_file(scene_file),
         seed=int(seed),
         preset=preset,
         noise=bool(float(params.noise_on) > 0.5),
@@ -170,10 +171,10 @@ def write_run(
         params=params_record(params),
         timing=took,
     )
-    io.write_json(out_dir / TRIAL_FILE, row)
-    io.atomic_write_text(out_dir / VIEWS_CSV, records.csv_text(views, records.VIEW_FIELDS))
-    io.write_npz(out_dir / VIEWS_NPZ, arrays)
-    io.write_json(out_dir / RUN_FILE, meta)
+    output.write_json(out_dir / TRIAL_FILE, row)
+    output.atomic_write_text(out_dir / VIEWS_CSV, records.csv_text(views, records.VIEW_FIELDS))
+    output.write_npz(out_dir / VIEWS_NPZ, arrays)
+    output.write_json(out_dir / RUN_FILE, meta)
     return row, took
 
 
@@ -182,9 +183,9 @@ def read_run(run_dir: pathlib.Path) -> RunRecord:
     run_dir = pathlib.Path(run_dir)
     for name in (TRIAL_FILE, RUN_FILE, VIEWS_CSV, VIEWS_NPZ):
         if not (run_dir / name).is_file():
-            raise io.OutputError(f"{run_dir}: no {name} (not a `gsnbv run` folder?)")
-    meta = io.read_json(run_dir / RUN_FILE)
-    row = io.read_json(run_dir / TRIAL_FILE)
+            raise output.OutputError(f"{run_dir}: no {name} (not a `gsnbv run` folder?)")
+    meta = output.read_json(run_dir / RUN_FILE)
+    row = output.read_json(run_dir / TRIAL_FILE)
     with np.load(run_dir / VIEWS_NPZ) as npz:
         arrays = {name: npz[name] for name in npz.files}
     if "log_q" not in arrays:  # recorded before the log kept q: NaN, "not recorded"
@@ -200,10 +201,10 @@ def load_recorded_scene(meta: dict) -> scene_mod.LoadedScene:
     """The scene file a record names, checked against its recorded sha256."""
     path = pathlib.Path(meta["scene_file"])
     if not path.is_file():
-        raise io.OutputError(f"the recorded scene file {path} is gone")
-    digest = io.sha256_file(path)
+        raise output.OutputError(f"the recorded scene file {path} is gone")
+    digest = output.sha256_file(path)
     if digest != meta["scene_sha256"]:
-        raise io.OutputError(
+        raise output.OutputError(
             f"{path} changed since it was recorded (sha256 {digest[:12]}..., "
             f"recorded {meta['scene_sha256'][:12]}...): re-run instead of redrawing"
         )

@@ -42,8 +42,8 @@ from typing import Any
 import numpy as np
 
 from gsnbv_jax import config
+from gsnbv_jax.files import loader, output
 from gsnbv_jax.planners import base
-from gsnbv_jax.study import io, loader
 from gsnbv_jax.study import suite as suite_mod
 
 TOP_KEYS = {
@@ -327,13 +327,13 @@ _MAPPED: contextvars.ContextVar[list[tuple[str, str]] | None] = contextvars.Cont
 @contextlib.contextmanager
 def old_names_read() -> Iterator[list[tuple[str, str]]]:
     """Within it, ``parse`` reads old flat knob names by the alias table and
-    ``io.read_csv`` renames such columns, so a folder written before the knobs moved
+    ``output.read_csv`` renames such columns, so a folder written before the knobs moved
     into planner groups is redrawn from its files; the files' old names are not written
     back. Yields the (old, new) pairs mapped, each once."""
     mapped: list[tuple[str, str]] = []
     token = _MAPPED.set(mapped)
     try:
-        with io.renamed_columns(aliases()):
+        with output.renamed_columns(aliases()):
             yield mapped
     finally:
         _MAPPED.reset(token)

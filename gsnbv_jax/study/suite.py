@@ -25,12 +25,13 @@ from typing import Any, NamedTuple
 import jax
 
 from gsnbv_jax import backend
+from gsnbv_jax.files import loader, output
+from gsnbv_jax.files.loader import BOOL, INT, NUMBER, OBJECT, STR, Doc
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import canopy
 from gsnbv_jax.sim.builder import layout_to_mjcf
 from gsnbv_jax.sim.scene import load_scene_xml
-from gsnbv_jax.study import canopy_stats, io, loader
-from gsnbv_jax.study.loader import BOOL, INT, NUMBER, OBJECT, STR, Doc
+from gsnbv_jax.study import canopy_stats
 
 # The suites that come with the package: a checkout's top-level suites/ (beside
 # gsnbv_jax/). A name is looked up in --suites-dir first, then there, so that
@@ -587,7 +588,7 @@ def build_suite(
     started = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())
     # The statistics are float32 renders: a resumed build names each session's device and
     # code (as they were when it started) so a scene decided elsewhere can be told apart.
-    code_and_device = {"device": jax.devices()[0].device_kind, "git_commit": io.git_commit()}
+    code_and_device = {"device": jax.devices()[0].device_kind, "git_commit": output.git_commit()}
     counts: dict = {}  # kept scenes by (track, stratum), kept current by select
     arm = arm_mod.load_arm()  # every canopy has its arm base at the origin
     if stats_of is None:
@@ -611,7 +612,7 @@ def build_suite(
                 record["stats"]["study_oracle"] = oracle_of(record["seed"])
             name = scene_name(suite, record["index"])
             xml = scene_xml(suite, record["seed"], name)
-            io.atomic_write_text(folder / f"{name}.xml", xml)
+            output.atomic_write_text(folder / f"{name}.xml", xml)
             record["file"] = f"{name}.xml"
             record["sha256"] = hashlib.sha256(xml.encode()).hexdigest()
             what = f"kept as {name} ({record['stratum']})"
@@ -683,7 +684,7 @@ def write_manifest(suite: Suite, folder: pathlib.Path, records, command: str, co
             }
         scenes.append(entry)
     skipped = [{"seed": r["seed"], "reason": r["reason"]} for r in records if not r["kept"]]
-    manifest = io.manifest(
+    manifest = output.manifest(
         command,
         suite=suite.name,
         version=suite.version,
@@ -719,7 +720,7 @@ def write_manifest(suite: Suite, folder: pathlib.Path, records, command: str, co
         sessions=sessions,
         generation_wall_s=round(sum(s["wall_s"] for s in sessions), 1),
     )
-    io.write_json(folder / MANIFEST_FILE, manifest)
+    output.write_json(folder / MANIFEST_FILE, manifest)
     return manifest
 
 
@@ -814,7 +815,7 @@ def read_manifest(name: str, suites_dir: pathlib.Path = SUITES_DIR) -> tuple[pat
         scene_file = folder / entry["file"]
         if not scene_file.is_file():
             raise SuiteFileError(f"--suite {name}: scene file {scene_file} missing")
-        if io.sha256_file(scene_file) != entry["sha256"]:
+        if output.sha256_file(scene_file) != entry["sha256"]:
             raise SuiteFileError(f"--suite {name}: {scene_file} differs from its manifest sha256")
     return folder, manifest
 

@@ -8,8 +8,9 @@ import pathlib
 
 import numpy as np
 
+from gsnbv_jax.files import loader, output
 from gsnbv_jax.planners import base
-from gsnbv_jax.study import io, loader, metrics, records
+from gsnbv_jax.study import metrics, records
 from gsnbv_jax.study.spec import SweepSpec, owner_of, value_label, with_unit
 from gsnbv_jax.study.timing import STAGES
 
@@ -460,15 +461,15 @@ def write_tables(out_dir: pathlib.Path) -> None:
         text = text.replace(
             "\n\n", f"\n\nSettings that differ from the defaults: {settings}.\n\n", 1
         )
-    io.atomic_write_text(out_dir / "table3.md", text)
-    io.atomic_write_text(out_dir / "table2.md", table2(manifest))
+    output.atomic_write_text(out_dir / "table3.md", text)
+    output.atomic_write_text(out_dir / "table2.md", table2(manifest))
     if loader.present(out_dir / "views.csv"):
         views = records.read_views(out_dir / "views.csv")
-        io.atomic_write_text(out_dir / "detection.md", detection_table(views, manifest))
+        output.atomic_write_text(out_dir / "detection.md", detection_table(views, manifest))
     if rows and "stratum" in rows[0]:
         suite = manifest.get("suite") or {}
         text = suite_table(rows, suite.get("strata") or None, suite.get("tracks") or None)
-        io.atomic_write_text(out_dir / "suite_table.md", text)
+        output.atomic_write_text(out_dir / "suite_table.md", text)
 
 
 def detection_table(views: list[dict], manifest: dict | None = None) -> str:
@@ -526,9 +527,9 @@ VERDICT_FIELDS = (
 def write_sweep_tables(spec: SweepSpec, out_dir: pathlib.Path, trial_rows: list[dict]) -> None:
     """points.csv and summary.md of a sweep folder, from its trial rows."""
     points = point_rows(spec, trial_rows)
-    io.atomic_write_text(out_dir / "points.csv", records.csv_text(points, point_fields(spec)))
+    output.atomic_write_text(out_dir / "points.csv", records.csv_text(points, point_fields(spec)))
     text = summary_markdown(spec, points) + ranking_by_setting(spec, trial_rows)
-    io.atomic_write_text(out_dir / "summary.md", text)
+    output.atomic_write_text(out_dir / "summary.md", text)
 
 
 def point_rows(spec: SweepSpec, trial_rows: list[dict]) -> list[dict]:

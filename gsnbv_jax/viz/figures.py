@@ -6,8 +6,9 @@ import pathlib
 
 import numpy as np
 
+from gsnbv_jax.files import loader
 from gsnbv_jax.geometry import quat_to_mat
-from gsnbv_jax.study import loader, metrics, records
+from gsnbv_jax.study import metrics, records
 from gsnbv_jax.viz.rgb import render_rgb, shared_renderers
 from gsnbv_jax.viz.style import planner_colour, planner_title, pyplot, save_figure
 

@@ -15,7 +15,8 @@ import os
 import pathlib
 from collections.abc import Iterable
 
-from gsnbv_jax.study import io, loader, records, scene_stats, single, spec
+from gsnbv_jax.files import loader, output
+from gsnbv_jax.study import records, scene_stats, single, spec
 
 INDEX_FILE = "index.html"
 COMPARE_FILE = "index.html"
@@ -295,8 +296,8 @@ def _old_names_note(folder: pathlib.Path) -> str:
 
 
 def run_page(folder: pathlib.Path) -> str:
-    meta = io.read_json(folder / single.RUN_FILE)
-    row = io.read_json(folder / single.TRIAL_FILE)
+    meta = output.read_json(folder / single.RUN_FILE)
+    row = output.read_json(folder / single.TRIAL_FILE)
     views = records.read_views(folder / single.VIEWS_CSV)
     body = ["<h2>Trial (trial.json)</h2>", key_values(row)]
     if (folder / "top_down.png").is_file():
@@ -327,9 +328,9 @@ def run_page(folder: pathlib.Path) -> str:
 
 
 def scene_page(folder: pathlib.Path) -> str:
-    meta = io.read_json(folder / scene_stats.SCENE_FILE)
+    meta = output.read_json(folder / scene_stats.SCENE_FILE)
     stats_path = folder / scene_stats.STATS_FILE
-    stats = io.read_json(stats_path) if stats_path.is_file() else {}
+    stats = output.read_json(stats_path) if stats_path.is_file() else {}
     notes = stats.pop("fields", None) or scene_stats.FIELDS
     body = ["<h2>Statistics (stats.json)</h2>", key_values(stats, notes=notes)]
     images = _pngs(folder, ("overlay.png", "rgb.png", "labels.png", "depth_preview.png"))
@@ -368,13 +369,13 @@ def folder_page(folder: pathlib.Path) -> str:
         return scene_page(folder)
     if (folder / "manifest.json").is_file():
         return study_page(folder, loader.load_json(folder / "manifest.json", records.MANIFEST))
-    raise io.OutputError(f"{folder}: not a run, scene, study or sweep folder")
+    raise output.OutputError(f"{folder}: not a run, scene, study or sweep folder")
 
 
 def write_index(folder: pathlib.Path) -> str:
     """Write ``folder/index.html``; returns its name."""
     folder = pathlib.Path(folder)
-    io.atomic_write_text(folder / INDEX_FILE, folder_page(folder))
+    output.atomic_write_text(folder / INDEX_FILE, folder_page(folder))
     return INDEX_FILE
 
 
@@ -385,10 +386,10 @@ KEY_COLUMNS = ("scene", "planner")
 def _table3(folder: pathlib.Path) -> tuple[list[str], list[list[str]]]:
     path = folder / "table3.md"
     if not path.is_file():
-        raise io.OutputError(f"{folder}: no table3.md (not a study folder?)")
+        raise output.OutputError(f"{folder}: no table3.md (not a study folder?)")
     tables = markdown_tables(path.read_text())
     if not tables:
-        raise io.OutputError(f"{path}: no table in it")
+        raise output.OutputError(f"{path}: no table in it")
     return tables[0]
 
 
@@ -481,5 +482,5 @@ def write_compare(a: pathlib.Path, b: pathlib.Path, out_dir: pathlib.Path) -> pa
     a, b, out_dir = pathlib.Path(a), pathlib.Path(b), pathlib.Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     path = out_dir / COMPARE_FILE
-    io.atomic_write_text(path, compare_page(a, b, out_dir))
+    output.atomic_write_text(path, compare_page(a, b, out_dir))
     return path

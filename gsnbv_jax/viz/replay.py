@@ -25,9 +25,10 @@ import numpy as np
 from PIL import Image
 
 from gsnbv_jax import geometry
+from gsnbv_jax.files import output
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim.arm.model import ARM_XML, N_JOINTS
-from gsnbv_jax.study import io, single
+from gsnbv_jax.study import single
 from gsnbv_jax.viz.run import obstacles_seen, view_image
 from gsnbv_jax.viz.style import planner_title, pyplot
 from gsnbv_jax.viz.topdown import top_down
@@ -122,7 +123,7 @@ def qpos_of(model: mujoco.MjModel, q) -> np.ndarray:
 def write_path_xml(record: single.RunRecord, loaded, out: pathlib.Path) -> None:
     spec = path_spec(record, loaded)
     spec.compile()
-    io.atomic_write_text(out, spec.to_xml())
+    output.atomic_write_text(out, spec.to_xml())
 
 
 def _figure_rgb(fig) -> np.ndarray:
@@ -171,7 +172,7 @@ def write_gif(frames: list[np.ndarray], out: pathlib.Path) -> None:
     images[0].save(
         buf, format="GIF", save_all=True, append_images=images[1:], duration=FRAME_MS, loop=0
     )
-    io.atomic_write_bytes(out, buf.getvalue())
+    output.atomic_write_bytes(out, buf.getvalue())
 
 
 def write_replay(run_dir: pathlib.Path) -> list[str]:

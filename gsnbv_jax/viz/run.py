@@ -17,9 +17,10 @@ import cv2
 import jax.numpy as jnp
 import numpy as np
 
+from gsnbv_jax.files import output
 from gsnbv_jax.perception.scores import ObstacleBuffer
 from gsnbv_jax.planners import base
-from gsnbv_jax.study import io, single
+from gsnbv_jax.study import single
 from gsnbv_jax.viz.rgb import render_rgb
 from gsnbv_jax.viz.style import overlay_contour_ring, planner_title, pyplot, save_figure
 from gsnbv_jax.viz.topdown import top_down
@@ -99,7 +100,7 @@ def write_run_figures(run_dir: pathlib.Path) -> list[str]:
     loaded = single.load_recorded_scene(record.meta)
     written = []
     for i, k in enumerate(record.images["view"]):
-        io.write_png(run_dir / view_file(k), view_image(record, loaded.model, i))
+        output.write_png(run_dir / view_file(k), view_image(record, loaded.model, i))
         written.append(view_file(k))
     top_down_figure(record, loaded.scene, run_dir / TOP_DOWN_FILE)
     written.append(TOP_DOWN_FILE)

@@ -17,7 +17,8 @@ import pathlib
 import cv2
 import numpy as np
 
-from gsnbv_jax.study import io, scene_stats, single
+from gsnbv_jax.files import output
+from gsnbv_jax.study import scene_stats, single
 from gsnbv_jax.viz.rgb import render_rgb
 from gsnbv_jax.viz.style import CONTOUR_RGB, RING_RGB, pyplot, save_figure
 
@@ -140,17 +141,17 @@ def write_scene_figures(out_dir: pathlib.Path) -> list[str]:
     out_dir = pathlib.Path(out_dir)
     for name in (scene_stats.SCENE_FILE, scene_stats.ARRAYS_FILE):
         if not (out_dir / name).is_file():
-            raise io.OutputError(f"{out_dir}: no {name} (not a `gsnbv scene` folder?)")
-    meta = io.read_json(out_dir / scene_stats.SCENE_FILE)
+            raise output.OutputError(f"{out_dir}: no {name} (not a `gsnbv scene` folder?)")
+    meta = output.read_json(out_dir / scene_stats.SCENE_FILE)
     stats_path = out_dir / scene_stats.STATS_FILE
-    stats = io.read_json(stats_path) if stats_path.is_file() else {}
+    stats = output.read_json(stats_path) if stats_path.is_file() else {}
     with np.load(out_dir / scene_stats.ARRAYS_FILE) as npz:
         arrays = {name: npz[name] for name in npz.files}
     depth, labels = arrays["depth"], arrays["labels"]
     loaded = single.load_recorded_scene(meta)
-    io.write_png(out_dir / "depth.png", depth_png(depth))
+    output.write_png(out_dir / "depth.png", depth_png(depth))
     depth_preview(depth, out_dir / "depth_preview.png", f"{meta['scene']}: initial view z-depth")
-    io.write_png(out_dir / "labels.png", labels_image(labels, arrays.get("geom")))
+    output.write_png(out_dir / "labels.png", labels_image(labels, arrays.get("geom")))
     rgb = render_rgb(
         loaded.model,
         np.asarray(meta["camera_position"]),
@@ -158,6 +159,6 @@ def write_scene_figures(out_dir: pathlib.Path) -> list[str]:
         int(meta["image_size"]),
         float(meta["focal_px"]),
     )
-    io.write_png(out_dir / "rgb.png", rgb)
-    io.write_png(out_dir / "overlay.png", overlay_image(rgb, arrays, stats, meta))
+    output.write_png(out_dir / "rgb.png", rgb)
+    output.write_png(out_dir / "overlay.png", overlay_image(rgb, arrays, stats, meta))
     return list(FIGURES)

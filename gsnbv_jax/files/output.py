@@ -22,7 +22,7 @@ import mujoco
 import numpy as np
 
 from gsnbv_jax import backend
-from gsnbv_jax.study import loader
+from gsnbv_jax.files import loader
 
 
 def _file_mode() -> int:
@@ -208,7 +208,7 @@ def csv_text(rows: list[dict], fields: tuple[str, ...]) -> str:
     return buf.getvalue()
 
 
-# Reading is the loader's (study/loader.py): every results file is checked on read.
+# Reading is the loader's (files/loader.py): every results file is checked on read.
 renamed_columns = loader.renamed_columns
 
 
