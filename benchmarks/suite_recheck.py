@@ -61,7 +61,8 @@ def main() -> None:
     _, manifest = suite_mod.read_manifest(args.name)
     the_suite, _ = suite_mod.load(args.name)
     if args.ring_points:
-        the_suite = dataclasses.replace(the_suite, ring_points=args.ring_points)
+        ring = the_suite.ring._replace(points=args.ring_points)
+        the_suite = dataclasses.replace(the_suite, ring=ring)
     out_dir = output.prepare_out_dir(args.out)
     arm = arm_mod.load_arm()
     rows = []

@@ -38,6 +38,7 @@ from gsnbv_jax.study import (  # noqa: E402
     spec,
     workers,
 )
+from gsnbv_jax.study import oracle as oracle_mod  # noqa: E402
 from gsnbv_jax.study import run as run_mod  # noqa: E402
 from gsnbv_jax.study import suite as suite_mod  # noqa: E402
 from gsnbv_jax.viz import figures, html  # noqa: E402
@@ -185,11 +186,11 @@ def scene(
         else "the renderer and the perception"
     )
     print(f"compiling {what} for {loaded.name} ({preset} preset): {COMPILE_NOTE} ...", flush=True)
+    ring = oracle_mod.TRUE_RING  # a scene's oracle is on the true picking ring (SPEC §8)
     if not oracle_on:
-        ring = config.preset_static(preset).ring_points
         print(
-            f"the ring oracle is off ({ring} ring views, "
-            f"{estimate.oracle_estimate(preset, ring)}); --oracle computes it",
+            f"the ring oracle is off ({ring.points} ring views, "
+            f"{estimate.oracle_estimate(preset, ring.points)}); --oracle computes it",
             flush=True,
         )
     bar = _OracleBar(preset)
@@ -204,6 +205,7 @@ def scene(
             oracle_on,
             on_reachable=bar.start,
             progress=bar.update,
+            ring=ring,
         )
     finally:
         bar.close()

@@ -16,7 +16,7 @@ from gsnbv_jax import config, geometry
 from gsnbv_jax.perception import detector
 from gsnbv_jax.sim import canopy, scene
 from gsnbv_jax.sim.builder import fruit_axis_vector, layout_to_mjcf, peduncle_tip_world
-from gsnbv_jax.study import canopy_stats, scene_stats
+from gsnbv_jax.study import canopy_stats, oracle, scene_stats
 
 SEEDS = (0, 1, 2, 3)
 CFG = canopy.CanopyConfig()
@@ -138,7 +138,7 @@ def test_culled_views_equal_full_views(loaded):
     static, params = cfg.static, cfg.params.replace(noise_on=0.0)
     ls = loaded[SEEDS[1]]
     s = ls.scene
-    eyes = canopy_stats.ring_eyes(s, static, params)
+    eyes = canopy_stats.ring_eyes(s, oracle.TRUE_RING)
     culled = canopy_stats.cull_for_views(s, eyes)
     n_full = int(np.sum(np.asarray(s.geom_type) >= 0))
     n_culled = int(np.sum(np.asarray(culled.geom_type) >= 0))

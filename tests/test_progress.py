@@ -213,8 +213,8 @@ def test_gsnbv_scene_runs_the_ring_oracle_only_at_quick_or_asked(
     monkeypatch.setenv("JAX_COMPILATION_CACHE_DIR", str(tmp_path / "cache"))
     seen = {}
 
-    def record(loaded, path, out_dir, preset, command, oracle_on, on_reachable, progress):
-        seen["oracle"] = oracle_on
+    def record(loaded, path, out_dir, preset, command, oracle_on, on_reachable, progress, ring):
+        seen["oracle"], seen["ring"] = oracle_on, ring
         if oracle_on:
             on_reachable(16)
             progress(16)
@@ -226,6 +226,7 @@ def test_gsnbv_scene_runs_the_ring_oracle_only_at_quick_or_asked(
     cli.main(["scene", *argv, "--out", str(tmp_path / "o")])
     said = capsys.readouterr().out
     assert seen["oracle"] is oracle_on
+    assert seen["ring"] == (0.21, 440)  # the true picking ring, whatever the preset
     if oracle_on:
         assert "ring oracle: 16 reachable views to render and score" in said
     else:

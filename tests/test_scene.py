@@ -125,7 +125,7 @@ def test_paper_oracle_meets_spec(paper_scenes, preset):
     views = {}
     for group in (1, 2):
         s = paper_scenes[group].scene
-        result = oracle.ring_oracle(s, arm.load_arm(), cfg.static, cfg.params)
+        result = oracle.ring_oracle(s, arm.load_arm(), cfg.static, cfg.params, oracle.TRUE_RING)
         views[group] = result.theta_deg[result.pickable]
     assert len(views[1]) >= 10 and len(views[2]) >= 5
     board_arc = (views[1] >= 128.0) & (views[1] <= 185.0)

@@ -125,16 +125,9 @@ def initial_view_stats(scene: Scene, static, params, min_capacity: int = 0) -> d
     }
 
 
-def ring_eyes(
-    scene: Scene, static, params=None, ring_radius: float = oracle.TRUE_RING_RADIUS_M
-) -> np.ndarray:
-    """Every true-ring point (the oracle's targets; achieved poses lie within 1 mm).
-    ``params`` is unused (kept for callers that pass it)."""
-    n = static.ring_points
-    theta = jnp.arange(n, dtype=jnp.float32) * (2 * jnp.pi / n)
-    return np.asarray(
-        geometry.ring_points(scene.fruit_position, scene.fruit_axis, ring_radius, theta)
-    )
+def ring_eyes(scene: Scene, ring: oracle.OracleRing) -> np.ndarray:
+    """Every point of ``ring`` (the oracle's targets; achieved poses lie within 1 mm)."""
+    return np.asarray(oracle.ring_targets(scene, ring)[1])
 
 
 def culled_ring_oracle(
@@ -142,44 +135,43 @@ def culled_ring_oracle(
     arm,
     static,
     params,
-    ring_radius: float = oracle.TRUE_RING_RADIUS_M,
+    ring: oracle.OracleRing,
     min_capacity: int = 0,
 ) -> oracle.OracleResult:
     """``oracle.ring_oracle`` on the scene culled to the ring views (same result)."""
-    eyes = ring_eyes(scene, static, ring_radius=ring_radius)
+    eyes = ring_eyes(scene, ring)
     culled = cull_for_views(scene, eyes, margin=CULL_MARGIN_M + 0.005, min_capacity=min_capacity)
-    return oracle.ring_oracle(culled, arm, static, params, ring_radius=ring_radius)
+    return oracle.ring_oracle(culled, arm, static, params, ring)
 
 
-def shared_preset(preset_name: str, **static_changes):
+def shared_preset(preset_name: str):
     """(static, params) of a preset with the shared knobs only: scene statistics read no
-    planner's knobs, so they need no planner (``config.preset_static``, ``config.Params``)."""
-    return config.preset_static(preset_name, **static_changes), config.Params()
+    planner's knobs, so they need no planner (``config.preset_static``, ``config.Params``).
+    The oracle's ring is no part of it (``oracle.OracleRing``, passed on its own)."""
+    return config.preset_static(preset_name), config.Params()
 
 
 def canopy_scene_stats(
     loaded: LoadedScene,
     preset_name: str = "quick",
     arm=None,
-    ring_points: int | None = None,
-    ring_radius: float = oracle.TRUE_RING_RADIUS_M,
+    *,
+    ring: oracle.OracleRing,
     result_out: list | None = None,
     min_capacity: int = 0,
 ) -> dict:
     """Initial-view pickable, unoccluded rate and visible fraction, and the oracle's
-    pickable fraction of the reachable true ring (the hard suite's stratum).
+    pickable fraction of the reachable ``ring`` (the hard suite's stratum).
 
-    ``ring_points`` overrides the preset's count of ring points; ``result_out``, when
-    given, receives the ``OracleResult`` (for the best view's pose); ``min_capacity``
-    pads the culled scenes to one shape (``cull_for_views``)."""
-    changes = {} if ring_points is None else {"ring_points": ring_points}
-    static, params = shared_preset(preset_name, **changes)
+    ``result_out``, when given, receives the ``OracleResult`` (for the best view's pose);
+    ``min_capacity`` pads the culled scenes to one shape (``cull_for_views``)."""
+    static, params = shared_preset(preset_name)
     scene = loaded.scene
     if arm is None:
         arm = arm_mod.load_arm(base=tuple(float(v) for v in np.asarray(scene.arm_base)))
     stats = {"scene": loaded.name, "preset": preset_name, "image_size": static.image_size}
     stats.update(initial_view_stats(scene, static, params, min_capacity))
-    result = culled_ring_oracle(scene, arm, static, params, ring_radius, min_capacity)
+    result = culled_ring_oracle(scene, arm, static, params, ring, min_capacity)
     if result_out is not None:
         result_out.append(result)
     stats.update(oracle_summary(result))
@@ -227,8 +219,9 @@ def _initial_ok(stats: dict, targets=DENSE_TARGETS) -> bool:
 
 
 def dense_paper_stats(seed: int, preset_name: str = "quick", arm=None, initial_only=False):
-    """Both groups' scene statistics for one dense-paper seed: {group: stats}; with
-    ``initial_only`` just the initial view (the cheap first filter)."""
+    """Both groups' scene statistics for one dense-paper seed: {group: stats}, the oracle
+    on the true picking ring (``oracle.TRUE_RING``); with ``initial_only`` just the
+    initial view (the cheap first filter)."""
     static, params = shared_preset(preset_name)
     out = {}
     for group in (1, 2):
@@ -239,7 +232,7 @@ def dense_paper_stats(seed: int, preset_name: str = "quick", arm=None, initial_o
             if not _initial_ok(out[group]):
                 break  # Group 1 fails: Group 2 (the same canopy) need not be rendered
         else:
-            out[group] = canopy_scene_stats(loaded, preset_name, arm)
+            out[group] = canopy_scene_stats(loaded, preset_name, arm, ring=oracle.TRUE_RING)
     return out
 
 

@@ -1,8 +1,8 @@
 """Scene families: generated layouts kept only where the oracle finds a pickable view.
 
 A layout (``sim.family``) becomes a scene file here, is scored by the ring oracle
-(``oracle``) and is kept with its best view (for regret); scene statistics decide,
-never a planner.
+(``oracle``, on ``FAMILY_RING``) and is kept with its best view (for regret); scene
+statistics decide, never a planner.
 """
 
 from __future__ import annotations
@@ -16,11 +16,13 @@ import numpy as np
 
 from gsnbv_jax import geometry
 from gsnbv_jax.files import loader, output
-from gsnbv_jax.planners import base
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import family, scene
 from gsnbv_jax.sim.builder import layout_to_mjcf
-from gsnbv_jax.study import oracle
+from gsnbv_jax.study import canopy_stats, oracle
+
+# A family is judged on the true picking ring (SPEC §8), whatever a planner's ring.
+FAMILY_RING = oracle.TRUE_RING
 
 
 @dataclasses.dataclass(frozen=True)
@@ -35,18 +37,16 @@ class FamilyScene:
 
 
 def keep_solvable(
-    layouts, static, params, progress=None, want: int | None = None
+    layouts, static, params, ring: oracle.OracleRing, progress=None, want: int | None = None
 ) -> list[FamilyScene]:
-    """Run the oracle on each layout (any iterable); keep those with an oracle view, with
-    their best view; stop once ``want`` are kept."""
+    """Run the oracle on ``ring`` on each layout (any iterable); keep those with an oracle
+    view, with their best view; stop once ``want`` are kept."""
     arm = arm_mod.load_arm()
     kept = []
     for name, layout in layouts:
         xml = layout_to_mjcf(layout, name=name)
         loaded = scene.load_scene_xml(xml, name)
-        result = oracle.ring_oracle(
-            loaded.scene, arm, static, params, ring_radius=float(params.gsnbv.ring_radius)
-        )
+        result = oracle.ring_oracle(loaded.scene, arm, static, params, ring)
         best = result.best
         if progress is not None:
             progress(name, int(result.pickable.sum()))
@@ -84,7 +84,7 @@ def write_family(
     family``).
     """
 
-    cfg = base.preset(preset)
+    static, params = canopy_stats.shared_preset(preset)
     folder = output.prepare_out_dir(folder)
     generated = 0
 
@@ -99,7 +99,7 @@ def write_family(
     limit = 4 * count + 10 if until_kept else count  # a family this unsolvable is a
     layouts = itertools.islice(family.family_layouts(seed), limit)  # generator problem
     kept = keep_solvable(
-        layouts, cfg.static, cfg.params, progress, want=count if until_kept else None
+        layouts, static, params, FAMILY_RING, progress, want=count if until_kept else None
     )
     if until_kept and len(kept) < count:
         raise RuntimeError(

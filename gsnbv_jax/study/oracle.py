@@ -3,7 +3,8 @@
 With noise off and the true fruit pose, each ring point (camera looking at the
 fruit centre) is solved by IK, rendered at the achieved pose (FK of IK) and
 perceived; a point is an oracle view if it is reachable and pickable. The best
-oracle view has the highest s_pick.
+oracle view has the highest s_pick. Which ring is scored is the caller's scene-level
+policy (``OracleRing``; ``TRUE_RING`` is SPEC's), never a planner's knob.
 """
 
 from __future__ import annotations
@@ -23,9 +24,32 @@ from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import render
 from gsnbv_jax.types import Pose, Scene
 
-# The true picking ring (SPEC §5, §8): GS-NBV's 0.21 m ring around the true fruit.
-# Callers that study another ring pass ``ring_radius``; the oracle reads no planner knob.
-TRUE_RING_RADIUS_M = 0.21
+
+class OracleRing(NamedTuple):
+    """The ring the oracle scores: ``points`` evenly spaced azimuths on the circle of
+    ``radius_m`` about the true fruit, normal to its true axis (``geometry.ring_points``).
+
+    A scene-level policy, passed to every oracle call: a suite file's ``[statistics]``
+    ``ring_radius`` and ``ring_points`` fill it; the defaults are the true picking ring
+    of SPEC §5, §8 (0.21 m, 440 points: round(2 pi 0.21 / 0.003), one a 3 mm voxel). It
+    is not read from a planner's knobs or from ``StaticConfig``, so a planner's own ring
+    may change without moving the oracle.
+    """
+
+    radius_m: float = 0.21
+    points: int = 440
+
+
+TRUE_RING = OracleRing()  # the true picking ring (SPEC §5, §8)
+
+
+def ring_targets(scene: Scene, ring: OracleRing) -> tuple[jax.Array, jax.Array]:
+    """(theta (N,) rad, points (N, 3)): the ring's azimuths k 2 pi / N and its points about
+    the scene's true fruit (float32)."""
+    n = ring.points
+    theta = jnp.arange(n, dtype=jnp.float32) * (2 * jnp.pi / n)
+    points = geometry.ring_points(scene.fruit_position, scene.fruit_axis, ring.radius_m, theta)
+    return theta, points
 
 
 def oracle_batch() -> int:
@@ -81,21 +105,21 @@ def ring_oracle(
     arm: arm_mod.Arm,
     static: StaticConfig,
     params: Params,
+    ring: OracleRing,
     progress=None,
-    ring_radius: float = TRUE_RING_RADIUS_M,
     on_reachable=None,
 ) -> OracleResult:
-    """Evaluate every true-ring point (host loop over batches of ``oracle_batch()`` views).
+    """Evaluate every point of ``ring`` (host loop over batches of ``oracle_batch()`` views).
 
-    ``static.ring_points`` points on the ring of ``ring_radius`` m around the true fruit;
-    ``params`` needs only the shared knobs (``config.Params()``): no planner group.
+    ``ring.points`` points on the ring of ``ring.radius_m`` m around the true fruit;
+    ``static`` and ``params`` are a preset's shared part (``config.preset_static``,
+    ``config.Params()``): no planner group, and ``static.ring_points`` is not read.
     ``on_reachable(n)`` learns how many views will be rendered (once the IK is done),
     ``progress(k)`` of every ``k`` views just scored.
     """
     params = params.replace(noise_on=0.0)
-    n = static.ring_points
-    theta = jnp.arange(n, dtype=jnp.float32) * (2 * jnp.pi / n)
-    points = geometry.ring_points(scene.fruit_position, scene.fruit_axis, ring_radius, theta)
+    n = ring.points
+    theta, points = ring_targets(scene, ring)
     axes = geometry.normalize(scene.fruit_position[None] - points)
     start = _solve_ik(
         arm,

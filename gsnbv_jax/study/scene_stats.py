@@ -130,12 +130,19 @@ def geom_ids(scene: Scene, pose, static, params) -> np.ndarray:
     return jnp.where((geom < 0) | (depth > params.far), -1, geom).astype(jnp.int32)
 
 
-def oracle_stats(loaded: LoadedScene, static, params, on_reachable=None, progress=None):
-    """The ring oracle's entries of stats.json and its rows of oracle_views.csv;
+def oracle_stats(
+    loaded: LoadedScene,
+    static,
+    params,
+    ring: oracle.OracleRing,
+    on_reachable=None,
+    progress=None,
+):
+    """The oracle's entries of stats.json and its rows of oracle_views.csv, on ``ring``;
     ``on_reachable``/``progress``: ``oracle.ring_oracle``'s."""
     arm = arm_mod.load_arm(base=tuple(float(v) for v in np.asarray(loaded.scene.arm_base)))
     result = oracle.ring_oracle(
-        loaded.scene, arm, static, params, progress=progress, on_reachable=on_reachable
+        loaded.scene, arm, static, params, ring, progress=progress, on_reachable=on_reachable
     )
     theta, best = result.theta_deg, result.best
     stats = {
@@ -162,10 +169,16 @@ def oracle_stats(loaded: LoadedScene, static, params, on_reachable=None, progres
 
 
 def scene_record(
-    loaded: LoadedScene, preset_name: str, oracle_on: bool = True, on_reachable=None, progress=None
+    loaded: LoadedScene,
+    preset_name: str,
+    oracle_on: bool = True,
+    on_reachable=None,
+    progress=None,
+    *,
+    ring: oracle.OracleRing,
 ) -> tuple[dict, dict[str, np.ndarray]]:
-    """The initial view's statistics and arrays, noise off, plus the ring oracle (SPEC §1,
-    §8) where ``oracle_on``: (stats, arrays), arrays the (H, W) ``depth`` (float32),
+    """The initial view's statistics and arrays, noise off, plus the oracle on ``ring``
+    (SPEC §1, §8) where ``oracle_on``: (stats, arrays), arrays the (H, W) ``depth`` (float32),
     ``labels`` (uint8), ``geom`` (int32, -1 = no return) and bool ``contour``, ``ring``,
     ``occluding`` (the ring pixels nearer than the fruit front + occlusion offset), and
     stats["oracle_views"] every ring view (popped into oracle_views.csv by
@@ -186,9 +199,9 @@ def scene_record(
     near = np.where(valid, depth, np.inf) < float(seen.d_fmin) + float(params.occlusion_offset)
     occluding = np.asarray(seen.ring) & valid & near
     if oracle_on:
-        ring, views = oracle_stats(loaded, static, params, on_reachable, progress)
+        entries, views = oracle_stats(loaded, static, params, ring, on_reachable, progress)
     else:
-        ring, views = dict.fromkeys(ORACLE_KEYS), []
+        entries, views = dict.fromkeys(ORACLE_KEYS), []
     stats = {
         "scene": loaded.name,
         "preset": preset_name,
@@ -204,7 +217,7 @@ def scene_record(
         "fruit_position_m": [round(float(v), 4) for v in np.asarray(seen.fruit_position_new)],
         "fruit_axis": [round(float(v), 4) for v in np.asarray(seen.fruit_axis_new)],
         "oracle": oracle_on,
-        **ring,
+        **entries,
         "fields": FIELDS,
         "oracle_views": views,
     }
@@ -228,11 +241,13 @@ def write_scene_record(
     oracle_on: bool = True,
     on_reachable=None,
     progress=None,
+    *,
+    ring: oracle.OracleRing,
 ) -> dict:
     """``gsnbv scene``'s computation: stats.json, scene.npz (the arrays) and scene.json
-    (the scene file, its sha256, the camera; what ``viz.scene`` needs) and, with the ring
-    oracle (``oracle_on``), oracle_views.csv. Returns the stats."""
-    stats, arrays = scene_record(loaded, preset_name, oracle_on, on_reachable, progress)
+    (the scene file, its sha256, the camera; what ``viz.scene`` needs) and, with the
+    oracle on ``ring`` (``oracle_on``), oracle_views.csv. Returns the stats."""
+    stats, arrays = scene_record(loaded, preset_name, oracle_on, on_reachable, progress, ring=ring)
     oracle_views = stats.pop("oracle_views")
     static, params = config.preset_static(preset_name), config.Params()
     pose = loaded.scene.initial_pose

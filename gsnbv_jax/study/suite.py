@@ -31,7 +31,7 @@ from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import canopy
 from gsnbv_jax.sim.builder import layout_to_mjcf
 from gsnbv_jax.sim.scene import load_scene_xml
-from gsnbv_jax.study import canopy_stats
+from gsnbv_jax.study import canopy_stats, oracle
 
 # The suites that come with the package: a checkout's top-level suites/ (beside
 # gsnbv_jax/). A name is looked up in --suites-dir first, then there, so that
@@ -106,8 +106,7 @@ class Suite:
     first_seed: int
     max_seeds: int
     preset: str
-    ring_points: int
-    ring_radius: float
+    ring: oracle.OracleRing  # the oracle's ring: [statistics] ring_radius, ring_points
     initial_view_pickable: bool  # False: a scene whose initial view is pickable is skipped
     min_oracle_pickable: int
     tracks: tuple[Track, ...]
@@ -250,8 +249,7 @@ def parse(text: str, source: str = "<suite>") -> Suite:
         first_seed=first,
         max_seeds=max_seeds,
         preset=preset,
-        ring_points=ring_points,
-        ring_radius=ring_radius,
+        ring=oracle.OracleRing(radius_m=ring_radius, points=ring_points),
         initial_view_pickable=pickable,
         min_oracle_pickable=min_picks,
         tracks=tracks,
@@ -512,7 +510,7 @@ def scene_statistics(suite: Suite, seed: int, arm, counts: dict | None = None) -
     pad = culled_min_capacity(suite)
     stats: dict = {"preset": suite.preset}
     for preset in suite.initial_presets or (suite.preset,):
-        static, params = canopy_stats.shared_preset(preset, ring_points=suite.ring_points)
+        static, params = canopy_stats.shared_preset(preset)
         initial = canopy_stats.initial_view_stats(loaded.scene, static, params, pad)
         if preset == suite.preset:
             stats.update(initial)
@@ -524,10 +522,8 @@ def scene_statistics(suite: Suite, seed: int, arm, counts: dict | None = None) -
         stats["track"] = suite.track_of(initial_at(stats, suite.track_preset, suite)).name
     if counts is not None and track_full(stats.get("track", ""), suite, counts):
         return stats
-    static, params = canopy_stats.shared_preset(suite.preset, ring_points=suite.ring_points)
-    result = canopy_stats.culled_ring_oracle(
-        loaded.scene, arm, static, params, suite.ring_radius, pad
-    )
+    static, params = canopy_stats.shared_preset(suite.preset)
+    result = canopy_stats.culled_ring_oracle(loaded.scene, arm, static, params, suite.ring, pad)
     stats.update(canopy_stats.oracle_summary(result, with_pose=True))
     return stats
 
@@ -537,9 +533,9 @@ def study_oracle(suite: Suite, seed: int, arm) -> dict:
     oracle that regret is measured against at the study's fidelity. Selection never
     reads it."""
     loaded = load_scene_xml(scene_xml(suite, seed, f"seed{seed}"), f"seed{seed}")
-    static, params = canopy_stats.shared_preset(suite.study_preset, ring_points=suite.ring_points)
+    static, params = canopy_stats.shared_preset(suite.study_preset)
     result = canopy_stats.culled_ring_oracle(
-        loaded.scene, arm, static, params, suite.ring_radius, culled_min_capacity(suite)
+        loaded.scene, arm, static, params, suite.ring, culled_min_capacity(suite)
     )
     return {"preset": suite.study_preset, **canopy_stats.oracle_summary(result, with_pose=True)}
 
@@ -694,8 +690,8 @@ def write_manifest(suite: Suite, folder: pathlib.Path, records, command: str, co
         generator_version=suite.generator_version,
         canopy_config=dataclasses.asdict(suite.canopy_config),
         preset=suite.preset,
-        ring_points=suite.ring_points,
-        ring_radius=suite.ring_radius,
+        ring_points=suite.ring.points,
+        ring_radius=suite.ring.radius_m,
         complete=complete,
         strata={s.name: {"lo": s.lo, "hi": s.hi, "count": s.count} for s in suite.strata}
         if not suite.tracks[0].name
