@@ -23,9 +23,9 @@ import time
 
 import jax
 
+from gsnbv_jax.curation import suite as suite_mod
 from gsnbv_jax.files import output
 from gsnbv_jax.sim import arm as arm_mod
-from gsnbv_jax.study import suite as suite_mod
 
 
 def chosen(manifest: dict, per_stratum: int, last: bool) -> list[dict]:

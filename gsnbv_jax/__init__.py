@@ -6,6 +6,9 @@ The package is cut by the stage of the loop it runs (imports only run down):
   fruit pose; ``mapping``: the voxel map, walks, line of sight, GNBV's march;
 * ``planners``: the registry and GS-NBV, GNBV, SC-NBVP; ``trial`` / ``runner``: one
   trial as a ``while_loop`` and the one ``jit(vmap)`` entry point;
+* ``curation``: the scenes a study runs on (suites, families, scene statistics, the
+  ring oracle), chosen by scene statistics only; ``files``: results files' reader
+  and writers;
 * ``study``: specs, the driver, records and metrics; ``viz``: figures from files.
 
 ``import gsnbv_jax as gj`` gives the short public API below. Names load on first
@@ -43,6 +46,7 @@ PUBLIC = {
     "perception": "gsnbv_jax.perception",
     "mapping": "gsnbv_jax.mapping",
     "planners": "gsnbv_jax.planners",
+    "curation": "gsnbv_jax.curation",
     "study": "gsnbv_jax.study",
     "viz": "gsnbv_jax.viz",
 }

@@ -21,26 +21,17 @@ import typer  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
 from gsnbv_jax import backend, config, runner  # noqa: E402
+from gsnbv_jax.curation import families, scene_stats  # noqa: E402
+from gsnbv_jax.curation import oracle as oracle_mod  # noqa: E402
+from gsnbv_jax.curation import suite as suite_mod  # noqa: E402
 from gsnbv_jax.files import loader, output  # noqa: E402
 from gsnbv_jax.files.output import OutputError  # noqa: E402
 from gsnbv_jax.planners import base  # noqa: E402
 from gsnbv_jax.sim import canopy, paper  # noqa: E402
 from gsnbv_jax.sim import scene as scene_mod  # noqa: E402
 from gsnbv_jax.sim.scene import SceneError  # noqa: E402
-from gsnbv_jax.study import (  # noqa: E402
-    compile_cache,
-    estimate,
-    families,
-    folder,
-    records,
-    scene_stats,
-    single,
-    spec,
-    workers,
-)
-from gsnbv_jax.study import oracle as oracle_mod  # noqa: E402
+from gsnbv_jax.study import compile_cache, estimate, folder, records, single, spec, workers  # noqa: E402
 from gsnbv_jax.study import run as run_mod  # noqa: E402
-from gsnbv_jax.study import suite as suite_mod  # noqa: E402
 from gsnbv_jax.viz import figures, html  # noqa: E402
 from gsnbv_jax.viz import replay as replay_mod  # noqa: E402
 from gsnbv_jax.viz import run as run_figures  # noqa: E402

@@ -13,10 +13,10 @@ import pytest
 from mujoco_reference import c_depth_and_labels
 
 from gsnbv_jax import config, geometry
+from gsnbv_jax.curation import canopy_stats, oracle, scene_stats
 from gsnbv_jax.perception import detector
 from gsnbv_jax.sim import canopy, scene
 from gsnbv_jax.sim.builder import fruit_axis_vector, layout_to_mjcf, peduncle_tip_world
-from gsnbv_jax.study import canopy_stats, oracle, scene_stats
 
 SEEDS = (0, 1, 2, 3)
 CFG = canopy.CanopyConfig()
@@ -182,7 +182,7 @@ def test_dense_paper_record_meets_the_targets():
 
 
 def test_initial_view_stats_equal_the_unculled_view(loaded):
-    """study.canopy_stats.initial_view_stats (culled) against the full scene's numbers."""
+    """curation.canopy_stats.initial_view_stats (culled) against the full scene's numbers."""
     cfg = config.Config(*canopy_stats.shared_preset("quick"))
     static, params = cfg.static, cfg.params.replace(noise_on=0.0)
     s = loaded[SEEDS[0]].scene

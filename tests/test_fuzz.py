@@ -24,8 +24,9 @@ import pytest
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
+from gsnbv_jax.curation import suite
 from gsnbv_jax.sim import scene
-from gsnbv_jax.study import spec, suite
+from gsnbv_jax.study import spec
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 # Hypothesis keeps its caches under .pytest_cache/, as pytest does, not in the cwd (it

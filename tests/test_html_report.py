@@ -15,8 +15,9 @@ import numpy as np
 import pytest
 
 from gsnbv_jax import cli
+from gsnbv_jax.curation import scene_stats
 from gsnbv_jax.files import output
-from gsnbv_jax.study import records, scene_stats
+from gsnbv_jax.study import records
 from gsnbv_jax.viz import html
 
 CHROMIUM = next(

@@ -8,9 +8,9 @@ import numpy as np
 from mujoco_reference import c_depth_and_labels
 
 from gsnbv_jax import camera, geometry
+from gsnbv_jax.curation import scene_stats
 from gsnbv_jax.perception import detector
 from gsnbv_jax.perception import scores as perception
-from gsnbv_jax.study import scene_stats
 from gsnbv_jax.types import AVOCADO
 
 POSITION_TOL_M = 1e-3  # float32 JAX vs float64 C points; the bound

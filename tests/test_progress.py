@@ -18,8 +18,9 @@ import jax
 import pytest
 
 from gsnbv_jax import cli, trial
+from gsnbv_jax.curation import scene_stats
 from gsnbv_jax.planners import base
-from gsnbv_jax.study import compile_cache, estimate, scene_stats, timing, workers
+from gsnbv_jax.study import compile_cache, estimate, timing, workers
 from gsnbv_jax.study import run as run_mod
 from gsnbv_jax.study import spec as spec_mod
 

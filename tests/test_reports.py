@@ -13,9 +13,10 @@ import pytest
 from PIL import Image
 
 from gsnbv_jax import cli, trial
+from gsnbv_jax.curation import oracle, scene_stats
 from gsnbv_jax.perception import scores as perception
 from gsnbv_jax.sim import render
-from gsnbv_jax.study import metrics, oracle, records, scene_stats, single, tables
+from gsnbv_jax.study import metrics, records, single, tables
 from gsnbv_jax.study import spec as sweep_spec
 from gsnbv_jax.viz import figures, replay
 from gsnbv_jax.viz import scene as scene_figures

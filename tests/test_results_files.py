@@ -15,8 +15,9 @@ import shutil
 import pytest
 
 from gsnbv_jax import cli
+from gsnbv_jax.curation import families, suite
 from gsnbv_jax.files import loader
-from gsnbv_jax.study import estimate, families, folder, records, suite
+from gsnbv_jax.study import estimate, folder, records
 from gsnbv_jax.study import run as run_mod
 from gsnbv_jax.study import spec as spec_mod
 

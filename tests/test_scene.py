@@ -92,10 +92,10 @@ def test_family_capacity_too_small_is_refused():
 def _initial_stats(loaded, cfg):
     import jax
 
+    from gsnbv_jax.curation import scene_stats
     from gsnbv_jax.perception import detector
     from gsnbv_jax.perception import scores as perception
     from gsnbv_jax.sim import render
-    from gsnbv_jax.study import scene_stats
 
     params = cfg.params.replace(noise_on=0.0)
     s, pose = loaded.scene, loaded.scene.initial_pose
@@ -118,8 +118,8 @@ def test_paper_initial_view_meets_spec(paper_scenes, preset):
 @pytest.mark.slow
 @pytest.mark.parametrize("preset", ["quick", "paper"])
 def test_paper_oracle_meets_spec(paper_scenes, preset):
+    from gsnbv_jax.curation import oracle
     from gsnbv_jax.sim import arm
-    from gsnbv_jax.study import oracle
 
     cfg = base.preset(preset)
     views = {}

@@ -443,7 +443,7 @@ def canopy_xml(seed: int, cfg: CanopyConfig = CanopyConfig()) -> str:
 # it at all, in a wider pocket (no blade within 3 cm of the fruit): SPEC §1's targets
 # need the space just behind the fruit's silhouette clear.
 DENSE_PAPER_CONFIG = CanopyConfig(fruit_depth=(0.12, 0.22), fruit_clearance=0.06, leaf_gap=0.03)
-# Found by ``study.canopy_stats.find_dense_paper_seed`` (scene statistics only); see
+# Found by ``curation.canopy_stats.find_dense_paper_seed`` (scene statistics only); see
 # scenes/paper_dense.json for the statistics.
 DENSE_PAPER_SEED = 534
 

@@ -1,35 +1,29 @@
-"""Experiments: specs, the one driver and its folders, records, metrics, tables, timing."""
+"""Experiments: specs, the one driver and its folders, records, metrics, tables, timing.
+
+The scenes a study runs on are curated below it (``gsnbv_jax.curation``: suites,
+families, scene statistics, the ring oracle); a study reads them, never the reverse.
+"""
 
 from gsnbv_jax.study import (
-    canopy_stats,
     compile_cache,
-    families,
     folder,
     metrics,
-    oracle,
     records,
     run,
-    scene_stats,
     single,
     spec,
-    suite,
     tables,
     timing,
 )
 
 __all__ = [
-    "canopy_stats",
     "compile_cache",
-    "families",
     "folder",
     "metrics",
-    "oracle",
     "records",
     "run",
-    "scene_stats",
     "single",
     "spec",
-    "suite",
     "tables",
     "timing",
 ]

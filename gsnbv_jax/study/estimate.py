@@ -18,8 +18,9 @@ import pathlib
 import jax
 
 from gsnbv_jax import backend
+from gsnbv_jax.curation import families
 from gsnbv_jax.files import loader, output
-from gsnbv_jax.study import compile_cache, families, folder, records
+from gsnbv_jax.study import compile_cache, folder, records
 from gsnbv_jax.study.spec import SweepSpec, value_label
 
 RATES_FILE = "rates.json"

@@ -25,6 +25,7 @@ import jax
 import numpy as np
 
 from gsnbv_jax import backend, runner, trial
+from gsnbv_jax.curation import families
 from gsnbv_jax.files import loader, output
 from gsnbv_jax.mapping.traversal import grid_spec
 from gsnbv_jax.planners.base import CAND_EMPTY
@@ -34,7 +35,6 @@ from gsnbv_jax.sim.stack import stacked_scenes
 from gsnbv_jax.study import (
     compile_cache,
     estimate,
-    families,
     folder,
     metrics,
     records,

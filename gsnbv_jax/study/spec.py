@@ -42,9 +42,9 @@ from typing import Any
 import numpy as np
 
 from gsnbv_jax import config
+from gsnbv_jax.curation import suite as suite_mod
 from gsnbv_jax.files import loader, output
 from gsnbv_jax.planners import base
-from gsnbv_jax.study import suite as suite_mod
 
 TOP_KEYS = {
     "name",

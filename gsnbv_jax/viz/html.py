@@ -15,8 +15,9 @@ import os
 import pathlib
 from collections.abc import Iterable
 
+from gsnbv_jax.curation import scene_stats
 from gsnbv_jax.files import loader, output
-from gsnbv_jax.study import records, scene_stats, single, spec
+from gsnbv_jax.study import records, single, spec
 
 INDEX_FILE = "index.html"
 COMPARE_FILE = "index.html"

@@ -1,4 +1,4 @@
-"""A scene folder's images, from its files only (``study.scene_stats`` wrote them).
+"""A scene folder's images, from its files only (``curation.scene_stats`` wrote them).
 
 * ``depth.png``: the initial view's z-depth, uint16 millimetres (0 = no return);
 * ``depth_preview.png``: the same depth colour-mapped with a colour bar, no-return
@@ -17,8 +17,9 @@ import pathlib
 import cv2
 import numpy as np
 
+from gsnbv_jax.curation import scene_stats
 from gsnbv_jax.files import output
-from gsnbv_jax.study import scene_stats, single
+from gsnbv_jax.study import single
 from gsnbv_jax.viz.rgb import render_rgb
 from gsnbv_jax.viz.style import CONTOUR_RGB, RING_RGB, pyplot, save_figure
 

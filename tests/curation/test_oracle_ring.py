@@ -11,9 +11,9 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 
+from gsnbv_jax.curation import canopy_stats, oracle
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import scene
-from gsnbv_jax.study import canopy_stats, oracle
 
 RING = oracle.OracleRing(0.21, 440)
 

@@ -15,11 +15,11 @@ from collections.abc import Callable
 import numpy as np
 
 from gsnbv_jax import geometry
+from gsnbv_jax.curation import canopy_stats, oracle
 from gsnbv_jax.files import loader, output
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import family, scene
 from gsnbv_jax.sim.builder import layout_to_mjcf
-from gsnbv_jax.study import canopy_stats, oracle
 
 # A family is judged on the true picking ring (SPEC §8), whatever a planner's ring.
 FAMILY_RING = oracle.TRUE_RING

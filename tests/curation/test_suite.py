@@ -1,4 +1,4 @@
-"""Frozen scene suites (study.suite): the rules, the suite file's checks, the manifest."""
+"""Frozen scene suites (curation.suite): the rules, the suite file's checks, the manifest."""
 
 from __future__ import annotations
 
@@ -9,9 +9,9 @@ import pathlib
 import jax
 import pytest
 
-from gsnbv_jax.study import suite
+from gsnbv_jax.curation import suite
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 SUITES = ROOT / "suites"
 
 TINY = """

@@ -26,12 +26,12 @@ import jax.numpy as jnp
 import numpy as np
 
 from gsnbv_jax import config, geometry
+from gsnbv_jax.curation import oracle, scene_stats
 from gsnbv_jax.perception import detector
 from gsnbv_jax.perception import scores as perception
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import canopy, render
 from gsnbv_jax.sim.scene import FAR_AWAY, LoadedScene, load_scene_xml
-from gsnbv_jax.study import oracle, scene_stats
 from gsnbv_jax.types import BACKGROUND, GEOM_PLANE, NO_GEOM, Scene
 
 CULL_MARGIN_M = 0.03  # R lies ~4 px (640 px) outside the fruit: < 1 cm at the ring
@@ -299,6 +299,8 @@ def dense_paper_record(seed: int, stats: dict, preset_name: str = "quick") -> di
     return {
         "seed": seed,
         "preset": preset_name,
+        # The committed scenes/paper_dense.json's words: the search ran when this module
+        # was study.canopy_stats, and a rewritten record should match it byte for byte.
         "chosen_by": "scene statistics only (study.canopy_stats.find_dense_paper_seed): "
         "the first seed whose Group 1 and 2 initial views meet the targets (at the "
         "quick and the paper preset) and whose culled ring oracle (quick) finds enough "

@@ -20,13 +20,13 @@ from jaxtyping import Array, Float, Int
 
 from gsnbv_jax import backend, camera, config
 from gsnbv_jax.camera import intrinsics
+from gsnbv_jax.curation import oracle
 from gsnbv_jax.files import output
 from gsnbv_jax.perception import scores
 from gsnbv_jax.perception.sense import sense
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import render
 from gsnbv_jax.sim.scene import LoadedScene
-from gsnbv_jax.study import oracle
 from gsnbv_jax.types import AVOCADO, BACKGROUND, NO_GEOM, PEDUNCLE, Scene
 
 STATS_FILE = "stats.json"

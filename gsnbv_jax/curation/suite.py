@@ -25,13 +25,13 @@ from typing import Any, NamedTuple
 import jax
 
 from gsnbv_jax import backend
+from gsnbv_jax.curation import canopy_stats, oracle
 from gsnbv_jax.files import loader, output
 from gsnbv_jax.files.loader import BOOL, INT, NUMBER, OBJECT, STR, Doc
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import canopy
 from gsnbv_jax.sim.builder import layout_to_mjcf
 from gsnbv_jax.sim.scene import load_scene_xml
-from gsnbv_jax.study import canopy_stats, oracle
 
 # The suites that come with the package: a checkout's top-level suites/ (beside
 # gsnbv_jax/). A name is looked up in --suites-dir first, then there, so that
