@@ -24,7 +24,7 @@ import pytest
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
-from gsnbv_jax.curation import suite
+from gsnbv_jax.curation.parse import SuiteFileError, parse_suite
 from gsnbv_jax.sim import scene
 from gsnbv_jax.study import spec
 
@@ -185,7 +185,7 @@ def _parse_sweep(case) -> None:
 
 
 def _parse_suite(case) -> None:
-    _accepted_or_one_line(suite.parse, case[1], f"{case[0]}.toml")
+    _accepted_or_one_line(parse_suite, case[1], f"{case[0]}.toml")
 
 
 @FAST
@@ -328,8 +328,8 @@ def test_found_a_key_with_a_newline_is_named_on_one_line():
         spec.parse(sweep, str(ROOT / "sweeps" / "ring_radius.toml"))
     assert str(err.value).startswith("scenes.\\n: unknown key"), str(err.value)
     assert "\n" not in str(err.value)
-    with pytest.raises(suite.SuiteFileError) as err:
-        suite.parse('"a\\nb" = 1\n' + SUITE_TEXT["hard-v2"], "hard-v2.toml")
+    with pytest.raises(SuiteFileError) as err:
+        parse_suite('"a\\nb" = 1\n' + SUITE_TEXT["hard-v2"], "hard-v2.toml")
     assert "a\\nb" in str(err.value) and "\n" not in str(err.value), str(err.value)
 
 

@@ -15,7 +15,7 @@ import shutil
 import pytest
 
 from gsnbv_jax import cli
-from gsnbv_jax.curation import families, suite
+from gsnbv_jax.curation import parse, suite
 from gsnbv_jax.files import loader
 from gsnbv_jax.study import estimate, folder, records
 from gsnbv_jax.study import run as run_mod
@@ -201,12 +201,12 @@ JSON_KINDS = {  # name: (file name, a good document, its reader, a key to drop, 
     "family": (
         "family.json",
         {"seed": 0, "scenes": [{"name": "t0", "best_s_pick": 0.9}]},
-        lambda p: families.read_family(p.parent),
+        lambda p: parse.read_family(p.parent),
     ),
     "suite manifest": (
         "manifest.json",
         _suite_manifest(),
-        lambda p: suite.read_built_manifest(p, "s"),
+        lambda p: parse.read_built_manifest(p, "s"),
     ),
 }
 DROP = {  # the key each kind's test removes, and one it spoils
@@ -259,12 +259,12 @@ def test_a_suite_manifest_without_scenes_is_one_line_not_a_key_error(tmp_path, c
 
 
 def test_progress_jsonl_is_checked_line_by_line(tmp_path):
-    s = suite.parse((ROOT / "suites" / "hard-v1.toml").read_text())
+    s = parse.parse_suite((ROOT / "suites" / "hard-v1.toml").read_text())
     path = tmp_path / suite.PROGRESS_FILE
     header = json.dumps({"suite": s.name, "suite_sha256": s.text_sha256})
     record = {"seed": 10000, "kept": False, "stats": {}, "reason": "initial view pickable"}
     path.write_text(f"{header}\n{json.dumps(record)}\n")
-    assert suite._read_progress(path, s) == [record]
+    assert parse.read_progress(path, s) == [record]
     for text, said in [
         (f"{header}\n{json.dumps({**record, 'kept': 'no'})}\n", "line 2, key kept"),
         (f"{header}\n{json.dumps(record)[:-3]}\n", "line 2: not JSON"),
@@ -272,11 +272,11 @@ def test_progress_jsonl_is_checked_line_by_line(tmp_path):
     ]:
         path.write_text(text)
         with pytest.raises(loader.ResultsFileError) as err:
-            suite._read_progress(path, s)
+            parse.read_progress(path, s)
         _one_line(err.value, path, said, "gsnbv build-suite hard-v1")
     path.write_bytes(header.encode() + b"\n" + NOT_UTF8)
     with pytest.raises(loader.ResultsFileError) as err:
-        suite._read_progress(path, s)
+        parse.read_progress(path, s)
     _one_line(err.value, path, "line 2", "not UTF-8")
 
 
@@ -483,17 +483,17 @@ def test_every_committed_results_folder_reads_through_the_loader(where):
     if (where / "sweep.toml").is_file():
         with spec_mod.old_names_read():
             run_mod.sweep_spec_of(where, manifest)
-    if (where / "family" / families.FAMILY_FILE).is_file():
-        families.read_family(where / "family")
+    if (where / "family" / parse.FAMILY_FILE).is_file():
+        parse.read_family(where / "family")
 
 
 @pytest.mark.parametrize("name", ["hard-v1", "hard-v2"])
 def test_the_committed_suites_read_through_the_loader(name):
     built = ROOT / "suites" / name
     s, _ = suite.load(name, ROOT / "suites")
-    assert len(suite.read_built_manifest(built / suite.MANIFEST_FILE, name)["scenes"]) == s.total
-    assert suite._read_progress(built / suite.PROGRESS_FILE, s)
-    loader.load_jsonl(built / "sessions.jsonl", suite.SESSION)
+    assert len(parse.read_built_manifest(built / suite.MANIFEST_FILE, name)["scenes"]) == s.total
+    assert parse.read_progress(built / suite.PROGRESS_FILE, s)
+    parse.read_sessions(built / "sessions.jsonl")
 
 
 STUDIES = [p for p in COMMITTED if "sweeps" not in p.relative_to(RESULTS).parts]

@@ -15,8 +15,8 @@ from collections.abc import Callable
 import numpy as np
 
 from gsnbv_jax import geometry
-from gsnbv_jax.curation import canopy_stats, oracle
-from gsnbv_jax.files import loader, output
+from gsnbv_jax.curation import canopy_stats, oracle, parse
+from gsnbv_jax.files import output
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import family, scene
 from gsnbv_jax.sim.builder import layout_to_mjcf
@@ -115,27 +115,5 @@ def write_family(
         "preset": preset,
         "scenes": [{k: v for k, v in vars(item).items() if k != "xml"} for item in kept],
     }
-    output.write_json(folder / "family.json", meta)
+    output.write_json(folder / parse.FAMILY_FILE, meta)
     return meta
-
-
-FAMILY_FILE = "family.json"
-FAMILY = loader.Doc(
-    "a scene family's family.json",
-    keys={
-        "scenes": loader.list_of(
-            loader.Doc(
-                "a family's scene",
-                keys={"name": loader.STR},
-                optional={"best_s_pick": loader.optional(loader.NUMBER)},
-            )
-        )
-    },
-    optional={"seed": loader.INT, "preset": loader.one_of("quick", "paper")},
-    fix="write the family again with `gsnbv family` (or --force)",
-)
-
-
-def read_family(folder: pathlib.Path) -> dict:
-    """A family folder's family.json, checked."""
-    return loader.load_json(pathlib.Path(folder) / FAMILY_FILE, FAMILY)

@@ -5,9 +5,10 @@ the seed range, the preset and ring the statistics are computed at, and the rule
 ``build_suite`` draws seeds in order, computes each candidate's statistics with
 ``canopy_stats`` (initial view, culled ring oracle), applies the rules and puts the
 scene in its stratum until that stratum is full; it writes ``<out>/<name>/`` (one MJCF
-per kept scene, ``manifest.json``). Scene statistics decide, never a planner: this
-module imports none (an import-linter contract in pyproject.toml). A frozen suite is
-never edited; a changed suite file is a new version (docs/suites.md).
+per kept scene, ``manifest.json``). The suite file and the built suite's files are read
+and checked by ``parse`` (curation's one parser). Scene statistics decide, never a
+planner: this module imports none (an import-linter contract in pyproject.toml). A
+frozen suite is never edited; a changed suite file is a new version (docs/suites.md).
 """
 
 from __future__ import annotations
@@ -18,16 +19,14 @@ import json
 import math
 import pathlib
 import time
-import tomllib
 from collections.abc import Callable
-from typing import Any, NamedTuple
+from typing import NamedTuple
 
 import jax
 
 from gsnbv_jax import backend
-from gsnbv_jax.curation import canopy_stats, oracle
-from gsnbv_jax.files import loader, output
-from gsnbv_jax.files.loader import BOOL, INT, NUMBER, OBJECT, STR, Doc
+from gsnbv_jax.curation import canopy_stats, parse
+from gsnbv_jax.files import output
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import canopy
 from gsnbv_jax.sim.builder import layout_to_mjcf
@@ -40,313 +39,6 @@ PACKAGE_SUITES = pathlib.Path(__file__).resolve().parents[2] / "suites"
 SUITES_DIR = PACKAGE_SUITES if PACKAGE_SUITES.is_dir() else pathlib.Path("suites")
 PROGRESS_FILE = "progress.jsonl"  # one record per drawn seed, appended as it is decided
 MANIFEST_FILE = "manifest.json"
-TOP_KEYS = (
-    "name",
-    "version",
-    "description",
-    "generator",
-    "seeds",
-    "statistics",
-    "rules",
-    "strata",
-    "tracks",
-    "prior",
-)
-# A suite's [prior] keys: the no-detection prior a study on it uses (perception/prior.py).
-PRIOR_KEYS = ("aim_error_deg", "depth_m")
-PRESETS = ("quick", "paper")
-
-
-class SuiteFileError(ValueError):
-    """A suite file that cannot be used: the message names the key."""
-
-
-@dataclasses.dataclass(frozen=True)
-class Stratum:
-    name: str
-    lo: float  # the oracle pickable fraction's interval [lo, hi)
-    hi: float
-    count: int
-    track: str = ""  # the track it belongs to ("": a suite without tracks)
-
-    def holds(self, fraction: float) -> bool:
-        return self.lo <= fraction < self.hi
-
-    @property
-    def key(self) -> tuple[str, str]:
-        return (self.track, self.name)
-
-
-@dataclasses.dataclass(frozen=True)
-class Track:
-    """Scenes of one kind of start, by their initial view at the study's preset (noise
-    off): a track with rules takes the scenes that meet them all; one without takes the
-    rest (the last track). A suite without tracks has one, named ""."""
-
-    name: str
-    min_s_dis: float | None
-    min_visible_fraction: float | None
-    strata: tuple[Stratum, ...]
-
-    def takes(self, initial: dict) -> bool:
-        if self.min_s_dis is not None and initial["s_dis"] < self.min_s_dis:
-            return False
-        vf = self.min_visible_fraction
-        return vf is None or initial["visible_fraction"] >= vf
-
-
-@dataclasses.dataclass(frozen=True)
-class Suite:
-    name: str
-    version: int
-    description: str
-    generator: str
-    generator_version: str
-    canopy_overrides: dict[str, Any]
-    first_seed: int
-    max_seeds: int
-    preset: str
-    ring: oracle.OracleRing  # the oracle's ring: [statistics] ring_radius, ring_points
-    initial_view_pickable: bool  # False: a scene whose initial view is pickable is skipped
-    min_oracle_pickable: int
-    tracks: tuple[Track, ...]
-    text_sha256: str
-    # The presets the initial view's rules are checked at (the strata's preset first).
-    initial_presets: tuple[str, ...] = ()
-    # The study's preset: tracks are decided there and, for kept scenes, the ring oracle
-    # is recomputed there (regret at the study's fidelity). None: ``preset``, no recompute.
-    study_preset: str | None = None
-    max_initial_s_pick: float | None = None  # noise off, at every initial preset
-    prior: tuple[tuple[str, float], ...] = ()  # shared knobs a study on the suite sets
-
-    @property
-    def canopy_config(self) -> canopy.CanopyConfig:
-        return dataclasses.replace(canopy.CanopyConfig(), **self.canopy_overrides)
-
-    @property
-    def strata(self) -> tuple[Stratum, ...]:
-        return tuple(s for t in self.tracks for s in t.strata)
-
-    @property
-    def total(self) -> int:
-        return sum(s.count for s in self.strata)
-
-    @property
-    def track_preset(self) -> str:
-        return self.study_preset or self.preset
-
-    def track_of(self, initial: dict) -> Track:
-        return next(t for t in self.tracks if t.takes(initial))
-
-
-def _fail(key: str, message: str) -> SuiteFileError:
-    return SuiteFileError(f"{loader.printable(key)}: {message}")
-
-
-def _int(body: dict, key: str, where: str, lo: int, hi: int) -> int:
-    v = body.get(key)
-    if not isinstance(v, int) or isinstance(v, bool) or not lo <= v <= hi:
-        raise _fail(f"{where}.{key}", f"must be an integer in [{lo}, {hi}], got {v!r}")
-    return v
-
-
-def _number(body: dict, key: str, where: str, lo: float, hi: float) -> float:
-    v = body.get(key)
-    if not isinstance(v, (int, float)) or isinstance(v, bool) or not lo <= v <= hi:
-        raise _fail(f"{where}.{key}", f"must be a number in [{lo}, {hi}], got {v!r}")
-    return float(v)
-
-
-def _table(data: dict, key: str, allowed: tuple[str, ...]) -> dict:
-    body = data.get(key)
-    if not isinstance(body, dict):
-        raise _fail(key, f"must be a table with {', '.join(allowed)}")
-    for k in body:
-        if k not in allowed:
-            raise _fail(f"{key}.{k}", f"unknown key; allowed: {', '.join(allowed)}")
-    return body
-
-
-def parse(text: str, source: str = "<suite>") -> Suite:
-    """Parse and check a suite file's text; every error names its key."""
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as err:
-        raise SuiteFileError(f"{source}: not valid TOML ({err})") from None
-    for k in data:
-        if k not in TOP_KEYS:
-            raise _fail(k, f"unknown key; allowed: {', '.join(TOP_KEYS)}")
-    name = data.get("name")
-    if not isinstance(name, str) or not name or "/" in name:
-        raise _fail("name", f"must be a file-name string, got {name!r}")
-    version = _int(data, "version", "suite", 1, 10_000)
-    gen = _table(data, "generator", ("name", "version", "config"))
-    if gen.get("name") != "canopy":
-        raise _fail("generator.name", f"must be 'canopy', got {gen.get('name')!r}")
-    if gen.get("version") != canopy.GENERATOR_VERSION:
-        raise _fail(
-            "generator.version",
-            f"is {gen.get('version')!r} but sim/canopy.py is {canopy.GENERATOR_VERSION!r}: "
-            "a changed generator makes a new suite version",
-        )
-    overrides = gen.get("config", {})
-    fields = {f.name: f for f in dataclasses.fields(canopy.CanopyConfig)}
-    if not isinstance(overrides, dict):
-        raise _fail("generator.config", "must be a table of CanopyConfig fields")
-    for k, v in overrides.items():
-        if k not in fields:
-            raise _fail(f"generator.config.{k}", "unknown CanopyConfig field")
-        default = getattr(canopy.CanopyConfig(), k)
-        overrides[k] = _as_like(v, default, f"generator.config.{k}")
-    seeds = _table(data, "seeds", ("first", "max"))
-    first = _int(seeds, "first", "seeds", 0, 2**31 - 1)
-    max_seeds = _int(seeds, "max", "seeds", 1, 10_000_000)
-    stats = _table(
-        data,
-        "statistics",
-        ("preset", "ring_points", "ring_radius", "initial_presets", "study_preset"),
-    )
-    preset = _preset(stats.get("preset"), "statistics.preset")
-    ring_points = _int(stats, "ring_points", "statistics", 4, 100_000)
-    ring_radius = _number(stats, "ring_radius", "statistics", 0.05, 1.0)
-    initial = stats.get("initial_presets", [preset])
-    if not isinstance(initial, list) or not initial:
-        raise _fail("statistics.initial_presets", f"must be a list of presets, got {initial!r}")
-    initial = tuple(_preset(p, "statistics.initial_presets") for p in initial)
-    if initial[0] != preset or len(set(initial)) != len(initial):
-        raise _fail(
-            "statistics.initial_presets",
-            f"must start with statistics.preset ({preset!r}) and name each preset once",
-        )
-    study_preset = stats.get("study_preset")
-    if study_preset is not None:
-        study_preset = _preset(study_preset, "statistics.study_preset")
-        if study_preset not in initial:
-            raise _fail("statistics.study_preset", "must be one of statistics.initial_presets")
-    rules = _table(
-        data, "rules", ("initial_view_pickable", "min_oracle_pickable", "max_initial_s_pick")
-    )
-    pickable = rules.get("initial_view_pickable")
-    if not isinstance(pickable, bool):
-        raise _fail("rules.initial_view_pickable", f"must be true or false, got {pickable!r}")
-    min_picks = _int(rules, "min_oracle_pickable", "rules", 1, 100_000)
-    margin = rules.get("max_initial_s_pick")
-    if margin is not None:
-        margin = _number(rules, "max_initial_s_pick", "rules", 0.0, 1.0)
-    if "tracks" in data and "strata" in data:
-        raise _fail("strata", "give either strata or tracks (each with its strata), not both")
-    if "tracks" in data:
-        tracks = _tracks(data["tracks"])
-    else:
-        tracks = (Track("", None, None, _strata(data.get("strata"), "strata", "")),)
-    return Suite(
-        name=name,
-        version=version,
-        description=str(data.get("description", "")),
-        generator="canopy",
-        generator_version=gen["version"],
-        canopy_overrides=overrides,
-        first_seed=first,
-        max_seeds=max_seeds,
-        preset=preset,
-        ring=oracle.OracleRing(radius_m=ring_radius, points=ring_points),
-        initial_view_pickable=pickable,
-        min_oracle_pickable=min_picks,
-        tracks=tracks,
-        text_sha256=hashlib.sha256(text.encode()).hexdigest(),
-        initial_presets=initial,
-        study_preset=study_preset,
-        max_initial_s_pick=margin,
-        prior=_prior(data.get("prior")),
-    )
-
-
-def _preset(value, key: str) -> str:
-    if value not in PRESETS:
-        raise _fail(key, f"must be 'quick' or 'paper', got {value!r}")
-    return value
-
-
-def _strata(body, where: str, track: str) -> tuple[Stratum, ...]:
-    if not isinstance(body, list) or not body:
-        raise _fail(where, "must be a list of tables {name, lo, hi, count}")
-    strata: list[Stratum] = []
-    for i, s in enumerate(body):
-        at = f"{where}[{i}]"
-        if not isinstance(s, dict) or set(s) != {"name", "lo", "hi", "count"}:
-            raise _fail(at, "must be a table with exactly name, lo, hi, count")
-        if not isinstance(s["name"], str):
-            raise _fail(f"{at}.name", f"must be a string, got {s['name']!r}")
-        lo, hi = _number(s, "lo", at, 0.0, 1.0), _number(s, "hi", at, 0.0, 1.0)
-        if not lo < hi:
-            raise _fail(f"{at}.hi", f"must be > lo ({lo}), got {hi}")
-        if strata and lo < strata[-1].hi:
-            raise _fail(f"{at}.lo", f"overlaps the previous stratum (ends at {strata[-1].hi})")
-        strata.append(Stratum(s["name"], lo, hi, _int(s, "count", at, 1, 100_000), track))
-    return tuple(strata)
-
-
-def _tracks(body) -> tuple[Track, ...]:
-    """[[tracks]]: name, optional rules (min_s_dis, min_visible_fraction), strata; the last
-    track, and only it, may have no rule (it takes the rest)."""
-    if not isinstance(body, list) or not body:
-        raise _fail("tracks", "must be a list of tables {name, [rules], strata}")
-    allowed = {"name", "min_s_dis", "min_visible_fraction", "strata"}
-    tracks = []
-    for i, t in enumerate(body):
-        at = f"tracks[{i}]"
-        if not isinstance(t, dict) or not set(t) <= allowed or "name" not in t:
-            raise _fail(at, f"must be a table with name, strata and optionally {allowed}")
-        name = t["name"]
-        if not isinstance(name, str) or not name.isidentifier():
-            raise _fail(f"{at}.name", f"must be an identifier, got {name!r}")
-        if name in {x.name for x in tracks}:
-            raise _fail(f"{at}.name", f"names track {name!r} twice")
-        rules = {
-            k: _number(t, k, at, 0.0, 1.0) if k in t else None
-            for k in ("min_s_dis", "min_visible_fraction")
-        }
-        if all(v is None for v in rules.values()) and i != len(body) - 1:
-            raise _fail(at, "only the last track may have no rule (it takes the rest)")
-        strata = _strata(t.get("strata"), f"{at}.strata", name)
-        tracks.append(Track(name, rules["min_s_dis"], rules["min_visible_fraction"], strata))
-    if tracks[-1].min_s_dis is not None or tracks[-1].min_visible_fraction is not None:
-        raise _fail("tracks", "the last track must have no rule, so that every scene has one")
-    return tuple(tracks)
-
-
-def _prior(body) -> tuple[tuple[str, float], ...]:
-    """[prior]: aim_error_deg and depth_m = [min, max], as the shared knobs they set."""
-    if body is None:
-        return ()
-    if not isinstance(body, dict) or not set(body) <= set(PRIOR_KEYS):
-        raise _fail("prior", f"must be a table of {', '.join(PRIOR_KEYS)}")
-    out = []
-    if "aim_error_deg" in body:
-        out.append(("prior_aim_error_deg", _number(body, "aim_error_deg", "prior", 0.0, 45.0)))
-    if "depth_m" in body:
-        depth = body["depth_m"]
-        ok = isinstance(depth, list) and len(depth) == 2
-        ok = ok and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in depth)
-        if not ok or not 0.03 <= depth[0] <= depth[1] <= 2.0:
-            raise _fail("prior.depth_m", f"must be [min, max] within [0.03, 2.0] m, got {depth!r}")
-        out += [("prior_depth_min", float(depth[0])), ("prior_depth_max", float(depth[1]))]
-    return tuple(out)
-
-
-def _as_like(value: Any, default: Any, key: str) -> Any:
-    """A TOML value as the type of the CanopyConfig default (lists become tuples)."""
-    if isinstance(default, tuple):
-        if not isinstance(value, list) or len(value) != len(default):
-            raise _fail(key, f"must be a list like {list(default)!r}, got {value!r}")
-        return tuple(_as_like(v, d, key) for v, d in zip(value, default, strict=True))
-    if isinstance(default, bool) or isinstance(value, bool):
-        raise _fail(key, f"must be a number like {default!r}, got {value!r}")
-    if isinstance(default, int) and not isinstance(value, int):
-        raise _fail(key, f"must be an integer like {default!r}, got {value!r}")
-    if not isinstance(value, (int, float)):
-        raise _fail(key, f"must be a number like {default!r}, got {value!r}")
-    return type(default)(value)
 
 
 def suite_path(name: str, suites_dir: pathlib.Path = SUITES_DIR) -> pathlib.Path:
@@ -367,24 +59,18 @@ def load(name_or_path: str | pathlib.Path, suites_dir: pathlib.Path = SUITES_DIR
     path = pathlib.Path(name_or_path)
     if path.suffix != ".toml":
         path = suite_path(str(name_or_path), suites_home(str(name_or_path), suites_dir))
-    if not path.is_file():
-        raise SuiteFileError(f"{path}: no such suite file")
-    try:
-        text = loader.read_text(path, "save it as UTF-8 text")
-    except loader.ResultsFileError as err:
-        raise SuiteFileError(str(err)) from None
-    return parse(text, str(path)), text
+    return parse.read_suite(path)
 
 
 # ---------------------------------------------------------------- selection
 
 
-def initial_at(stats: dict, preset: str, suite: Suite) -> dict | None:
+def initial_at(stats: dict, preset: str, suite: parse.Suite) -> dict | None:
     """The initial view's statistics at ``preset`` (the strata's preset: the flat keys)."""
     return stats if preset == suite.preset else stats.get(f"initial_{preset}")
 
 
-def rule_failure(stats: dict, suite: Suite) -> str | None:
+def rule_failure(stats: dict, suite: parse.Suite) -> str | None:
     """Why a scene fails the suite's rules (None: it passes)."""
     if not suite.initial_view_pickable and stats["pickable"]:
         return "initial view pickable"
@@ -399,16 +85,18 @@ def rule_failure(stats: dict, suite: Suite) -> str | None:
     return None
 
 
-def stratum_of(fraction: float, suite: Suite, track: str = "") -> Stratum | None:
+def stratum_of(fraction: float, suite: parse.Suite, track: str = "") -> parse.Stratum | None:
     return next((s for s in suite.strata if s.track == track and s.holds(fraction)), None)
 
 
-def track_full(track: str, suite: Suite, counts: dict) -> bool:
+def track_full(track: str, suite: parse.Suite, counts: dict) -> bool:
     strata = [s for s in suite.strata if s.track == track]
     return all(counts.get(s.key, 0) >= s.count for s in strata)
 
 
-def decide(stats: dict, suite: Suite, counts: dict) -> tuple[Stratum | None, str | None]:
+def decide(
+    stats: dict, suite: parse.Suite, counts: dict
+) -> tuple[parse.Stratum | None, str | None]:
     """(stratum, None) for a kept scene, (None, reason) for a skipped one. ``counts`` holds
     the kept scenes by (track, stratum name)."""
     reason = rule_failure(stats, suite)
@@ -436,7 +124,7 @@ def kept_counts(records: list[dict]) -> dict[tuple[str, str], int]:
 
 
 def select(
-    suite: Suite,
+    suite: parse.Suite,
     stats_of: Callable[[int], dict],
     done: list[dict] | None = None,
     on_record: Callable[[dict], None] | None = None,
@@ -475,22 +163,22 @@ def select(
     return records
 
 
-def is_complete(suite: Suite, records: list[dict]) -> bool:
+def is_complete(suite: parse.Suite, records: list[dict]) -> bool:
     return sum(r["kept"] for r in records) >= suite.total
 
 
 # ---------------------------------------------------------------- generation
 
 
-def scene_name(suite: Suite, index: int) -> str:
+def scene_name(suite: parse.Suite, index: int) -> str:
     return f"{suite.name}-{index:03d}"
 
 
-def scene_xml(suite: Suite, seed: int, name: str) -> str:
+def scene_xml(suite: parse.Suite, seed: int, name: str) -> str:
     return layout_to_mjcf(canopy.generate_canopy(seed, suite.canopy_config).layout, name=name)
 
 
-def culled_min_capacity(suite: Suite) -> int:
+def culled_min_capacity(suite: parse.Suite) -> int:
     """On a GPU every culled scene is padded to the canopy's whole capacity: one shape,
     one compile (a geom more costs a GPU little; a compile costs ~a minute). On a CPU the
     culled scenes keep their own size (the renderer's cost is geoms x pixels there).
@@ -501,7 +189,7 @@ def culled_min_capacity(suite: Suite) -> int:
     return -(-suite.canopy_config.capacity // step) * step
 
 
-def scene_statistics(suite: Suite, seed: int, arm, counts: dict | None = None) -> dict:
+def scene_statistics(suite: parse.Suite, seed: int, arm, counts: dict | None = None) -> dict:
     """One candidate's statistics: the initial view at each of the suite's initial presets
     first (cheap), then its track; the culled ring oracle at the strata's preset only
     where the initial view passes and its track still has room (``counts``: kept scenes
@@ -528,7 +216,7 @@ def scene_statistics(suite: Suite, seed: int, arm, counts: dict | None = None) -
     return stats
 
 
-def study_oracle(suite: Suite, seed: int, arm) -> dict:
+def study_oracle(suite: parse.Suite, seed: int, arm) -> dict:
     """A kept scene's ring oracle at the study's preset (``statistics.study_preset``): the
     oracle that regret is measured against at the study's fidelity. Selection never
     reads it."""
@@ -540,20 +228,8 @@ def study_oracle(suite: Suite, seed: int, arm) -> dict:
     return {"preset": suite.study_preset, **canopy_stats.oracle_summary(result, with_pose=True)}
 
 
-def _read_progress(path: pathlib.Path, suite: Suite) -> list[dict]:
-    if not path.is_file():
-        return []
-    lines = loader.load_jsonl(path, PROGRESS_RECORD, PROGRESS_HEADER, _progress_fix(suite.name))
-    if lines and lines[0].get("suite_sha256") != suite.text_sha256:
-        raise SuiteFileError(
-            f"{path}: written for another version of the suite file (delete the folder "
-            "or make a new suite version)"
-        )
-    return lines[1:]
-
-
 def build_suite(
-    suite: Suite,
+    suite: parse.Suite,
     text: str,
     out_dir: pathlib.Path,
     command: str,
@@ -569,14 +245,14 @@ def build_suite(
     folder = pathlib.Path(out_dir) / suite.name
     folder.mkdir(parents=True, exist_ok=True)
     if (folder / MANIFEST_FILE).is_file():
-        manifest = read_built_manifest(folder / MANIFEST_FILE, suite.name)
+        manifest = parse.read_built_manifest(folder / MANIFEST_FILE, suite.name)
         if manifest.get("suite_sha256") != suite.text_sha256:
-            raise SuiteFileError(
+            raise parse.SuiteFileError(
                 f"{folder}: a frozen suite built from another suite file; make a new version"
             )
         return {"complete": True, "kept": len(manifest["scenes"]), "drawn": None, "folder": folder}
     progress_path = folder / PROGRESS_FILE
-    done = _read_progress(progress_path, suite)
+    done = parse.read_progress(progress_path, suite)
     if not progress_path.is_file():
         header = {"suite": suite.name, "suite_sha256": suite.text_sha256}
         progress_path.write_text(json.dumps(header) + "\n")
@@ -647,8 +323,8 @@ def build_suite(
     return {"complete": complete, "kept": kept, "drawn": len(records), "folder": folder}
 
 
-def write_manifest(suite: Suite, folder: pathlib.Path, records, command: str, complete: bool):
-    sessions = loader.load_jsonl(folder / "sessions.jsonl", SESSION)
+def write_manifest(suite: parse.Suite, folder: pathlib.Path, records, command: str, complete: bool):
+    sessions = parse.read_sessions(folder / "sessions.jsonl")
     scenes = []
     for r in records:
         if not r["kept"]:
@@ -734,66 +410,6 @@ def _best_entry(st: dict) -> dict:
     }
 
 
-# ---------------------------------------------------------------- stored files (loader)
-
-_BEST = Doc("an oracle's best view", keys={"s_pick": loader.optional(NUMBER)})
-SCENE_ENTRY = Doc(
-    "a suite scene's entry",
-    keys={
-        "file": STR,
-        "name": STR,
-        "seed": INT,
-        "sha256": STR,
-        "stratum": STR,
-        "oracle_best": _BEST,
-    },
-    optional={
-        "track": STR,
-        "study_oracle": Doc("a study-preset oracle", keys={"preset": STR, "oracle_best": _BEST}),
-    },
-)
-# A built suite's manifest.json (write_manifest): what a study on it reads.
-MANIFEST = Doc(
-    "a built suite's manifest",
-    keys={"suite": STR, "suite_sha256": STR, "scenes": loader.list_of(SCENE_ENTRY)},
-    optional={"preset": STR, "complete": BOOL, "version": INT, "skipped": loader.LIST},
-)
-PROGRESS_HEADER = Doc("progress.jsonl's first line", keys={"suite": STR, "suite_sha256": STR})
-PROGRESS_RECORD = Doc(
-    "a drawn seed's record",
-    keys={"seed": INT, "kept": BOOL, "stats": OBJECT},
-    optional={
-        "reason": STR,
-        "track": STR,
-        "stratum": STR,
-        "index": INT,
-        "file": STR,
-        "sha256": STR,
-    },
-)
-SESSION = Doc(
-    "a build session",
-    keys={"wall_s": NUMBER},
-    fix="delete the damaged line (only that session's record is lost)",
-)
-
-
-def read_built_manifest(path: pathlib.Path, name: str) -> dict:
-    """A built suite's manifest.json, checked (a study reads its scenes from it)."""
-    fix = (
-        f"delete it and run `gsnbv build-suite {name}`: the manifest is written again "
-        "from progress.jsonl"
-    )
-    return loader.load_json(path, MANIFEST, fix)
-
-
-def _progress_fix(name: str) -> str:
-    return (
-        f"delete that line and the lines after it, then run `gsnbv build-suite {name}` "
-        "(those seeds are drawn again)"
-    )
-
-
 def read_manifest(name: str, suites_dir: pathlib.Path = SUITES_DIR) -> tuple[pathlib.Path, dict]:
     """(folder, manifest) of a built suite, every scene file present and unchanged; one
     line naming what is wrong otherwise."""
@@ -801,18 +417,20 @@ def read_manifest(name: str, suites_dir: pathlib.Path = SUITES_DIR) -> tuple[pat
     folder = pathlib.Path(suites_dir) / name
     path = folder / MANIFEST_FILE
     if not suite_path(name, suites_dir).is_file():
-        raise SuiteFileError(f"--suite: no suite file {suite_path(name, suites_dir)}")
+        raise parse.SuiteFileError(f"--suite: no suite file {suite_path(name, suites_dir)}")
     if not path.is_file():
-        raise SuiteFileError(
+        raise parse.SuiteFileError(
             f"--suite {name}: not built yet ({path} missing; run `gsnbv build-suite {name}`)"
         )
-    manifest = read_built_manifest(path, name)
+    manifest = parse.read_built_manifest(path, name)
     for entry in manifest["scenes"]:
         scene_file = folder / entry["file"]
         if not scene_file.is_file():
-            raise SuiteFileError(f"--suite {name}: scene file {scene_file} missing")
+            raise parse.SuiteFileError(f"--suite {name}: scene file {scene_file} missing")
         if output.sha256_file(scene_file) != entry["sha256"]:
-            raise SuiteFileError(f"--suite {name}: {scene_file} differs from its manifest sha256")
+            raise parse.SuiteFileError(
+                f"--suite {name}: {scene_file} differs from its manifest sha256"
+            )
     return folder, manifest
 
 
@@ -844,7 +462,7 @@ def suite_study(
     folder, manifest = read_manifest(name, suites_dir)
     suite_obj, _ = load(name, suites_dir)
     if manifest.get("suite_sha256") != suite_obj.text_sha256:
-        raise SuiteFileError(
+        raise parse.SuiteFileError(
             f"--suite {name}: {suite_path(name, suites_dir)} changed since the suite was built "
             "(a changed suite is a new version)"
         )
@@ -852,11 +470,11 @@ def suite_study(
     names = [t.name for t in suite_obj.tracks]
     if track is not None:
         if track not in names or not track:
-            raise SuiteFileError(f"--track must be one of {', '.join(names)}, got {track!r}")
+            raise parse.SuiteFileError(f"--track must be one of {', '.join(names)}, got {track!r}")
         entries = [e for e in entries if e.get("track") == track]
     if n_scenes is not None:
         if not 1 <= n_scenes <= len(entries):
-            raise SuiteFileError(f"--scenes must be in [1, {len(entries)}], got {n_scenes}")
+            raise parse.SuiteFileError(f"--scenes must be in [1, {len(entries)}], got {n_scenes}")
         entries = entries[:n_scenes]
     studied = [e.get("study_oracle") for e in entries]
     at_study = preset is not None and all(o and o["preset"] == preset for o in studied)

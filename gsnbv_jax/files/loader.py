@@ -8,8 +8,9 @@ stored TOML file, which its own parser then checks): a run's ``parts/`` chunks,
 schema (a column or key missing, unknown or repeated, a cell or value of the wrong
 type or outside its vocabulary) is one line, ``ResultsFileError``: the file, the line
 or key, what is wrong and the fix. The schemas live beside the code that writes the
-files (``records``, ``folder``, ``suite``); this module holds only the machinery and
-imports nothing of the project, so every layer may use it.
+files (``study.records``, ``study.folder``; scene curation's in ``curation.parse``);
+this module holds only the machinery and imports nothing of the project, so every
+layer may use it.
 
 A CSV schema names every column it knows with its cell type. A column missing from a
 file is allowed only where the schema documents what readers do without it

@@ -18,7 +18,7 @@ import pathlib
 import jax
 
 from gsnbv_jax import backend
-from gsnbv_jax.curation import families
+from gsnbv_jax.curation.parse import read_family
 from gsnbv_jax.files import loader, output
 from gsnbv_jax.study import compile_cache, folder, records
 from gsnbv_jax.study.spec import SweepSpec, value_label
@@ -119,7 +119,7 @@ def n_scenes(spec: SweepSpec) -> int:
     if fam.directory:
         meta = pathlib.Path(fam.directory) / "family.json"
         if meta.is_file():
-            return count + len(families.read_family(meta.parent)["scenes"])
+            return count + len(read_family(meta.parent)["scenes"])
     return count + fam.count  # generated at run time; a family may keep fewer
 
 

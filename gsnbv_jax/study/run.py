@@ -26,6 +26,7 @@ import numpy as np
 
 from gsnbv_jax import backend, runner, trial
 from gsnbv_jax.curation import families
+from gsnbv_jax.curation.parse import read_family
 from gsnbv_jax.files import loader, output
 from gsnbv_jax.mapping.traversal import grid_spec
 from gsnbv_jax.planners.base import CAND_EMPTY
@@ -150,7 +151,7 @@ def load_scenes(spec: SweepSpec, out_dir: pathlib.Path, log: Callable[[str], Non
                     f"scenes.family.dir: {place} has no family.json (write one with `gsnbv family`)"
                 )
             families.write_family(fam.seed, fam.count, spec.preset, place, log)
-        meta = families.read_family(place)
+        meta = read_family(place)
         for entry in meta["scenes"]:
             path = place / f"{entry['name']}.xml"
             scenes.append(RunScene(scene_mod.load_scene(path), path, entry.get("best_s_pick")))

@@ -43,6 +43,7 @@ import numpy as np
 
 from gsnbv_jax import config
 from gsnbv_jax.curation import suite as suite_mod
+from gsnbv_jax.curation.parse import SuiteFileError
 from gsnbv_jax.files import loader, output
 from gsnbv_jax.planners import base
 
@@ -564,7 +565,7 @@ def _suite_scenes(body: dict, preset: str) -> tuple[SceneSpec, dict[str, float]]
         raise _fail("scenes.count", f"must be an integer, got {count!r}")
     try:
         on = suite_mod.suite_study(name, count, suite_mod.SUITES_DIR, preset, track)
-    except suite_mod.SuiteFileError as err:
+    except SuiteFileError as err:
         raise _fail("scenes", str(err)) from None
     tracked = any(on.tracks)
     scenes = SceneSpec(

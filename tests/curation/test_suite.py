@@ -9,7 +9,7 @@ import pathlib
 import jax
 import pytest
 
-from gsnbv_jax.curation import suite
+from gsnbv_jax.curation import parse, suite
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SUITES = ROOT / "suites"
@@ -76,7 +76,7 @@ def stub_stats(seed: int) -> dict:
 
 
 def test_strata_fill_in_seed_order_with_exact_counts():
-    s = suite.parse(tiny_text(count=2))
+    s = parse.parse_suite(tiny_text(count=2))
     records = suite.select(s, stub_stats)
     kept = [r for r in records if r["kept"]]
     assert [r["index"] for r in kept] == list(range(6))
@@ -92,7 +92,7 @@ def test_strata_fill_in_seed_order_with_exact_counts():
 
 
 def test_rule_failures_are_skipped_with_reasons():
-    s = suite.parse(tiny_text(count=2))
+    s = parse.parse_suite(tiny_text(count=2))
     records = suite.select(s, stub_stats)
     reasons = {r["seed"]: r["reason"] for r in records if not r["kept"]}
     assert reasons[1] == "initial view pickable"
@@ -103,7 +103,7 @@ def test_rule_failures_are_skipped_with_reasons():
 
 
 def test_selection_resumes_where_it_stopped():
-    s = suite.parse(tiny_text(count=2))
+    s = parse.parse_suite(tiny_text(count=2))
     whole = suite.select(s, stub_stats)
     calls = []
     first = suite.select(s, stub_stats, should_stop=lambda: len(calls.append(1) or calls) > 5)
@@ -112,7 +112,7 @@ def test_selection_resumes_where_it_stopped():
 
 
 def test_seed_range_spent():
-    s = suite.parse(tiny_text(count=50, max_seeds=10))
+    s = parse.parse_suite(tiny_text(count=50, max_seeds=10))
     records = suite.select(s, stub_stats)
     assert len(records) == 10 and not suite.is_complete(s, records)
 
@@ -136,23 +136,23 @@ def test_seed_range_spent():
 )
 def test_bad_suite_file_names_the_key(change, key):
     text = tiny_text().replace(*change, 1)
-    with pytest.raises(suite.SuiteFileError) as err:
-        suite.parse(text)
+    with pytest.raises(parse.SuiteFileError) as err:
+        parse.parse_suite(text)
     message = str(err.value)
     assert "\n" not in message and message.startswith(key), message
 
 
 def test_unknown_top_key_and_generator_version():
-    with pytest.raises(suite.SuiteFileError, match=r"^colour: unknown key"):
-        suite.parse("colour = 1\n" + tiny_text())
-    with pytest.raises(suite.SuiteFileError, match=r"^generator.version: "):
-        suite.parse(tiny_text(version="canopy-0"))
+    with pytest.raises(parse.SuiteFileError, match=r"^colour: unknown key"):
+        parse.parse_suite("colour = 1\n" + tiny_text())
+    with pytest.raises(parse.SuiteFileError, match=r"^generator.version: "):
+        parse.parse_suite(tiny_text(version="canopy-0"))
 
 
 def test_missing_suite_is_one_line(tmp_path):
-    with pytest.raises(suite.SuiteFileError, match="no such suite file"):
+    with pytest.raises(parse.SuiteFileError, match="no such suite file"):
         suite.load("nope", tmp_path)
-    with pytest.raises(suite.SuiteFileError, match="--suite: no suite file"):
+    with pytest.raises(parse.SuiteFileError, match="--suite: no suite file"):
         suite.read_manifest("nope", tmp_path)
 
 
@@ -168,7 +168,7 @@ def test_built_suites_resolve_from_any_working_directory(tmp_path, monkeypatch):
     assert suite.suites_home("hard-v2", mine) == suite.PACKAGE_SUITES  # falls back
     (mine / "hard-v2.toml").write_text("")  # one of mine shadows the package's
     assert suite.suites_home("hard-v2", mine) == mine
-    with pytest.raises(suite.SuiteFileError, match=f"no suite file {mine}/nope.toml"):
+    with pytest.raises(parse.SuiteFileError, match=f"no suite file {mine}/nope.toml"):
         suite.read_manifest("nope", mine)
 
 
@@ -267,10 +267,10 @@ def test_build_writes_scenes_and_manifest(tmp_path):
     assert len(files) == 2 and best == (0.95, 0.95) and order[0] == "(0, 0.10)"
     # a changed scene file is refused in one line
     (folder / "tiny-001.xml").write_text("<mujoco/>")
-    with pytest.raises(suite.SuiteFileError, match="differs from its manifest"):
+    with pytest.raises(parse.SuiteFileError, match="differs from its manifest"):
         suite.study_scenes("tiny", None, tmp_path)
     (folder / "tiny-001.xml").unlink()
-    with pytest.raises(suite.SuiteFileError, match="tiny-001.xml missing"):
+    with pytest.raises(parse.SuiteFileError, match="tiny-001.xml missing"):
         suite.study_scenes("tiny", None, tmp_path)
 
 
