@@ -21,26 +21,17 @@ import typer  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
 from gsnbv_jax import backend, config, runner  # noqa: E402
+from gsnbv_jax.curation import families, scene_stats  # noqa: E402
+from gsnbv_jax.curation import oracle as oracle_mod  # noqa: E402
+from gsnbv_jax.curation import suite as suite_mod  # noqa: E402
+from gsnbv_jax.files import loader, output  # noqa: E402
+from gsnbv_jax.files.output import OutputError  # noqa: E402
 from gsnbv_jax.planners import catalog  # noqa: E402
 from gsnbv_jax.sim import canopy, paper  # noqa: E402
 from gsnbv_jax.sim import scene as scene_mod  # noqa: E402
 from gsnbv_jax.sim.scene import SceneError  # noqa: E402
-from gsnbv_jax.study import (  # noqa: E402
-    compile_cache,
-    estimate,
-    families,
-    folder,
-    io,
-    loader,
-    records,
-    scene_stats,
-    single,
-    spec,
-    workers,
-)
+from gsnbv_jax.study import compile_cache, estimate, folder, records, single, spec, workers  # noqa: E402
 from gsnbv_jax.study import run as run_mod  # noqa: E402
-from gsnbv_jax.study import suite as suite_mod  # noqa: E402
-from gsnbv_jax.study.io import OutputError  # noqa: E402
 from gsnbv_jax.viz import figures, html  # noqa: E402
 from gsnbv_jax.viz import replay as replay_mod  # noqa: E402
 from gsnbv_jax.viz import run as run_figures  # noqa: E402
@@ -148,7 +139,7 @@ def _stamped(stem: str) -> pathlib.Path:
 def _claim(out, kind: str, name: str, preset: str, force: bool, scene_file, **what):
     """``out`` claimed for one scene or run command (bench's and sweep's check): the same
     command's folder is rewritten; any other result is refused unless --force."""
-    definition = {"scene_sha256": io.sha256_file(scene_file), **what}  # preset: its own key
+    definition = {"scene_sha256": output.sha256_file(scene_file), **what}  # preset: its own key
     text = json.dumps(definition, sort_keys=True)
     state = {"kind": kind, "name": name, "hash": hashlib.sha256(text.encode()).hexdigest()}
     return folder.claim_folder(out, {**state, "preset": preset}, force)
@@ -187,11 +178,11 @@ def scene(
         else "the renderer and the perception"
     )
     print(f"compiling {what} for {loaded.name} ({preset} preset): {COMPILE_NOTE} ...", flush=True)
+    ring = oracle_mod.TRUE_RING  # a scene's oracle is on the true picking ring (SPEC §8)
     if not oracle_on:
-        ring = config.preset_static(preset).ring_points
         print(
-            f"the ring oracle is off ({ring} ring views, "
-            f"{estimate.oracle_estimate(preset, ring)}); --oracle computes it",
+            f"the ring oracle is off ({ring.points} ring views, "
+            f"{estimate.oracle_estimate(preset, ring.points)}); --oracle computes it",
             flush=True,
         )
     bar = _OracleBar(preset)
@@ -206,6 +197,7 @@ def scene(
             oracle_on,
             on_reachable=bar.start,
             progress=bar.update,
+            ring=ring,
         )
     finally:
         bar.close()
@@ -405,7 +397,7 @@ def _draw_figures(
         drawn = sweep_figures.write_sweep_figures(run_spec, out_dir)
     manifest = loader.load_json(out_dir / "manifest.json", records.MANIFEST)
     manifest["figures"] = drawn
-    io.write_json(out_dir / "manifest.json", manifest)
+    output.write_json(out_dir / "manifest.json", manifest)
     return [*drawn, html.write_index(out_dir)]
 
 
@@ -713,7 +705,7 @@ def _scene_of(name: str, manifest: dict):
             scene_mod.SCENES_DIR / path.name,
             *([suite_mod.SUITES_DIR / suite / path.name] if suite else []),
         ):
-            if candidate.is_file() and io.sha256_file(candidate) == recorded.get("sha256"):
+            if candidate.is_file() and output.sha256_file(candidate) == recorded.get("sha256"):
                 return scene_mod.load_scene(candidate)
         raise OutputError(
             f"scene {name}: {path} not found (or changed since the study; sha256 "

@@ -18,7 +18,9 @@ import pathlib
 import jax
 
 from gsnbv_jax import backend
-from gsnbv_jax.study import compile_cache, families, folder, io, loader, records
+from gsnbv_jax.curation.parse import read_family
+from gsnbv_jax.files import loader, output
+from gsnbv_jax.study import compile_cache, folder, records
 from gsnbv_jax.study.spec import SweepSpec, value_label
 
 RATES_FILE = "rates.json"
@@ -45,7 +47,7 @@ def read_rates() -> dict:
 def _write_rates(rates: dict) -> None:
     path = compile_cache.cache_dir()
     path.mkdir(parents=True, exist_ok=True)
-    io.write_json(path / RATES_FILE, rates)
+    output.write_json(path / RATES_FILE, rates)
 
 
 def record(preset: str, groups: list[dict]) -> None:
@@ -117,7 +119,7 @@ def n_scenes(spec: SweepSpec) -> int:
     if fam.directory:
         meta = pathlib.Path(fam.directory) / "family.json"
         if meta.is_file():
-            return count + len(families.read_family(meta.parent)["scenes"])
+            return count + len(read_family(meta.parent)["scenes"])
     return count + fam.count  # generated at run time; a family may keep fewer
 
 

@@ -1,8 +1,8 @@
 """Scene families: generated layouts kept only where the oracle finds a pickable view.
 
 A layout (``sim.family``) becomes a scene file here, is scored by the ring oracle
-(``oracle``) and is kept with its best view (for regret); scene statistics decide,
-never a planner.
+(``oracle``, on ``FAMILY_RING``) and is kept with its best view (for regret); scene
+statistics decide, never a planner.
 """
 
 from __future__ import annotations
@@ -15,11 +15,14 @@ from collections.abc import Callable
 import numpy as np
 
 from gsnbv_jax import geometry
-from gsnbv_jax.planners import catalog
+from gsnbv_jax.curation import canopy_stats, oracle, parse
+from gsnbv_jax.files import output
 from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import family, scene
 from gsnbv_jax.sim.builder import layout_to_mjcf
-from gsnbv_jax.study import io, loader, oracle
+
+# A family is judged on the true picking ring (SPEC §8), whatever a planner's ring.
+FAMILY_RING = oracle.TRUE_RING
 
 
 @dataclasses.dataclass(frozen=True)
@@ -34,18 +37,16 @@ class FamilyScene:
 
 
 def keep_solvable(
-    layouts, static, params, progress=None, want: int | None = None
+    layouts, static, params, ring: oracle.OracleRing, progress=None, want: int | None = None
 ) -> list[FamilyScene]:
-    """Run the oracle on each layout (any iterable); keep those with an oracle view, with
-    their best view; stop once ``want`` are kept."""
+    """Run the oracle on ``ring`` on each layout (any iterable); keep those with an oracle
+    view, with their best view; stop once ``want`` are kept."""
     arm = arm_mod.load_arm()
     kept = []
     for name, layout in layouts:
         xml = layout_to_mjcf(layout, name=name)
         loaded = scene.load_scene_xml(xml, name)
-        result = oracle.ring_oracle(
-            loaded.scene, arm, static, params, ring_radius=float(params.gsnbv.ring_radius)
-        )
+        result = oracle.ring_oracle(loaded.scene, arm, static, params, ring)
         best = result.best
         if progress is not None:
             progress(name, int(result.pickable.sum()))
@@ -83,8 +84,8 @@ def write_family(
     family``).
     """
 
-    cfg = catalog.preset(preset)
-    folder = io.prepare_out_dir(folder)
+    static, params = canopy_stats.shared_preset(preset)
+    folder = output.prepare_out_dir(folder)
     generated = 0
 
     def progress(name: str, views: int) -> None:
@@ -98,7 +99,7 @@ def write_family(
     limit = 4 * count + 10 if until_kept else count  # a family this unsolvable is a
     layouts = itertools.islice(family.family_layouts(seed), limit)  # generator problem
     kept = keep_solvable(
-        layouts, cfg.static, cfg.params, progress, want=count if until_kept else None
+        layouts, static, params, FAMILY_RING, progress, want=count if until_kept else None
     )
     if until_kept and len(kept) < count:
         raise RuntimeError(
@@ -106,7 +107,7 @@ def write_family(
             "trees have an oracle view"
         )
     for item in kept:
-        io.atomic_write_text(folder / f"{item.name}.xml", item.xml)
+        output.atomic_write_text(folder / f"{item.name}.xml", item.xml)
     meta = {
         "seed": seed,
         "generated": generated,
@@ -114,27 +115,5 @@ def write_family(
         "preset": preset,
         "scenes": [{k: v for k, v in vars(item).items() if k != "xml"} for item in kept],
     }
-    io.write_json(folder / "family.json", meta)
+    output.write_json(folder / parse.FAMILY_FILE, meta)
     return meta
-
-
-FAMILY_FILE = "family.json"
-FAMILY = loader.Doc(
-    "a scene family's family.json",
-    keys={
-        "scenes": loader.list_of(
-            loader.Doc(
-                "a family's scene",
-                keys={"name": loader.STR},
-                optional={"best_s_pick": loader.optional(loader.NUMBER)},
-            )
-        )
-    },
-    optional={"seed": loader.INT, "preset": loader.one_of("quick", "paper")},
-    fix="write the family again with `gsnbv family` (or --force)",
-)
-
-
-def read_family(folder: pathlib.Path) -> dict:
-    """A family folder's family.json, checked."""
-    return loader.load_json(pathlib.Path(folder) / FAMILY_FILE, FAMILY)
