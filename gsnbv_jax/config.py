@@ -128,19 +128,20 @@ class StaticConfig:
     map_rays_per_chunk: int = 0
     render_rows_per_chunk: int = 0
     # Per-view geom culling and screen-tile binning (sim/cull.py; speed only: the
-    # same labels and depths, bit for bit in tests/test_render_cull.py).
+    # same labels and depths, bit for bit in tests/sim/test_render_cull.py).
     # render_geom_capacity: slots for the geoms a view can see (0 = no culling: every
-    # pixel tests every geom). It is clipped to the scene's geom count; if more
+    # pixel tests every geom; -1 = by scene and platform, backend.cull_capacity: on for
+    # scenes of >= 128 geoms, on a GPU only at >= 640 px). Clipped to the scene's geoms; if more
     # survive than it holds, the view falls back to testing every geom (a lax.cond:
     # under vmap both sides run, so keep it >= the scene's geom count).
     # render_tile_px: tile side in pixels (a divisor of image_size is taken).
     # render_tile_capacity: candidates a tile tests per pass; a tile with more
     # takes further passes (XLA) or walks the view's whole culled list (Pallas).
     # 0 = by path: 8 px tiles and passes of 4 under XLA (the CPU's fastest, 320²),
-    # 16 px tiles and lists of 128 in the Pallas kernel. Off by default: on the CPU
-    # it pays from ~100 geoms (a 400-leaf canopy at 320²: 0.2 s vs 3.5 s) but not on
-    # the 28-geom paper scene; benchmarks/bench_render.py --scaling measures both.
-    render_geom_capacity: int = setting(0, lo=0)
+    # 16 px tiles and lists of 128 in the Pallas kernel. On the CPU culling pays from
+    # ~100 geoms (a 400-leaf canopy at 320²: 0.2 s vs 3.5 s) but not on the 28-geom paper
+    # scene; benchmarks/bench_render.py --scaling measures both.
+    render_geom_capacity: int = setting(-1, lo=-1)
     render_tile_px: int = setting(0, lo=0)
     render_tile_capacity: int = setting(0, lo=0)
     # Loop steps fused per kernel launch in the voxel walks and the IK descent (speed

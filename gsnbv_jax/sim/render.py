@@ -155,7 +155,7 @@ def render(
     size = static.image_size
     rays = camera.pixel_rays_world(pose, static, params)
     n_geoms = scene.geom_type.shape[0]
-    capacity = min(static.render_geom_capacity, n_geoms)
+    capacity = backend.cull_capacity(static, n_geoms)
     if capacity == 0:
         depth, geom = _cast_all(scene, pose, rays, static)
     else:
