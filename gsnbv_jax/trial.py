@@ -413,7 +413,7 @@ def advance(ctx: TrialContext, scene: Scene, params: Params, state: TrialState, 
     """At most ``steps`` more planning iterations (none once the trial is done), and how
     many ran: ``run_trial``'s loop cut into pieces, for the runner's slots. It is the same
     ``while_loop`` over ``step``, so under ``vmap`` a slot runs the same ops as a chunk's
-    trial and ends with the same bits (tests/test_continuous_batching.py)."""
+    trial and ends with the same bits (tests/runner/test_continuous_batching.py)."""
 
     def more(carry):
         ran, s = carry

@@ -16,7 +16,7 @@ os.environ.setdefault(
 )
 
 # The store of ready-compiled programs (gsnbv_jax.executables) is off: a test that
-# patches a function must have it traced again (tests/test_executables.py turns it on).
+# patches a function must have it traced again (tests/runner/test_executables.py turns it on).
 os.environ.setdefault("GSNBV_EXECUTABLE_CACHE", "0")
 
 import jax  # noqa: E402

@@ -13,7 +13,7 @@ depths up to d_fmin + d_offset behind the fruit's front; every such ray lies in 
 capsule from the camera to each fruit or peduncle geom's bounding sphere (widened by
 ``margin``, extended ``behind`` past it). A geom outside all of them changes no
 label or depth that s_pick reads, so the culled oracle equals the full one
-(``tests/test_canopy.py`` checks views of both).
+(``tests/sim/test_canopy.py`` checks views of both).
 """
 
 from __future__ import annotations

@@ -14,7 +14,7 @@ from gsnbv_jax import cli
 from gsnbv_jax.files import output
 from gsnbv_jax.study import spec as sweep_spec
 
-SWEEPS = pathlib.Path(__file__).resolve().parent.parent / "results" / "sweeps"
+SWEEPS = pathlib.Path(__file__).resolve().parents[2] / "results" / "sweeps"
 FOLDERS = sorted(p.name for p in SWEEPS.iterdir() if (p / "manifest.json").is_file())
 # What a redraw must reproduce of each points.csv row (other columns may grow).
 KEPT = ("point", "planner", "scene", "trials", "success_rate")

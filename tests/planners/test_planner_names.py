@@ -19,7 +19,7 @@ import pytest
 from gsnbv_jax import cli
 from gsnbv_jax.planners import catalog
 
-PACKAGE = pathlib.Path(__file__).resolve().parent.parent / "gsnbv_jax"
+PACKAGE = pathlib.Path(__file__).resolve().parents[2] / "gsnbv_jax"
 NAMES = tuple(found.name for found in catalog.BUILTIN)
 TITLES = tuple(found.title for found in catalog.BUILTIN)
 # Allowed: the command is called gsnbv (pyproject's [project.scripts]) and the package

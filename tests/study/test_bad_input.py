@@ -18,7 +18,7 @@ from gsnbv_jax.sim import scene
 from gsnbv_jax.study import folder
 from gsnbv_jax.study import spec as sweep_spec
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 MINIMAL = (scene.SCENES_DIR / "example_minimal.xml").read_text()
 SWEEP = """
 name = "bad"

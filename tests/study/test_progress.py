@@ -24,7 +24,7 @@ from gsnbv_jax.study import compile_cache, estimate, timing, workers
 from gsnbv_jax.study import run as run_mod
 from gsnbv_jax.study import spec as spec_mod
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
 class Recorder(run_mod.Status):

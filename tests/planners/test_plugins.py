@@ -24,11 +24,11 @@ from gsnbv_jax import config, runner, trial
 from gsnbv_jax.planners import base, catalog
 from gsnbv_jax.study import spec as sweep_spec
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 MODULE = "fake_random_planner"
 
 PLUGIN_SOURCE = textwrap.dedent('''
-    """A random-view planner: the smallest third-party planner (tests/test_plugins.py)."""
+    """A random-view planner: the smallest third-party planner (tests/planners/test_plugins.py)."""
 
     import jax
     import jax.numpy as jnp

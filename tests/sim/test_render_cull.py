@@ -131,7 +131,7 @@ def test_culled_pallas_matches_culled_xla(synthetic, quick, render_fn):
 
 def test_render_capacity_fields_are_checked():
     with pytest.raises(ValueError, match="render_geom_capacity"):
-        StaticConfig(render_geom_capacity=-1)
+        StaticConfig(render_geom_capacity=-2)
     assert cull.tile_px(StaticConfig(image_size=320, render_tile_px=24)) == 20
 
 

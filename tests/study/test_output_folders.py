@@ -19,7 +19,7 @@ from gsnbv_jax.files import output
 from gsnbv_jax.sim import scene
 from gsnbv_jax.study import folder
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 SUITES = ROOT / "suites"
 
 # A folder as each command leaves it: its marker files and, where it records one, its

@@ -21,7 +21,7 @@ from gsnbv_jax.study import estimate, folder, records
 from gsnbv_jax.study import run as run_mod
 from gsnbv_jax.study import spec as spec_mod
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 RESULTS = ROOT / "results"
 NOT_UTF8 = b"\xff\xfe not text"
 
@@ -499,7 +499,7 @@ def test_the_committed_suites_read_through_the_loader(name):
 STUDIES = [p for p in COMMITTED if "sweeps" not in p.relative_to(RESULTS).parts]
 
 
-# Sweep folders are redrawn in the CI line (tests/test_old_results.py); a study folder's
+# Sweep folders are redrawn in the CI line (tests/study/test_old_results.py); a study folder's
 # redraw draws its figures (a minute each for the large suites on 2 cores): `slow`.
 @pytest.mark.slow
 @pytest.mark.parametrize("where", STUDIES, ids=lambda p: str(p.relative_to(RESULTS)))

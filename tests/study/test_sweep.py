@@ -19,7 +19,7 @@ from gsnbv_jax.study import spec as sweep_spec
 from gsnbv_jax.study.spec import SweepFileError
 from gsnbv_jax.viz import sweep as sweep_figures
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
+ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 # A sweep small enough for CI: one view and one planning step per trial.
 TINY = """
