@@ -48,24 +48,25 @@ def render_chunk(static: StaticConfig) -> int:
 
 # Where the automatic geom culling pays. Culled and unculled images are the same bits
 # (tests/sim/test_render_cull.py; on one H200 at 77236b6, results/perf-gpu/render_scaling.json,
-# at every size measured). On the 2-core CPU a 400-leaf canopy renders in 0.2 s culled
-# against 3.5 s at 320 px; on the GPU at 640 px culled is 1.5x faster at 32 geoms and 3.6x
-# at 1024, at 320 px slower below ~1000 geoms. Below 128 geoms (the paper scenes' 28) a view
-# is cheap either way and the culled program compiles longer: unculled.
+# at every size measured). On the GPU at 640 px culled is 1.5x faster at 32 geoms and 3.6x
+# at 1024, at 320 px slower below ~1000 geoms; below 128 geoms (the paper scenes' 28) a view
+# is cheap either way and the culled program compiles longer. On the CPU it stays off by
+# default: a 400-leaf canopy renders in 0.2 s culled against 3.5 s at 320 px (hard-v1's
+# quick study: 66 s of batched run against 103 s, the same bytes), but the culled trial
+# programs compile longer, and a CPU run is mostly compiling (set render_geom_capacity to
+# the scene's geom count, e.g. 1024, to cull there).
 CULL_MIN_GEOMS = 128
 CULL_MIN_WIDTH_PX_GPU = 640
 
 
 def cull_capacity(static: StaticConfig, n_geoms: int) -> int:
     """Geom slots a view culls into (0 = no culling): ``static.render_geom_capacity``
-    clipped to the scene's geoms, or with -1 (the default) by platform: every geom for a
-    scene of >= 128 geoms, on a GPU only at >= 640 px; none otherwise."""
+    clipped to the scene's geoms, or with -1 (the default) by platform: on a GPU at
+    >= 640 px every geom of a scene of >= 128 geoms; none otherwise (the CPU: none)."""
     if static.render_geom_capacity >= 0:
         return min(static.render_geom_capacity, n_geoms)
-    pays = n_geoms >= CULL_MIN_GEOMS and (
-        not on_gpu() or static.image_size >= CULL_MIN_WIDTH_PX_GPU
-    )
-    return n_geoms if pays else 0
+    pays = n_geoms >= CULL_MIN_GEOMS and static.image_size >= CULL_MIN_WIDTH_PX_GPU
+    return n_geoms if on_gpu() and pays else 0
 
 
 def use_pallas(static: StaticConfig) -> bool:

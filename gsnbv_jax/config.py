@@ -130,8 +130,8 @@ class StaticConfig:
     # Per-view geom culling and screen-tile binning (sim/cull.py; speed only: the
     # same labels and depths, bit for bit in tests/sim/test_render_cull.py).
     # render_geom_capacity: slots for the geoms a view can see (0 = no culling: every
-    # pixel tests every geom; -1 = by scene and platform, backend.cull_capacity: on for
-    # scenes of >= 128 geoms, on a GPU only at >= 640 px). Clipped to the scene's geoms; if more
+    # pixel tests every geom; -1 = by scene and platform, backend.cull_capacity: on a GPU
+    # at >= 640 px for scenes of >= 128 geoms, off on a CPU). Clipped to the scene's geoms; if more
     # survive than it holds, the view falls back to testing every geom (a lax.cond:
     # under vmap both sides run, so keep it >= the scene's geom count).
     # render_tile_px: tile side in pixels (a divisor of image_size is taken).

@@ -16,12 +16,14 @@ loaded from its own persistent cache serialises without its machine code on a CP
 were cold, and the runs after it load from it.
 
 The store lives beside XLA's cache (``<jax_compilation_cache_dir>/executables/``) and is
-on where that cache is, in one process, on a CPU. On a GPU it is on only with
-``GSNBV_EXECUTABLE_CACHE=1``: a program loaded there has not yet been checked against
-one compiled anew (the device time ran out first). ``GSNBV_EXECUTABLE_CACHE=0`` turns it
-off everywhere (the tests do: a test that patches a function must trace it). A caller whose program
-reads code from outside the package (a plugin planner, sensor or detector) does not use
-it, since the key covers the package's files only.
+on where that cache is, in one process, on a CPU and on a GPU. The GPU check: on one
+H200 at 2667a02 the paper study loaded from the store (results/paper-gpu-warm, 6.5 s) gave
+the same trials.csv and views.csv bytes as the cold run that stored its programs
+(results/paper-gpu, 103 s; benchmarks/gpu_all.sh logs the comparison).
+``GSNBV_EXECUTABLE_CACHE=0`` turns it off everywhere (the tests do: a test that patches a
+function must trace it). A caller whose program reads code from outside the package (a
+plugin planner, sensor or detector) does not use it, since the key covers the package's
+files only.
 """
 
 from __future__ import annotations
@@ -40,7 +42,7 @@ from typing import Any
 import jax
 from jax.experimental import serialize_executable
 
-ENV = "GSNBV_EXECUTABLE_CACHE"  # "0": off; "1": on, also on a GPU; unset: on a CPU only
+ENV = "GSNBV_EXECUTABLE_CACHE"  # "0": off; unset or "1": on
 SUBDIR = "executables"
 PACKAGE = pathlib.Path(__file__).resolve().parent
 _counts = {"loaded": 0, "stored": 0}
@@ -91,8 +93,6 @@ def directory() -> pathlib.Path | None:
     """Where programs are kept, or None where the store is off (see the module note)."""
     setting = os.environ.get(ENV, "")
     if setting == "0" or jax.process_count() > 1:
-        return None
-    if setting != "1" and jax.default_backend() != "cpu":  # not yet checked on a GPU
         return None
     if not jax.config.jax_enable_compilation_cache or not jax.config.jax_compilation_cache_dir:
         return None

@@ -95,9 +95,7 @@ def test_the_store_is_on_where_the_xla_cache_is(tmp_path, monkeypatch):
         monkeypatch.delenv(executables.ENV)
         assert executables.directory() == tmp_path / executables.SUBDIR  # a CPU: on
         monkeypatch.setattr(jax, "default_backend", lambda: "gpu")
-        assert executables.directory() is None  # a GPU: only when asked for
-        monkeypatch.setenv(executables.ENV, "1")
-        assert executables.directory() == tmp_path / executables.SUBDIR
+        assert executables.directory() == tmp_path / executables.SUBDIR  # a GPU: on too
         monkeypatch.undo()
         monkeypatch.setenv(executables.ENV, "0")
         assert executables.directory() is None
