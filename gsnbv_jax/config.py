@@ -95,6 +95,7 @@ def static_group(cls: type) -> type:
     # Set before the dataclass is made: its __init__ calls __post_init__ only if the class
     # has one then.
     cls.__post_init__ = __post_init__
+    cls.__static_group__ = True  # what StaticConfig.groups accepts
     return dataclasses.dataclass(frozen=True)(cls)
 
 
@@ -196,7 +197,7 @@ class StaticConfig:
         check_static(self)
         kept = []
         for name, group in self.groups:
-            if not dataclasses.is_dataclass(group) or "__post_init__" not in type(group).__dict__:
+            if not getattr(type(group), "__static_group__", False):
                 raise TypeError(f"groups[{name!r}] must be a config.static_group instance")
             if group != type(group)():
                 kept.append((name, group))
@@ -245,9 +246,9 @@ class StaticConfig:
         return int(math.ceil(length / self.voxel_size * math.sqrt(3.0))) + 3
 
 
-def check_static(cfg: Any, prefix: str = "") -> None:
+def check_static(cfg: Any) -> None:
     """Reject static values outside their allowed range (field metadata), naming the field
-    (``prefix``: a planner group's ``name.``)."""
+    (of ``StaticConfig`` or a planner's ``static_group``)."""
     for field in dataclasses.fields(cfg):
         value, meta = getattr(cfg, field.name), field.metadata
         if "range" in meta:
@@ -263,13 +264,12 @@ def check_static(cfg: Any, prefix: str = "") -> None:
                     else (f">= {lo}" if hi is None else f"<= {hi}")
                 )
                 raise ValueError(
-                    f"{prefix}{field.name} must be {kind}{allowed}{meta['unit']}{meta['note']}, "
-                    f"got {value}"
+                    f"{field.name} must be {kind}{allowed}{meta['unit']}{meta['note']}, got {value}"
                 )
         choices = meta.get("choices")
         allowed = choices() if callable(choices) else choices
         if allowed is not None and value not in allowed:
-            raise ValueError(f"{prefix}{field.name} must be one of {allowed}, got {value!r}")
+            raise ValueError(f"{field.name} must be one of {allowed}, got {value!r}")
 
 
 def _f32(x: Any) -> jax.Array:

@@ -179,8 +179,8 @@ _march_loss.defjvp(_march_loss_jvp, symbolic_zeros=True)
 def strided_rays(static: StaticConfig, params: Params, ray_stride: int) -> Float[Array, "R 3"]:
     """Camera-frame pixel rays (unit z) of every ``ray_stride``-th row and column; the
     kept pixels start at stride // 2 so the subsample is centred."""
-    stride = ray_stride
-    rays = camera.pixel_rays_cam(static, params)[stride // 2 :: stride, stride // 2 :: stride]
+    s = ray_stride
+    rays = camera.pixel_rays_cam(static, params)[s // 2 :: s, s // 2 :: s]
     return rays.reshape(-1, 3)
 
 

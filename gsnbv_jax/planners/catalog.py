@@ -47,10 +47,10 @@ def register(name: str, params: type | None = None, shared_defaults=None, **opti
     """Decorator: register a plugin's planner factory under ``name``
     (``base.registration``'s arguments). The built-ins are ``BUILTIN``."""
 
-    registration(name, None, params, shared_defaults, **options)  # refused here, not later
+    checked = registration(name, None, params, shared_defaults, **options)  # refused here
 
     def wrap(factory: Callable[[PlanContext], Planner]):
-        _REGISTRY[name] = registration(name, factory, params, shared_defaults, **options)
+        _REGISTRY[name] = dataclasses.replace(checked, factory=factory)
         return factory
 
     return wrap
@@ -226,13 +226,11 @@ def replace_static(static: StaticConfig, changes: Mapping[str, Any]) -> StaticCo
             raise ValueError(
                 f"{key}: no such static field (static fields: {', '.join(static_field_names())})"
             ) from None
-    flat = {k: v for k, v in changes.items() if "." not in k}
-    out = dataclasses.replace(static, **flat) if flat else static
-    by_group: dict[str, dict[str, Any]] = {}
+    by_group: dict[str, dict[str, Any]] = {"": {}}  # "": the shared fields
     for key, value in changes.items():
-        if "." in key:
-            group, _, field = key.partition(".")
-            by_group.setdefault(group, {})[field] = value
+        group, _, field = key.rpartition(".")
+        by_group.setdefault(group, {})[field] = value
+    out = dataclasses.replace(static, **by_group.pop(""))
     for group, values in by_group.items():
         current = out.group(group, _REGISTRY[group].static)
         try:
