@@ -14,7 +14,7 @@
 #   absl, etils and their dist-info>:$PWD python3.12 -S -m gsnbv_jax bench --quick \
 #   --trials 1 --groups 1 --planners gsnbv --no-figures --no-stages --out /tmp/x
 set -euo pipefail
-out=${1:?usage: device_site.sh OUT.tar.xz}
+out=$(realpath -m "${1:?usage: device_site.sh OUT.tar.xz}")  # the script cds into its work folder
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 python3.12 -m pip download -q --only-binary=:all: --no-deps --python-version 3.12 \
