@@ -31,6 +31,8 @@ PUBLIC = {
     "preset": "gsnbv_jax.planners.catalog:preset",
     "default_params": "gsnbv_jax.planners.catalog:default_params",
     "register": "gsnbv_jax.planners.catalog:register",
+    "register_sensor": "gsnbv_jax.perception.components:register_sensor",
+    "register_detector": "gsnbv_jax.perception.components:register_detector",
     "load_scene": "gsnbv_jax.sim.scene:load_scene",
     "load_paper_scene": "gsnbv_jax.sim.scene:load_paper_scene",
     "render_view": "gsnbv_jax.sim.render:render",

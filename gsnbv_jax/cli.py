@@ -20,12 +20,13 @@ import jax  # noqa: E402
 import typer  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
-from gsnbv_jax import backend, config, runner  # noqa: E402
+from gsnbv_jax import backend, runner  # noqa: E402
 from gsnbv_jax.curation import families, scene_stats  # noqa: E402
 from gsnbv_jax.curation import oracle as oracle_mod  # noqa: E402
 from gsnbv_jax.curation import suite as suite_mod  # noqa: E402
 from gsnbv_jax.files import loader, output  # noqa: E402
 from gsnbv_jax.files.output import OutputError  # noqa: E402
+from gsnbv_jax.perception import components  # noqa: E402
 from gsnbv_jax.planners import catalog  # noqa: E402
 from gsnbv_jax.sim import canopy, paper  # noqa: E402
 from gsnbv_jax.sim import scene as scene_mod  # noqa: E402
@@ -41,8 +42,8 @@ from gsnbv_jax.viz.rgb import RgbUnavailable  # noqa: E402
 
 # Typer vendors click; its exception base is reached through a public subclass.
 SENSOR_HELP = (
-    "sensing model, depth sensor and detector together: ideal (the paper's noise model) "
-    "or realistic (docs/scores.md, Sensing models)"
+    "sensing model, depth sensor and detector together: ideal (the paper's noise model), "
+    "realistic or a plugin's (docs/scores.md, Sensing models)"
 )
 _CLICK_ERROR = next(c for c in typer.BadParameter.__mro__ if c.__name__ == "ClickException")
 
@@ -266,8 +267,8 @@ def run(
     if group is None and scene_file is None:
         group = 1
     loaded, path = _scene_arg(group, scene_file)
-    if sensor not in config.sensor_names():
-        names = ", ".join(config.sensor_names())
+    if sensor not in components.sensing_names():
+        names = ", ".join(components.sensing_names())
         raise UserError(f"--sensor must be one of {names}, got {sensor!r}")
     preset = "quick" if quick else "paper"
     cfg = catalog.preset(preset, planner=planner, sensor=sensor, detector=sensor)

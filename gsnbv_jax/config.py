@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from typing import Any, TypeVar
 
 import jax
@@ -32,21 +32,7 @@ REFERENCE_WIDTH_PX = 640
 MIN_WIDTH_PX = 320  # SPEC §2: below this the fruit and peduncle fall under the px floors
 KERNELS = ("auto", "xla", "pallas")
 FRUIT_AXIS_METHODS = ("extremes", "pca")
-# The sensor models' names (docs/scores.md "Sensing models"): the built-ins, and any that
-# sim.sensor.register_sensor adds; the models themselves live in sim/sensor.py.
-_SENSOR_NAMES: list[str] = ["ideal", "realistic"]
 G = TypeVar("G")  # a planner's static group class
-
-
-def sensor_names() -> tuple[str, ...]:
-    """The registered sensor models, built-ins first (StaticConfig.sensor's choices)."""
-    return tuple(_SENSOR_NAMES)
-
-
-def add_sensor_name(name: str) -> None:
-    """Allow ``name`` as StaticConfig.sensor (sim.sensor.register_sensor's half here)."""
-    if name not in _SENSOR_NAMES:
-        _SENSOR_NAMES.append(name)
 
 
 def scaled_kernel(size_at_640: int, width: int) -> int:
@@ -64,13 +50,12 @@ def setting(
     unit: str = "",
     note: str = "",
     integer: bool = False,
-    choices: tuple[str, ...] | Callable[[], tuple[str, ...]] | None = None,
+    choices: tuple[str, ...] | None = None,
     was: str | None = None,
 ) -> Any:
-    """A static field with its allowed values (``check_static`` reads them; ``choices``
-    may be a function, for a registry that grows). ``was`` is the flat StaticConfig name
-    a field had before it moved (a planner's into its group): sweep files naming it are
-    told the new name, and stored results are read under it."""
+    """A static field with its allowed values (``check_static`` reads them). ``was`` is
+    the flat StaticConfig name a field had before it moved (a planner's into its group):
+    sweep files naming it are told the new name, and stored results are read under it."""
     metadata: dict[str, Any] = {}
     if lo is not None or hi is not None:
         metadata.update(range=(lo, hi), unit=unit, note=note, integer=integer)
@@ -157,12 +142,14 @@ class StaticConfig:
     # interpreted, for tests). "auto" = pallas on a GPU, xla elsewhere. The walks
     # visit the same voxels either way; ray-cast depths agree to float32 rounding.
     kernels: str = setting("auto", choices=KERNELS)
-    # Sensing (docs/scores.md "Sensing models"). The depth sensor model: "ideal" =
-    # SPEC §2's Gaussian (sigma = depth_noise_sigma); "realistic" = a D435-like stereo
-    # sensor (sim/sensor.py). The detector: a registered name (perception.detector
-    # checks it): "ideal" (= "labels", SPEC §2's stand-in) or "realistic".
+    # Sensing (docs/scores.md "Sensing models"): the names of a registered depth sensor
+    # model and detector (perception.components resolves them, built-ins and plugins, and
+    # refuses an unknown one where a config is built: planners.catalog.replace_static).
+    # Sensors: "ideal" = SPEC §2's Gaussian (sigma = depth_noise_sigma), "realistic" = a
+    # D435-like stereo sensor (sim/sensor.py). Detectors: "ideal" (= "labels", SPEC §2's
+    # stand-in) or "realistic" (perception/realistic.py).
     # `gsnbv bench --sensor X` sets both to X; a sweep's [static] may set either.
-    sensor: str = setting("ideal", choices=sensor_names)
+    sensor: str = "ideal"
     detector: str = "ideal"
     # Fruit and peduncle geoms the realistic detector renders alone (first ones by
     # index) for the class's unoccluded silhouette; make_context refuses a scene
@@ -266,8 +253,7 @@ def check_static(cfg: Any) -> None:
                 raise ValueError(
                     f"{field.name} must be {kind}{allowed}{meta['unit']}{meta['note']}, got {value}"
                 )
-        choices = meta.get("choices")
-        allowed = choices() if callable(choices) else choices
+        allowed = meta.get("choices")
         if allowed is not None and value not in allowed:
             raise ValueError(f"{field.name} must be one of {allowed}, got {value!r}")
 

@@ -35,8 +35,8 @@ from jax.sharding import Mesh, NamedSharding, PartitionSpec
 
 from gsnbv_jax import backend, executables, trial
 from gsnbv_jax.config import Params
+from gsnbv_jax.perception import components
 from gsnbv_jax.planners import base
-from gsnbv_jax.sim import sensor
 from gsnbv_jax.sim.stack import stack as stack  # re-exported: runner.stack(params)
 from gsnbv_jax.types import Scene
 
@@ -313,7 +313,7 @@ def program_key(ctx: trial.TrialContext, params: Params, how: Lowering) -> str |
     the executor's sizes), with no trace; None where a planner, sensor or detector in the
     context is defined outside the package (``executables.in_package``)."""
     code = (ctx.planner.init, ctx.planner.plan, ctx.detector.detect)
-    if not executables.in_package((*code, sensor.model(ctx.static.sensor))):
+    if not executables.in_package((*code, components.SENSORS.resolve(ctx.static.sensor).measure)):
         return None
     # The types alone (shape, dtype, weak type): no array is read back from the device.
     types = [str(jax.typeof(a)) for a in jax.tree.leaves((how.scenes, params))]

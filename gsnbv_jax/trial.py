@@ -19,6 +19,7 @@ from gsnbv_jax import geometry
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.mapping import traversal, voxel_map
 from gsnbv_jax.mapping.traversal import grid_spec
+from gsnbv_jax.perception import components
 from gsnbv_jax.perception import detector as detector_mod
 from gsnbv_jax.perception import scores as perception
 from gsnbv_jax.perception.prior import no_detection_prior
@@ -57,9 +58,8 @@ class TrialContext:
 
 def make_context(static: StaticConfig, scene: Scene, detector: str | None = None) -> TrialContext:
     """Host side: the grid from the scene's map box, the arm at the scene's base, the
-    detector named by ``detector`` (default: ``static.detector``)."""
-    name = static.detector if detector is None else detector
-    detector_mod.check_detector(name)
+    detector named by ``detector`` (default: ``static.detector``), resolved here."""
+    found = components.DETECTORS.resolve(static.detector if detector is None else detector)
     # Every trial renders the fruit's silhouette once (view 0's visible fraction).
     count = sensor.fruit_geom_count(scene)
     if count > static.silhouette_geoms:
@@ -73,7 +73,7 @@ def make_context(static: StaticConfig, scene: Scene, detector: str | None = None
     return TrialContext(
         plan=plan_ctx,
         planner=catalog.make_planner(plan_ctx),
-        detector=detector_mod.get_detector(name),
+        detector=found,
     )
 
 

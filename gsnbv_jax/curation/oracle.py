@@ -76,7 +76,7 @@ class OracleResult(NamedTuple):
 
 
 # The label detector, as a trial uses it; with noise off it ignores its key.
-LABEL_DETECTOR = detector.get_detector("labels")
+LABEL_DETECTOR = detector.label_detector
 
 
 def view_score(scene: Scene, pose: Pose, static: StaticConfig, params: Params):

@@ -1,9 +1,9 @@
 """The detector interface and its stand-in: rendered labels plus the noise of SPEC §2.
 
 The paper's YOLOv8 is replaced by the renderer's label image and a seeded noise
-model. Any detector (a learned one included) is a ``Detector``: a NamedTuple of one
-pure function ``detect(key, labels, static, params) -> Detections``, registered by
-name in ``DETECTORS``.
+model. Any detector (a learned one included) is a ``Detector``: its name and one pure
+function ``detect(key, frame, static, params) -> Detections``, registered by name in
+``perception.components``.
 
 The stand-in (``label_detector``), per class (avocado, peduncle):
 
@@ -58,15 +58,19 @@ class Frame(NamedTuple):
     unoccluded_labels: Int[Array, "H W"] | None = None
 
 
-class Detector(NamedTuple):
-    """A detector: ``detect(key, frame, static, params) -> Detections``.
+@dataclasses.dataclass(frozen=True)
+class Detector:
+    """A detector as registered (``perception.components``, by ``name``):
+    ``detect(key, frame, static, params) -> Detections``, a pure function.
 
     ``frame`` is a ``Frame``; a detector that only reads labels may also accept the
     bare (H, W) int32 label image (the label stand-in does). ``needs_unoccluded``
     asks ``trial.sense`` for the second, occluder-free render.
     """
 
+    name: str  # StaticConfig.detector, --sensor, a sweep's [static] detector
     detect: Callable[[jax.Array, Frame, StaticConfig, Params], Detections]
+    description: str = ""  # one line, for listings
     needs_unoccluded: bool = False
 
 
@@ -147,28 +151,9 @@ def detect_from_labels(
     )
 
 
-label_detector = Detector(detect=detect_from_labels)
-
-# "ideal" and "labels" are one detector; perception.realistic registers "realistic".
-DETECTORS: dict[str, Detector] = {"labels": label_detector, "ideal": label_detector}
-
-
-def register_detector(name: str, detector: Detector) -> None:
-    """Make ``detector`` available by ``name`` (StaticConfig.detector, get_detector)."""
-    DETECTORS[name] = detector
-
-
-def check_detector(name: str, field: str = "detector") -> None:
-    """Reject an unregistered detector name, naming ``field`` and the registered names."""
-    if name not in DETECTORS:
-        raise ValueError(f"{field} must be one of {', '.join(sorted(DETECTORS))}, got {name!r}")
-
-
-def get_detector(name: str) -> Detector:
-    """The registered detector called ``name`` (host side)."""
-    if name not in DETECTORS:
-        raise ValueError(f"detector must be one of {sorted(DETECTORS)}, got {name!r}")
-    return DETECTORS[name]
+label_detector = Detector("ideal", detect_from_labels, "SPEC §2: the rendered labels, jittered")
+# The same detector under the name of what it reads (the oracle's, notebooks').
+LABELS = dataclasses.replace(label_detector, name="labels", description="the same as ideal")
 
 
 def pixel_semantics(

@@ -1,8 +1,9 @@
 """The realistic detector: recall and confidence fall with visibility, masks are off by
 a few pixels, and leaves now and then pass for fruit (docs/scores.md "Sensing models").
 
-Registered as ``"realistic"`` (``StaticConfig.detector``). Per class c (avocado,
-peduncle), from the frame's label image L and its occluder-free render U:
+``realistic_detector``, the built-in ``"realistic"`` (``StaticConfig.detector``;
+``perception.components``). Per class c (avocado, peduncle), from the frame's label
+image L and its occluder-free render U:
 
 * v = |L == c| / |U == c|, the visible share of the class's unoccluded silhouette
   (0 when U has none);
@@ -33,13 +34,7 @@ from jaxtyping import Array, Bool, Float, Int
 
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.perception import morphology
-from gsnbv_jax.perception.detector import (
-    Detections,
-    Detector,
-    Frame,
-    jitter_mask,
-    register_detector,
-)
+from gsnbv_jax.perception.detector import Detections, Detector, Frame, jitter_mask
 from gsnbv_jax.types import AVOCADO, BACKGROUND, PEDUNCLE
 
 
@@ -188,5 +183,9 @@ def detect_realistic(
     )
 
 
-realistic_detector = Detector(detect=detect_realistic, needs_unoccluded=True)
-register_detector("realistic", realistic_detector)
+realistic_detector = Detector(
+    "realistic",
+    detect_realistic,
+    "recall and confidence fall with visibility; masks off by a few px; false positives",
+    needs_unoccluded=True,
+)

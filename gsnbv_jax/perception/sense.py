@@ -12,6 +12,7 @@ from typing import NamedTuple
 import jax
 
 from gsnbv_jax.config import Params, StaticConfig
+from gsnbv_jax.perception import components
 from gsnbv_jax.perception import detector as detector_mod
 from gsnbv_jax.perception import scores as perception
 from gsnbv_jax.sim import render, sensor
@@ -52,7 +53,8 @@ def sense_view(
     pose: Pose,
     params: Params,
 ) -> SensedView:
-    """Render a view, measure depth (``static.sensor``), detect, perceive, and score the
+    """Render a view, measure depth (the sensor model ``static.sensor`` names), detect
+    (``detector``, resolved by the caller), perceive, and score the
     same render truly (``true_view``; under jit it costs nothing where unused).
 
     Takes the static config and detector rather than a whole trial context so the
@@ -61,7 +63,7 @@ def sense_view(
     """
     k_depth, k_detect = jax.random.split(key)
     true_depth, labels = render.render(scene, pose, static, params)
-    depth = sensor.measure(k_depth, true_depth, static, params)
+    depth = components.SENSORS.resolve(static.sensor).measure(k_depth, true_depth, static, params)
     unoccluded = None
     if detector.needs_unoccluded:
         _, unoccluded = render.render(sensor.silhouette_scene(scene, static), pose, static, params)

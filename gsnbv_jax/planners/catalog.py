@@ -19,7 +19,7 @@ from typing import Any
 
 from gsnbv_jax import config
 from gsnbv_jax.config import Config, Params, StaticConfig
-from gsnbv_jax.perception import detector
+from gsnbv_jax.perception import components
 from gsnbv_jax.planners import gnbv, gsnbv, scnbvp
 from gsnbv_jax.planners.base import (
     PlanContext,
@@ -164,7 +164,6 @@ def preset(name: str, planner: str = "gsnbv", **static_changes: Any) -> Config:
         if values:
             static = static.with_group(found.name, found.static(**values))
     static = replace_static(static, static_changes)
-    detector.check_detector(static.detector)
     return Config(static=static, params=default_params(planner))
 
 
@@ -215,7 +214,8 @@ def get_static(static: StaticConfig, name: str) -> Any:
 
 def replace_static(static: StaticConfig, changes: Mapping[str, Any]) -> StaticConfig:
     """``static`` with new values by name: shared fields plain, a planner's own as
-    ``planner.field``; each checked against its declared range, named in the error."""
+    ``planner.field``; each checked against its declared range (a sensor or detector
+    against the registered ones, ``components.check``), named in the error."""
     renamed = static_renamed()
     for key in changes:
         if key in renamed:
@@ -237,6 +237,7 @@ def replace_static(static: StaticConfig, changes: Mapping[str, Any]) -> StaticCo
             out = out.with_group(group, dataclasses.replace(current, **values))
         except ValueError as err:
             raise ValueError(f"{group}.{err}") from None
+    components.check(out)
     return out
 
 

@@ -1,6 +1,8 @@
 """The depth sensor models: noise-free z-depth in, one view's measured z-depth out.
 
-``StaticConfig.sensor`` picks the model (docs/scores.md "Sensing models"):
+Each model is a ``SensorModel``; ``StaticConfig.sensor`` names one, and
+``perception.components`` (the registry: these built-ins and plugins) resolves the name
+(docs/scores.md "Sensing models"):
 
 * ``"ideal"``: SPEC §2, Gaussian noise of sigma = depth_noise_sigma
   (``render.add_depth_noise``, unchanged).
@@ -40,7 +42,6 @@ import jax.numpy as jnp
 from jax import lax
 from jaxtyping import Array, Float
 
-from gsnbv_jax import config
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.sim import render
 from gsnbv_jax.types import BACKGROUND, NO_GEOM, Scene
@@ -118,35 +119,17 @@ def stereo_depth(
     return jnp.where(invalid, INVALID_DEPTH, jnp.where(z > params.far, jnp.inf, z))
 
 
-# A sensor model: (key, noise-free z-depth (H, W), static, params) -> measured z-depth.
-SensorModel = Callable[[jax.Array, Array, StaticConfig, Params], Array]
-_MODELS: dict[str, SensorModel] = {}
+@dataclasses.dataclass(frozen=True)
+class SensorModel:
+    """A depth sensor model as registered (``perception.components``, by ``name``).
 
+    ``measure(key, depth, static, params)`` takes one view's noise-free (H, W) z-depth
+    (inf = no return) and returns the measured one (inf = no return, ``INVALID_DEPTH`` =
+    no stereo data); all its randomness comes from ``key``."""
 
-def register_sensor(name: str, model: SensorModel) -> None:
-    """Make ``model`` the sensor called ``name`` (``StaticConfig.sensor``, ``--sensor``,
-    a sweep's ``[static] sensor``); a plugin calls this before building its config."""
-    if not name.isidentifier():
-        raise ValueError(f"sensor name must be an identifier, got {name!r}")
-    _MODELS[name] = model
-    config.add_sensor_name(name)
-
-
-def measure(
-    key: jax.Array, depth: Float[Array, "H W"], static: StaticConfig, params: Params
-) -> Float[Array, "H W"]:
-    """One view's measured z-depth by ``static.sensor`` (inf = no return, 0 = no stereo
-    data). (H, W)."""
-    return model(static.sensor)(key, depth, static, params)
-
-
-def model(name: str) -> SensorModel:
-    """The sensor model registered as ``name``; one line naming the valid ones otherwise."""
-    found = _MODELS.get(name)
-    if found is None:
-        names = ", ".join(config.sensor_names())
-        raise ValueError(f"sensor must be one of {names}, got {name!r}")
-    return found
+    name: str  # StaticConfig.sensor, --sensor, a sweep's [static] sensor
+    measure: Callable[[jax.Array, Array, StaticConfig, Params], Array]
+    description: str = ""  # one line, for listings
 
 
 def ideal_depth(key, depth, static: StaticConfig, params: Params):
@@ -155,8 +138,8 @@ def ideal_depth(key, depth, static: StaticConfig, params: Params):
     return render.add_depth_noise(key, depth, params)
 
 
-register_sensor("ideal", ideal_depth)
-register_sensor("realistic", stereo_depth)
+IDEAL = SensorModel("ideal", ideal_depth, "SPEC §2: Gaussian noise of sigma = depth_noise_sigma")
+REALISTIC = SensorModel("realistic", stereo_depth, "a D435-like active stereo sensor")
 
 
 def silhouette_scene(scene: Scene, static: StaticConfig) -> Scene:

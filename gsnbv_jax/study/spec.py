@@ -45,6 +45,7 @@ from gsnbv_jax import config
 from gsnbv_jax.curation import suite as suite_mod
 from gsnbv_jax.curation.parse import SuiteFileError
 from gsnbv_jax.files import loader, output
+from gsnbv_jax.perception import components
 from gsnbv_jax.planners import catalog
 
 TOP_KEYS = {
@@ -183,8 +184,8 @@ def study_spec(
         raise _fail("preset", f"must be 'paper' or 'quick', got {preset!r}")
     if not scenes.groups and not scenes.files:
         raise _fail("--groups", "give at least one scene")
-    if sensor not in config.sensor_names():
-        names = ", ".join(config.sensor_names())
+    if sensor not in components.sensing_names():
+        names = ", ".join(components.sensing_names())
         raise _fail("--sensor", f"must be one of {names}, got {sensor!r}")
     definition = {
         "kind": "study",

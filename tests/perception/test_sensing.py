@@ -16,8 +16,8 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 
-from gsnbv_jax import config, trial
-from gsnbv_jax.perception import detector, realistic, scores
+from gsnbv_jax import trial
+from gsnbv_jax.perception import components, detector, realistic, scores
 from gsnbv_jax.perception import sense as sense_mod
 from gsnbv_jax.planners import catalog
 from gsnbv_jax.sim import render, sensor
@@ -140,8 +140,9 @@ def test_ideal_sensor_and_label_detector_are_unchanged(paper_scenes):
     scene = paper_scenes[1].scene
     pose = scene.initial_pose
     key = jax.random.key(3)
-    ideal = detector.get_detector("ideal")
-    assert ideal is detector.get_detector("labels")
+    ideal = components.DETECTORS.resolve("ideal")
+    assert ideal.detect is components.DETECTORS.resolve("labels").detect
+    assert components.SENSORS.resolve("ideal").measure is sensor.ideal_depth
     assert STATIC.sensor == "ideal" and STATIC.detector == "ideal"
     depth, dets, seen = jax.jit(sense_mod.sense, static_argnums=(1, 2))(
         key, STATIC, ideal, scene, pose, PARAMS
@@ -253,7 +254,7 @@ def test_noise_off_detector_is_deterministic():
 
 def test_realistic_sense_on_the_paper_scene(paper_scenes):
     scene = paper_scenes[1].scene
-    ctx_detector = detector.get_detector("realistic")
+    ctx_detector = components.DETECTORS.resolve("realistic")
     assert ctx_detector.needs_unoccluded
     sense = jax.jit(sense_mod.sense, static_argnums=(1, 2))
     depth, dets, seen = sense(
@@ -281,7 +282,7 @@ class _Compiles(logging.Handler):
 
 def test_sensing_knobs_sweep_without_recompiling(paper_scenes):
     scene = paper_scenes[1].scene
-    det = detector.get_detector("realistic")
+    det = components.DETECTORS.resolve("realistic")
 
     @jax.jit
     def swept_sense(params):
@@ -327,31 +328,4 @@ def test_sweep_files_and_studies_set_the_sensing_model():
     assert ideal.text_hash != real.text_hash and '"sensor"' not in ideal_text
     static = real.static_for(real.points[0])
     assert (static.sensor, static.detector) == ("realistic", "realistic")
-    assert config.sensor_names()[:2] == ("ideal", "realistic")
-
-
-def test_a_third_sensor_registers_from_outside_and_is_chosen_by_name():
-    """A sensor model registered by name (as a plugin would) is a valid StaticConfig.sensor
-    and ``measure`` runs it; an unknown name is refused naming the registered ones."""
-
-    def clipped(key, depth, static, params):  # an ideal sensor that sees 0.5 m at most
-        del key, static, params
-        return jnp.where(depth > 0.5, jnp.inf, depth)
-
-    unknown = dataclasses.replace(config.StaticConfig(), sensor="ideal")
-    object.__setattr__(unknown, "sensor", "clipped")  # past the check, as a stale config
-    with pytest.raises(ValueError, match="sensor must be one of ideal, realistic, got 'clipped'"):
-        sensor.measure(jax.random.key(0), jnp.ones((2, 2)), unknown, config.Params())
-    sensor.register_sensor("clipped", clipped)
-    try:
-        static = config.StaticConfig(sensor="clipped")
-        got = sensor.measure(jax.random.key(0), jnp.array([[0.3, 0.7]]), static, None)
-        assert float(got[0, 0]) == pytest.approx(0.3) and bool(jnp.isinf(got[0, 1]))
-        assert "clipped" in config.sensor_names()
-    finally:
-        sensor._MODELS.pop("clipped", None)
-        config._SENSOR_NAMES.remove("clipped")
-    with pytest.raises(ValueError, match="sensor must be one of"):
-        config.StaticConfig(sensor="clipped")
-    with pytest.raises(ValueError, match="identifier"):
-        sensor.register_sensor("not a name", clipped)
+    assert components.sensing_names() == ("ideal", "realistic")
