@@ -158,6 +158,45 @@ class Registration:
         return self.ring is not None
 
 
+def _check_name(name: str) -> None:
+    if not name.isidentifier():
+        raise ValueError(
+            f"planner name must be an identifier (it prefixes its knobs), got {name!r}"
+        )
+    if name in config.shared_knob_names() or name in shared_static_names():
+        raise ValueError(f"planner name {name!r} is a shared knob's name")
+
+
+def _check_params_group(name: str, params: type | None) -> None:
+    if params is not None and not (
+        dataclasses.is_dataclass(params)
+        and all("range" in f.metadata for f in dataclasses.fields(params))
+    ):
+        raise TypeError(f"register({name!r}): params must be a config.params_group class")
+
+
+def _check_shared_defaults(name: str, shared: Mapping[str, float]) -> None:
+    unknown = sorted(set(shared) - set(config.shared_knob_names()))
+    if unknown:
+        raise ValueError(f"register({name!r}): {unknown[0]} is not a shared knob")
+
+
+def _check_static_values(
+    name: str, static: type | None, own_values: Mapping[str, Mapping[str, Any]]
+) -> None:
+    """The static group builds with its defaults and with each preset's and variant's
+    values; without a group, no values may be given."""
+    if static is not None:
+        try:
+            static()
+            for values in own_values.values():
+                static(**values)
+        except (TypeError, ValueError) as err:
+            raise ValueError(f"register({name!r}): static group: {err}") from None
+    elif any(own_values.values()):
+        raise ValueError(f"register({name!r}): static values given without a static group")
+
+
 def registration(
     name: str,
     factory: Callable[[PlanContext], Planner],
@@ -188,31 +227,11 @@ def registration(
     ``paper_table3`` / ``paper_table2`` the paper's reported numbers, printed beside ours
     where a study has them.
     """
-    if not name.isidentifier():
-        raise ValueError(
-            f"planner name must be an identifier (it prefixes its knobs), got {name!r}"
-        )
-    if name in config.shared_knob_names() or name in shared_static_names():
-        raise ValueError(f"planner name {name!r} is a shared knob's name")
-    if params is not None and not (
-        dataclasses.is_dataclass(params)
-        and all("range" in f.metadata for f in dataclasses.fields(params))
-    ):
-        raise TypeError(f"register({name!r}): params must be a config.params_group class")
+    _check_name(name)
+    _check_params_group(name, params)
     shared = dict(shared_defaults or {})
-    unknown = sorted(set(shared) - set(config.shared_knob_names()))
-    if unknown:
-        raise ValueError(f"register({name!r}): {unknown[0]} is not a shared knob")
-    own_values = {**(static_presets or {}), **(variants or {})}
-    if static is not None:
-        try:
-            static()
-            for values in own_values.values():
-                static(**values)
-        except (TypeError, ValueError) as err:
-            raise ValueError(f"register({name!r}): static group: {err}") from None
-    elif any(own_values.values()):
-        raise ValueError(f"register({name!r}): static values given without a static group")
+    _check_shared_defaults(name, shared)
+    _check_static_values(name, static, {**(static_presets or {}), **(variants or {})})
     return Registration(
         name,
         factory,

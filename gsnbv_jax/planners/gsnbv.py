@@ -11,6 +11,7 @@ the authors' code: ``gsnbv.discard_low_gain`` and ``gsnbv.stop_on_empty_queue``.
 
 from __future__ import annotations
 
+import functools
 from typing import NamedTuple
 
 import jax
@@ -367,45 +368,85 @@ def empty_state(static: StaticConfig, history_size: int) -> GSNBVState:
     return GSNBVState(queue, history, jnp.zeros(history_size, bool))
 
 
-def make(ctx: base.PlanContext) -> base.Planner:
-    static = ctx.static
-    n = own(static).samples_per_iteration
-    tries = min(own(static).resample_tries, len(RESAMPLE_OFFSETS) - 1) + 1
-    capacity = n * tries
-    history_size = own(static).queue_capacity + capacity * static.max_iterations + static.views
+def sample_tries(static: StaticConfig) -> int:
+    """Samplings a plan may run: the first, then one re-sampling per offset left, at most
+    ``gsnbv.resample_tries`` of them (RESAMPLE_OFFSETS bounds the count)."""
+    return min(own(static).resample_tries, len(RESAMPLE_OFFSETS) - 1) + 1
 
+
+def candidate_capacity(static: StaticConfig) -> int:
+    """C of PlanInfo: n candidates for each sampling a plan may run."""
+    return own(static).samples_per_iteration * sample_tries(static)
+
+
+def history_size(static: StaticConfig) -> int:
+    """Slots of the sampled-or-visited history: a plan's candidates for every planning
+    iteration, one a view visited, and the queue's capacity besides."""
+    return (
+        own(static).queue_capacity
+        + candidate_capacity(static) * static.max_iterations
+        + static.views
+    )
+
+
+def initial_state(static: StaticConfig, key, obs: base.Observation, params: Params) -> GSNBVState:
+    """The planner's state before the first plan: an empty queue and history."""
+    del key, obs, params
+    return empty_state(static, history_size(static))
+
+
+def need_more_samples(tries: int, r: _Round) -> Bool[Array, ""]:
+    """Re-sample while the queue is empty, up to ``tries`` samplings in all."""
+    return (r.t < tries) & ~jnp.any(r.queue.valid)
+
+
+def next_view(
+    ctx: base.PlanContext,
+    key,
+    state: GSNBVState,
+    obs: base.Observation,
+    vmap_: voxel_map.VoxelMap,
+    params: Params,
+) -> tuple[base.PlanResult, GSNBVState]:
+    """One GS-NBV plan (SPEC §5): sample the ring, queue the candidates, take the best."""
+    del key  # GS-NBV is deterministic given the observation
+    static = ctx.static
+    ring = ring_samples(ctx, obs, params)
+    grid = ctx.grid_of(obs.scene)
+    targets = visibility.semantic_targets(vmap_, grid, static)
+    blocking = voxel_map.occupied(vmap_)
+    current = obs.pose.position
+    history, history_valid = visit(state.history, state.history_valid, current)
+    gain_of = functools.partial(
+        candidate_gains, targets, blocking, grid, static=static, params=params
+    )
+    one_round = functools.partial(sampling_round, ring, gain_of, current, static, params)
+    r = _Round(
+        jnp.asarray(0),
+        state.queue,
+        history,
+        history_valid,
+        base.empty_info(candidate_capacity(static)),
+    )
+    r = one_round(r)  # the first sampling always runs
+    r = jax.lax.while_loop(functools.partial(need_more_samples, sample_tries(static)), one_round, r)
+    best, found, queue, info = take_best(r.queue, r.info, current, params)
+    result = move_to(queue, best, found, obs, info, static)
+    return result, GSNBVState(queue, r.history, r.history_valid)
+
+
+def make(ctx: base.PlanContext) -> base.Planner:
+    # Named functions, not partials: the executable store keys a program by its
+    # planner's functions' module and qualified name (runner.program_key).
     def init(key, obs: base.Observation, params: Params) -> GSNBVState:
-        del key, obs, params
-        return empty_state(static, history_size)
+        return initial_state(ctx.static, key, obs, params)
 
     def plan(
         key, state: GSNBVState, obs: base.Observation, vmap_: voxel_map.VoxelMap, params: Params
     ):
-        del key  # GS-NBV is deterministic given the observation
-        ring = ring_samples(ctx, obs, params)
-        grid = ctx.grid_of(obs.scene)
-        targets = visibility.semantic_targets(vmap_, grid, static)
-        blocking = voxel_map.occupied(vmap_)
-        current = obs.pose.position
-        history, history_valid = visit(state.history, state.history_valid, current)
+        return next_view(ctx, key, state, obs, vmap_, params)
 
-        def gain_of(positions, rotations):
-            return candidate_gains(targets, blocking, grid, positions, rotations, static, params)
-
-        def one_round(r: _Round) -> _Round:
-            return sampling_round(ring, gain_of, current, static, params, r)
-
-        def need_more(r: _Round):  # re-sample while the queue is empty, up to `tries`
-            return (r.t < tries) & ~jnp.any(r.queue.valid)
-
-        r = _Round(jnp.asarray(0), state.queue, history, history_valid, base.empty_info(capacity))
-        r = one_round(r)  # the first sampling always runs
-        r = jax.lax.while_loop(need_more, one_round, r)
-        best, found, queue, info = take_best(r.queue, r.info, current, params)
-        result = move_to(queue, best, found, obs, info, static)
-        return result, GSNBVState(queue, r.history, r.history_valid)
-
-    return base.Planner(init=init, plan=plan, candidate_capacity=capacity)
+    return base.Planner(init=init, plan=plan, candidate_capacity=candidate_capacity(ctx.static))
 
 
 def table2_stages(ctx: base.PlanContext) -> base.Table2Stages:

@@ -187,72 +187,117 @@ def first_reachable(
     return positions[pick], ok[pick] & (rank[pick] == slots)
 
 
-def make(ctx: base.PlanContext) -> base.Planner:
+def initial_state(key, obs: base.Observation, params: Params) -> SCNBVPState:
+    """Q: the first fruit estimate moved ``scnbvp.picking_offset`` along its axis (fixed
+    from then on)."""
+    del key
+    fruit = obs.first_fruit
+    return SCNBVPState(
+        fruit.position + params.scnbvp.picking_offset * geometry.normalize(fruit.axis)
+    )
+
+
+def reachable_candidates(
+    ctx: base.PlanContext, k_global, k_local, q_point, obs: base.Observation, params: Params
+):
+    """The candidates of both spheres (global about Q, then local about the camera), the
+    first ``candidates_per_sphere`` reachable of each pool: (positions (C, 3), ok (C,))."""
     static = ctx.static
     per_sphere = own(static).candidates_per_sphere
-    capacity = 2 * per_sphere
+    pool_g = global_candidates(
+        k_global,
+        q_point,
+        obs.scene.arm_base,
+        own(static).pool,
+        own(static).rear_wedge,
+        params,
+    )
+    pool_l = local_candidates(k_local, obs.pose.position, own(static).pool, params)
+    cand_g, ok_g = first_reachable(ctx, pool_g, obs, q_point, per_sphere, params)
+    cand_l, ok_l = first_reachable(ctx, pool_l, obs, q_point, per_sphere, params)
+    return jnp.concatenate([cand_g, cand_l]), jnp.concatenate([ok_g, ok_l])
 
+
+def shielding_utilities(
+    ctx: base.PlanContext, blocking, targets, obs: base.Observation, positions, params: Params
+):
+    """(SC of each candidate, its utility): the drop in SC from the current view, times
+    the motion factor."""
+    grid = ctx.grid_of(obs.scene)
+    sc_now = shielding(blocking, ctx, grid, targets, obs.pose.position)
+    sc = jax.vmap(lambda p: shielding(blocking, ctx, grid, targets, p))(positions)
+    utility = (sc_now - sc) * base.motion_factor(
+        positions, obs.pose.position, params.scnbvp.motion_lambda
+    )
+    return sc, utility
+
+
+def rrt_pose(ctx: base.PlanContext, key, obs: base.Observation, goal, q_point, params: Params):
+    """The IK solution at the end of the RRT toward ``goal``, looking at Q."""
+    end, _, _ = rrt_toward(
+        key,
+        obs.pose.position,
+        goal,
+        obs.scene.canopy_min,
+        obs.scene.canopy_max,
+        q_point,
+        ctx,
+        params,
+    )
+    return arm_mod.solve_ik(
+        ctx.arm, end, geometry.normalize(q_point - end), obs.q, ctx.static, params, obs.scene
+    )
+
+
+def chosen_result(obs: base.Observation, ok, best, any_ok, ik, positions, sc, utility):
+    """The plan's result: the RRT's end where one candidate was reachable and IK reaches
+    it; else the camera stays (IK_FAILED)."""
+    moved = any_ok & ik.reachable
+    status = jnp.where(~ok, base.CAND_UNREACHABLE, base.CAND_QUEUED)
+    status = jnp.where((jnp.arange(ok.shape[0]) == best) & any_ok, base.CAND_CHOSEN, status)
+    info = base.PlanInfo(
+        positions=positions, gains=1.0 - sc, utilities=utility, status=status.astype(jnp.int32)
+    )
+    return base.PlanResult(
+        pose=jax.tree.map(lambda new, old: jnp.where(moved, new, old), ik.pose, obs.pose),
+        q=jnp.where(moved, ik.q, obs.q),
+        moved=moved,
+        failure=jnp.where(moved, base.OK, base.IK_FAILED).astype(jnp.int32),
+        info=info,
+    )
+
+
+def next_view(
+    ctx: base.PlanContext,
+    key,
+    state: SCNBVPState,
+    obs: base.Observation,
+    vmap_: VoxelMap,
+    params: Params,
+) -> tuple[base.PlanResult, SCNBVPState]:
+    """One SC-NBVP plan (SPEC §6): candidates on both spheres, the best utility, an RRT."""
+    k_global, k_local, k_rrt = jax.random.split(key, 3)
+    q_point = state.picking_point
+    blocking = background_blocking(vmap_)
+    targets = roi_lattice(vmap_, own(ctx.static).roi_lattice)
+    positions, ok = reachable_candidates(ctx, k_global, k_local, q_point, obs, params)
+    sc, utility = shielding_utilities(ctx, blocking, targets, obs, positions, params)
+    best = jnp.argmax(jnp.where(ok, utility, -jnp.inf))
+    any_ok = jnp.any(ok)
+    ik = rrt_pose(ctx, k_rrt, obs, positions[best], q_point, params)
+    return chosen_result(obs, ok, best, any_ok, ik, positions, sc, utility), state
+
+
+def make(ctx: base.PlanContext) -> base.Planner:
+    # Named functions, not partials: the executable store keys a program by its
+    # planner's functions' module and qualified name (runner.program_key).
     def init(key, obs: base.Observation, params: Params) -> SCNBVPState:
-        del key
-        fruit = obs.first_fruit
-        return SCNBVPState(
-            fruit.position + params.scnbvp.picking_offset * geometry.normalize(fruit.axis)
-        )
+        return initial_state(key, obs, params)
 
     def plan(key, state: SCNBVPState, obs: base.Observation, vmap_: VoxelMap, params: Params):
-        k_global, k_local, k_rrt = jax.random.split(key, 3)
-        q_point = state.picking_point
-        blocking = background_blocking(vmap_)
-        targets = roi_lattice(vmap_, own(static).roi_lattice)
-        pool_g = global_candidates(
-            k_global,
-            q_point,
-            obs.scene.arm_base,
-            own(static).pool,
-            own(static).rear_wedge,
-            params,
-        )
-        pool_l = local_candidates(k_local, obs.pose.position, own(static).pool, params)
-        cand_g, ok_g = first_reachable(ctx, pool_g, obs, q_point, per_sphere, params)
-        cand_l, ok_l = first_reachable(ctx, pool_l, obs, q_point, per_sphere, params)
-        positions = jnp.concatenate([cand_g, cand_l])
-        ok = jnp.concatenate([ok_g, ok_l])
-        grid = ctx.grid_of(obs.scene)
-        sc_now = shielding(blocking, ctx, grid, targets, obs.pose.position)
-        sc = jax.vmap(lambda p: shielding(blocking, ctx, grid, targets, p))(positions)
-        utility = (sc_now - sc) * base.motion_factor(
-            positions, obs.pose.position, params.scnbvp.motion_lambda
-        )
-        best = jnp.argmax(jnp.where(ok, utility, -jnp.inf))
-        any_ok = jnp.any(ok)
-        goal, _, _ = rrt_toward(
-            k_rrt,
-            obs.pose.position,
-            positions[best],
-            obs.scene.canopy_min,
-            obs.scene.canopy_max,
-            q_point,
-            ctx,
-            params,
-        )
-        ik = arm_mod.solve_ik(
-            ctx.arm, goal, geometry.normalize(q_point - goal), obs.q, static, params, obs.scene
-        )
-        moved = any_ok & ik.reachable
-        status = jnp.where(~ok, base.CAND_UNREACHABLE, base.CAND_QUEUED)
-        status = jnp.where((jnp.arange(capacity) == best) & any_ok, base.CAND_CHOSEN, status)
-        info = base.PlanInfo(
-            positions=positions, gains=1.0 - sc, utilities=utility, status=status.astype(jnp.int32)
-        )
-        result = base.PlanResult(
-            pose=jax.tree.map(lambda new, old: jnp.where(moved, new, old), ik.pose, obs.pose),
-            q=jnp.where(moved, ik.q, obs.q),
-            moved=moved,
-            failure=jnp.where(moved, base.OK, base.IK_FAILED).astype(jnp.int32),
-            info=info,
-        )
-        return result, state
+        return next_view(ctx, key, state, obs, vmap_, params)
 
+    capacity = 2 * own(ctx.static).candidates_per_sphere
     return base.Planner(init=init, plan=plan, candidate_capacity=capacity)
 
 

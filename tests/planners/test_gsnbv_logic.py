@@ -432,3 +432,72 @@ def test_empty_queue_after_every_try_stays_or_ends(monkeypatch, stop, failure, w
     np.testing.assert_array_equal(result.pose.rotation, EYE)
     np.testing.assert_array_equal(result.q, np.full(6, -1.0))
     assert not np.asarray(state.queue.valid).any()
+
+
+# ------------------------------------------------------------- the plan's pure pieces
+
+
+@pytest.mark.parametrize(
+    "n, tries, queue, iterations",
+    [(4, 4, 200, 10), (2, 0, 1, 0), (6, 2, 30, 5), (4, 9, 10, 3)],
+    ids=["default", "no_resampling", "fewer_tries", "tries_past_the_offsets"],
+)
+def test_capacities_count_every_sampling_and_every_view(n, tries, queue, iterations):
+    static = config.StaticConfig(max_iterations=iterations).with_group(
+        "gsnbv",
+        gsnbv.GsnbvStatic(samples_per_iteration=n, resample_tries=tries, queue_capacity=queue),
+    )
+    samplings = 1 + min(tries, 4)  # the first, then one a re-sampling offset (four of them)
+    assert gsnbv.sample_tries(static) == samplings
+    assert gsnbv.candidate_capacity(static) == n * samplings
+    # Every queued, sampled or visited viewpoint of a trial has a history slot.
+    assert gsnbv.history_size(static) == queue + n * samplings * iterations + iterations + 1
+    planner = gsnbv.make(base.PlanContext(static=static, grid=None, arm=None))
+    assert planner.candidate_capacity == n * samplings
+    state = gsnbv.initial_state(static, jax.random.key(0), None, None)
+    assert state.history.shape == (gsnbv.history_size(static), 3)
+    assert not np.asarray(state.history_valid).any()
+    assert state.queue.valid.shape == (queue,) and not np.asarray(state.queue.valid).any()
+
+
+@pytest.mark.parametrize(
+    "t, any_queued, more", [(1, False, True), (4, False, True), (5, False, False), (1, True, False)]
+)
+def test_need_more_samples_while_the_queue_is_empty_and_tries_are_left(t, any_queued, more):
+    queue = queue_of([1.0, 0.0], line_ring(2), [any_queued, False])
+    r = gsnbv._Round(jnp.asarray(t), queue, None, None, None)
+    assert bool(gsnbv.need_more_samples(5, r)) == more
+
+
+def numpy_dissimilar(positions, exists, history, history_valid, radius):
+    """SPEC §5's test one sample after another: far from every recorded viewpoint; each
+    existing sample joins the history (in its first free slot) as it is tested."""
+    history, history_valid = history.copy(), history_valid.copy()
+    ok = []
+    for p, e in zip(positions, exists, strict=True):
+        d = np.linalg.norm(history[history_valid] - p, axis=1)
+        ok.append(bool(e and np.all(d >= radius)))
+        if e:
+            slot = int(np.argmin(history_valid))
+            history[slot], history_valid[slot] = p, True
+    return history, history_valid, np.array(ok)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_dissimilar_to_history_matches_a_numpy_loop(seed):
+    rng = np.random.default_rng(seed)
+    positions = rng.uniform(-0.2, 0.2, (6, 3)).astype(np.float32)
+    positions[3] = positions[1] + 0.01  # close to an earlier sample of the same round
+    exists = rng.uniform(size=6) < 0.8
+    exists[1] = exists[3] = True
+    history = np.zeros((12, 3), np.float32)
+    history[:3] = rng.uniform(-0.2, 0.2, (3, 3))
+    history_valid = np.arange(12) < 3
+    want = numpy_dissimilar(positions, exists, history, history_valid, 0.1)
+    got = gsnbv.dissimilar_to_history(
+        jnp.asarray(positions), jnp.asarray(exists), jnp.asarray(history),
+        jnp.asarray(history_valid), 0.1,
+    )  # fmt: skip
+    for w, g in zip(want, got, strict=True):
+        np.testing.assert_array_equal(np.asarray(g), w)
+    assert want[2][1] and not want[2][3]  # sample 3, 1 cm from sample 1, is similar
