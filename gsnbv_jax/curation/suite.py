@@ -14,6 +14,7 @@ frozen suite is never edited; a changed suite file is a new version (docs/suites
 from __future__ import annotations
 
 import dataclasses
+import functools
 import hashlib
 import json
 import math
@@ -228,6 +229,84 @@ def study_oracle(suite: parse.Suite, seed: int, arm) -> dict:
     return {"preset": suite.study_preset, **canopy_stats.oracle_summary(result, with_pose=True)}
 
 
+def _frozen_build(suite: parse.Suite, folder: pathlib.Path) -> dict | None:
+    """A suite whose manifest is written is frozen: build_suite's result for it (after
+    checking it was built from this suite file), or None where it is still to build."""
+    if not (folder / MANIFEST_FILE).is_file():
+        return None
+    manifest = parse.read_built_manifest(folder / MANIFEST_FILE, suite.name)
+    if manifest.get("suite_sha256") != suite.text_sha256:
+        raise parse.SuiteFileError(
+            f"{folder}: a frozen suite built from another suite file; make a new version"
+        )
+    return {"complete": True, "kept": len(manifest["scenes"]), "drawn": None, "folder": folder}
+
+
+def _open_progress(progress_path: pathlib.Path, suite: parse.Suite) -> list[dict]:
+    """The records of the seeds decided so far; a new progress file gets its header."""
+    done = parse.read_progress(progress_path, suite)
+    if not progress_path.is_file():
+        header = {"suite": suite.name, "suite_sha256": suite.text_sha256}
+        progress_path.write_text(json.dumps(header) + "\n")
+    return done
+
+
+def _write_kept_scene(suite: parse.Suite, folder: pathlib.Path, record: dict, oracle_of) -> str:
+    """A kept seed's scene file (and its study oracle, with ``oracle_of``), named in its
+    record; the log's words for it."""
+    if oracle_of is not None:
+        record["stats"]["study_oracle"] = oracle_of(record["seed"])
+    name = scene_name(suite, record["index"])
+    xml = scene_xml(suite, record["seed"], name)
+    output.atomic_write_text(folder / f"{name}.xml", xml)
+    record["file"] = f"{name}.xml"
+    record["sha256"] = hashlib.sha256(xml.encode()).hexdigest()
+    return f"kept as {name} ({record['stratum']})"
+
+
+class _Recorder:
+    """build_suite's ``on_record``: a decided seed's scene file (kept), its log line and its
+    line in progress.jsonl; ``drawn`` counts the seeds decided in this session."""
+
+    def __init__(self, suite: parse.Suite, folder: pathlib.Path, oracle_of, log, t0: float):
+        self.suite, self.folder, self.oracle_of, self.log = suite, folder, oracle_of, log
+        self.last, self.drawn = t0, 0  # the previous record's time; seeds decided here
+
+    def __call__(self, record: dict) -> None:
+        now = time.perf_counter()
+        took, self.last = now - self.last, now
+        if record["kept"]:
+            what = _write_kept_scene(self.suite, self.folder, record, self.oracle_of)
+        else:
+            what = f"skipped: {record['reason']}"
+        frac = record["stats"].get("oracle_pickable_fraction")
+        self.log(
+            f"seed {record['seed']}: "
+            + (f"oracle pickable fraction {frac:.3f}; " if frac is not None else "")
+            + what
+            + f" ({took:.1f} s)"
+        )
+        with (self.folder / PROGRESS_FILE).open("a") as f:
+            f.write(json.dumps(record) + "\n")
+        self.drawn += 1  # once its record is on disk
+
+
+def _append_session(
+    folder: pathlib.Path, started: str, t0: float, drawn: int, command: str, code_and_device: dict
+) -> None:
+    """One line of sessions.jsonl for this build session (an interrupted one too)."""
+    session = {
+        "started": started,
+        "ended": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+        "wall_s": round(time.perf_counter() - t0, 1),
+        "seeds_drawn": drawn,
+        "command": command,
+        **code_and_device,
+    }
+    with (folder / "sessions.jsonl").open("a") as f:
+        f.write(json.dumps(session) + "\n")
+
+
 def build_suite(
     suite: parse.Suite,
     text: str,
@@ -244,18 +323,10 @@ def build_suite(
     written once every stratum is full (or the seed range is spent)."""
     folder = pathlib.Path(out_dir) / suite.name
     folder.mkdir(parents=True, exist_ok=True)
-    if (folder / MANIFEST_FILE).is_file():
-        manifest = parse.read_built_manifest(folder / MANIFEST_FILE, suite.name)
-        if manifest.get("suite_sha256") != suite.text_sha256:
-            raise parse.SuiteFileError(
-                f"{folder}: a frozen suite built from another suite file; make a new version"
-            )
-        return {"complete": True, "kept": len(manifest["scenes"]), "drawn": None, "folder": folder}
-    progress_path = folder / PROGRESS_FILE
-    done = parse.read_progress(progress_path, suite)
-    if not progress_path.is_file():
-        header = {"suite": suite.name, "suite_sha256": suite.text_sha256}
-        progress_path.write_text(json.dumps(header) + "\n")
+    frozen = _frozen_build(suite, folder)
+    if frozen is not None:
+        return frozen
+    done = _open_progress(folder / PROGRESS_FILE, suite)
     t0 = time.perf_counter()
     started = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())
     # The statistics are float32 renders: a resumed build names each session's device and
@@ -264,100 +335,108 @@ def build_suite(
     counts: dict = {}  # kept scenes by (track, stratum), kept current by select
     arm = arm_mod.load_arm()  # every canopy has its arm base at the origin
     if stats_of is None:
-
-        def stats_of(seed: int) -> dict:
-            return scene_statistics(suite, seed, arm, counts)
-
+        stats_of = functools.partial(scene_statistics, suite, arm=arm, counts=counts)
     if oracle_of is None and suite.study_preset not in (None, suite.preset):
-
-        def oracle_of(seed: int) -> dict:
-            return study_oracle(suite, seed, arm)
-
-    last, drawn = t0, 0  # the previous record's time; seeds decided in this session
-
-    def on_record(record: dict) -> None:
-        nonlocal last, drawn
-        now = time.perf_counter()
-        took, last = now - last, now
-        if record["kept"]:
-            if oracle_of is not None:
-                record["stats"]["study_oracle"] = oracle_of(record["seed"])
-            name = scene_name(suite, record["index"])
-            xml = scene_xml(suite, record["seed"], name)
-            output.atomic_write_text(folder / f"{name}.xml", xml)
-            record["file"] = f"{name}.xml"
-            record["sha256"] = hashlib.sha256(xml.encode()).hexdigest()
-            what = f"kept as {name} ({record['stratum']})"
-        else:
-            what = f"skipped: {record['reason']}"
-        frac = record["stats"].get("oracle_pickable_fraction")
-        log(
-            f"seed {record['seed']}: "
-            + (f"oracle pickable fraction {frac:.3f}; " if frac is not None else "")
-            + what
-            + f" ({took:.1f} s)"
-        )
-        with progress_path.open("a") as f:
-            f.write(json.dumps(record) + "\n")
-        drawn += 1  # once its record is on disk
-
+        oracle_of = functools.partial(study_oracle, suite, arm=arm)
+    recorder = _Recorder(suite, folder, oracle_of, log, t0)
     stop = None if budget_s is None else (lambda: time.perf_counter() - t0 > budget_s)
     try:
-        records = select(suite, stats_of, done, on_record, stop, counts)
+        records = select(suite, stats_of, done, recorder, stop, counts)
     finally:  # an interrupted session (Ctrl-C) is recorded too
-        session = {
-            "started": started,
-            "ended": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
-            "wall_s": round(time.perf_counter() - t0, 1),
-            "seeds_drawn": drawn,
-            "command": command,
-            **code_and_device,
-        }
-        with (folder / "sessions.jsonl").open("a") as f:
-            f.write(json.dumps(session) + "\n")
+        _append_session(folder, started, t0, recorder.drawn, command, code_and_device)
     kept = sum(r["kept"] for r in records)
     spent = bool(records) and records[-1]["seed"] >= suite.first_seed + suite.max_seeds - 1
     complete = is_complete(suite, records)
     if complete or spent:
-        write_manifest(suite, folder, records, command, complete)
+        write_manifest(folder, command, manifest_record(suite, folder, records, complete))
     return {"complete": complete, "kept": kept, "drawn": len(records), "folder": folder}
 
 
-def write_manifest(suite: parse.Suite, folder: pathlib.Path, records, command: str, complete: bool):
-    sessions = parse.read_sessions(folder / "sessions.jsonl")
-    scenes = []
-    for r in records:
-        if not r["kept"]:
-            continue
-        st = r["stats"]
-        entry = {
-            "file": r["file"],
-            "name": r["file"].removesuffix(".xml"),
-            "seed": r["seed"],
-            "sha256": r["sha256"],
-            **({"track": r["track"]} if "track" in r else {}),
-            "stratum": r["stratum"],
-            "initial_view": _initial_entry(st),
-            "oracle_reachable_views": st["oracle_reachable_views"],
-            "oracle_pickable_views": st["oracle_pickable_views"],
-            "oracle_pickable_fraction": st["oracle_pickable_fraction"],
-            "oracle_best": _best_entry(st),
+@dataclasses.dataclass(frozen=True)
+class SuiteManifest:
+    """What a built suite's manifest.json records after the command and the environment,
+    field by field in the file's order (``write_manifest``; ``parse`` reads it back)."""
+
+    suite: str
+    version: int
+    suite_file: str
+    suite_sha256: str
+    generator: str
+    generator_version: str
+    canopy_config: dict
+    preset: str
+    ring_points: int
+    ring_radius: float
+    complete: bool
+    strata: dict | None  # a suite without tracks: its strata; else None
+    tracks: dict | None  # a suite with tracks: each track's rules and strata; else None
+    initial_presets: list
+    study_preset: str | None
+    max_initial_s_pick: float | None
+    prior: dict
+    scenes: list
+    skipped: list
+    seeds_drawn: int
+    sessions: list
+    generation_wall_s: float
+
+    def fields(self) -> dict:
+        return {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+
+
+def _scene_entry(suite: parse.Suite, r: dict) -> dict:
+    """A kept scene's manifest entry, from its progress record."""
+    st = r["stats"]
+    entry = {
+        "file": r["file"],
+        "name": r["file"].removesuffix(".xml"),
+        "seed": r["seed"],
+        "sha256": r["sha256"],
+        **({"track": r["track"]} if "track" in r else {}),
+        "stratum": r["stratum"],
+        "initial_view": _initial_entry(st),
+        "oracle_reachable_views": st["oracle_reachable_views"],
+        "oracle_pickable_views": st["oracle_pickable_views"],
+        "oracle_pickable_fraction": st["oracle_pickable_fraction"],
+        "oracle_best": _best_entry(st),
+    }
+    for preset in suite.initial_presets[1:]:
+        entry[f"initial_view_{preset}"] = _initial_entry(st[f"initial_{preset}"])
+    if "study_oracle" in st:
+        so = st["study_oracle"]
+        entry["study_oracle"] = {
+            "preset": so["preset"],
+            "oracle_reachable_views": so["oracle_reachable_views"],
+            "oracle_pickable_views": so["oracle_pickable_views"],
+            "oracle_pickable_fraction": so["oracle_pickable_fraction"],
+            "oracle_best": _best_entry(so),
         }
-        for preset in suite.initial_presets[1:]:
-            entry[f"initial_view_{preset}"] = _initial_entry(st[f"initial_{preset}"])
-        if "study_oracle" in st:
-            so = st["study_oracle"]
-            entry["study_oracle"] = {
-                "preset": so["preset"],
-                "oracle_reachable_views": so["oracle_reachable_views"],
-                "oracle_pickable_views": so["oracle_pickable_views"],
-                "oracle_pickable_fraction": so["oracle_pickable_fraction"],
-                "oracle_best": _best_entry(so),
-            }
-        scenes.append(entry)
-    skipped = [{"seed": r["seed"], "reason": r["reason"]} for r in records if not r["kept"]]
-    manifest = output.manifest(
-        command,
+    return entry
+
+
+def _strata_entry(strata) -> dict:
+    return {s.name: {"lo": s.lo, "hi": s.hi, "count": s.count} for s in strata}
+
+
+def _tracks_entry(suite: parse.Suite) -> dict:
+    return {
+        t.name: {
+            "min_s_dis": t.min_s_dis,
+            "min_visible_fraction": t.min_visible_fraction,
+            "strata": _strata_entry(t.strata),
+        }
+        for t in suite.tracks
+    }
+
+
+def manifest_record(
+    suite: parse.Suite, folder: pathlib.Path, records: list[dict], complete: bool
+) -> SuiteManifest:
+    """The built suite's manifest record: the suite file's settings, the kept scenes and
+    the skipped seeds (``records``), and the sessions of sessions.jsonl."""
+    sessions = parse.read_sessions(folder / "sessions.jsonl")
+    tracked = bool(suite.tracks[0].name)
+    return SuiteManifest(
         suite=suite.name,
         version=suite.version,
         suite_file=f"{suite.name}.toml",
@@ -369,29 +448,23 @@ def write_manifest(suite: parse.Suite, folder: pathlib.Path, records, command: s
         ring_points=suite.ring.points,
         ring_radius=suite.ring.radius_m,
         complete=complete,
-        strata={s.name: {"lo": s.lo, "hi": s.hi, "count": s.count} for s in suite.strata}
-        if not suite.tracks[0].name
-        else None,
-        tracks={
-            t.name: {
-                "min_s_dis": t.min_s_dis,
-                "min_visible_fraction": t.min_visible_fraction,
-                "strata": {s.name: {"lo": s.lo, "hi": s.hi, "count": s.count} for s in t.strata},
-            }
-            for t in suite.tracks
-        }
-        if suite.tracks[0].name
-        else None,
+        strata=_strata_entry(suite.strata) if not tracked else None,
+        tracks=_tracks_entry(suite) if tracked else None,
         initial_presets=list(suite.initial_presets),
         study_preset=suite.study_preset,
         max_initial_s_pick=suite.max_initial_s_pick,
         prior=dict(suite.prior),
-        scenes=scenes,
-        skipped=skipped,
+        scenes=[_scene_entry(suite, r) for r in records if r["kept"]],
+        skipped=[{"seed": r["seed"], "reason": r["reason"]} for r in records if not r["kept"]],
         seeds_drawn=len(records),
         sessions=sessions,
         generation_wall_s=round(sum(s["wall_s"] for s in sessions), 1),
     )
+
+
+def write_manifest(folder: pathlib.Path, command: str, record: SuiteManifest) -> dict:
+    """The built suite's manifest.json: the command, the environment, then ``record``."""
+    manifest = output.manifest(command, **record.fields())
     output.write_json(folder / MANIFEST_FILE, manifest)
     return manifest
 

@@ -679,7 +679,8 @@ def assemble(spec: SweepSpec, out_dir: pathlib.Path, items, scenes, command: str
     output.atomic_write_text(
         out_dir / "views.csv", records.csv_text(view_rows, records.VIEW_FIELDS)
     )
-    manifest = write_manifest(spec, out_dir, scenes, command, len(trial_rows))
+    record = manifest_record(spec, out_dir, scenes, len(trial_rows))
+    manifest = write_manifest(out_dir, command, record)
     write_tables(spec, out_dir, trial_rows)
     folder.remove_parts(out_dir)
     return manifest
@@ -692,83 +693,181 @@ def write_tables(spec: SweepSpec, out_dir: pathlib.Path, trial_rows: list[dict])
         tables.write_sweep_tables(spec, out_dir, trial_rows)
 
 
-def write_manifest(spec, out_dir, scenes, command: str, n_trials: int) -> dict:
-    sessions = folder.read_sessions(out_dir)
-    groups = [g for s in sessions for g in s["groups"]]
-    batch: dict[str, dict] = {}
-    stage_times: dict[str, dict] = {}
-    for g in groups:  # the latest session's record of a group wins
-        batch[g["label"]] = {k: g[k] for k in g if k != "stage_times"}
-        if "stage_times" in g:
-            stage_times[g["planner"]] = g["stage_times"]
-    static = spec.static_for(spec.points[0])
-    manifest = output.manifest(
-        command,
-        **run_commit(sessions),
-        kind=spec.kind,
-        name=spec.name,
-        spec_sha256=spec.text_hash,
-        preset=spec.preset,
-        image_size=static.image_size,
-        voxel_size=static.voxel_size,
-        max_iterations=static.max_iterations,
-        sensor=static.sensor,
-        detector=static.detector,
-        noise=float(spec.fixed_params.get("noise_on", 1.0)) > 0,
-        planners=list(spec.planners),
-        search=spec.search,
-        axes=[
+CHUNKING_NOTE = (
+    "points sharing static values run as one context with the traced values "
+    "stacked on the batch axis; the runner's executor (batch[...].executor) is 'slots' "
+    "(continuous batching: chunk_size trial slots advanced one planning iteration a "
+    "call, a finished slot refilled from the queue) or 'chunks' (chunks of chunk_size "
+    "trials, each as long as its slowest); finished trials go to parts/ as they come; "
+    "the batch axis is sharded over all local devices; under jax.distributed process p "
+    "runs items p, p + P, ...; occupancy: busy / offered slot-iterations"
+)
+
+
+@dataclasses.dataclass(frozen=True)
+class RunManifest:
+    """What a run's manifest.json records after the command and the environment, field
+    by field in the file's order (``write_manifest``; ``records.MANIFEST`` documents them).
+
+    ``git_commit`` is the code the trials ran (``run_commit``); None: the sessions did not
+    record it, and the manifest keeps the commit the writing process runs."""
+
+    git_commit: str | None
+    # The run's definition: its spec and the static values of its first point.
+    kind: str
+    name: str
+    spec_sha256: str
+    preset: str
+    image_size: int
+    voxel_size: float
+    max_iterations: int
+    sensor: str
+    detector: str
+    noise: bool
+    planners: list
+    search: str
+    axes: list
+    fixed_params: dict
+    fixed_static: dict
+    points: int
+    trials_per_point_and_scene: int
+    seeds: list
+    # The scenes it ran on and the trials it holds.
+    scenes: list
+    suite: dict | None
+    scene_files: dict
+    trials: int
+    scene_groups: list
+    # Its compiles and timings, summed over its sessions.
+    static_groups: int
+    compiles: int
+    batch: dict
+    occupancy: float | None
+    compile_s: float
+    compile_wall_s: float
+    run_s: float
+    wall_s: float
+    stage_times: dict
+    processes: int
+    device_peak_bytes: list | None
+    memory: dict
+    compile_cache: dict | None
+    compile_cache_state: str | None
+    sessions: list
+    figures: list = dataclasses.field(default_factory=list)
+    chunking: str = CHUNKING_NOTE
+
+    def fields(self) -> dict:
+        """The manifest's fields, in order (no git_commit where none was recorded)."""
+        values = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        if values["git_commit"] is None:
+            del values["git_commit"]
+        return values
+
+
+def _definition_fields(spec: SweepSpec, static) -> dict:
+    """The manifest's record of the run's definition (RunManifest's first group), with
+    ``static`` its first point's static config."""
+    return {
+        "kind": spec.kind,
+        "name": spec.name,
+        "spec_sha256": spec.text_hash,
+        "preset": spec.preset,
+        "image_size": static.image_size,
+        "voxel_size": static.voxel_size,
+        "max_iterations": static.max_iterations,
+        "sensor": static.sensor,
+        "detector": static.detector,
+        "noise": float(spec.fixed_params.get("noise_on", 1.0)) > 0,
+        "planners": list(spec.planners),
+        "search": spec.search,
+        "axes": [
             {"name": a.name, "static": a.static, "kind": a.kind, "spec": a.spec} for a in spec.axes
         ],
-        fixed_params=spec.fixed_params,
-        fixed_static=spec.fixed_static,
-        points=len(spec.points),
-        trials_per_point_and_scene=spec.trials,
-        seeds=list(range(spec.first_seed, spec.first_seed + spec.trials)),
-        scenes=[s.loaded.name for s in scenes],
-        suite=(
-            {
-                "name": spec.scenes.suite,
-                "strata": list(spec.scenes.strata_order),
-                "tracks": list(spec.scenes.track_order),
-                "oracle_preset": spec.scenes.oracle_preset,
-            }
-            if spec.scenes.suite
-            else None
-        ),
-        scene_files={
+        "fixed_params": spec.fixed_params,
+        "fixed_static": spec.fixed_static,
+        "points": len(spec.points),
+        "trials_per_point_and_scene": spec.trials,
+        "seeds": list(range(spec.first_seed, spec.first_seed + spec.trials)),
+    }
+
+
+def _scene_fields(spec: SweepSpec, scenes: list[RunScene], n_trials: int) -> dict:
+    """The manifest's record of the scenes and the trials (RunManifest's second group)."""
+    suite = None
+    if spec.scenes.suite:
+        suite = {
+            "name": spec.scenes.suite,
+            "strata": list(spec.scenes.strata_order),
+            "tracks": list(spec.scenes.track_order),
+            "oracle_preset": spec.scenes.oracle_preset,
+        }
+    return {
+        "scenes": [s.loaded.name for s in scenes],
+        "suite": suite,
+        "scene_files": {
             s.loaded.name: {"path": str(s.path), "sha256": output.sha256_file(s.path)}
             for s in scenes
             if s.path is not None
         },
-        trials=n_trials,
-        scene_groups=scene_groups_of(spec, scenes),
-        static_groups=len(
+        "trials": n_trials,
+        "scene_groups": scene_groups_of(spec, scenes),
+    }
+
+
+def _latest_groups(groups: list[dict]) -> tuple[dict, dict]:
+    """(batch by group label, stage times by planner): the latest session's record of a
+    group wins."""
+    batch: dict[str, dict] = {}
+    stage_times: dict[str, dict] = {}
+    for g in groups:
+        batch[g["label"]] = {k: g[k] for k in g if k != "stage_times"}
+        if "stage_times" in g:
+            stage_times[g["planner"]] = g["stage_times"]
+    return batch, stage_times
+
+
+def _session_fields(static, sessions: list[dict]) -> dict:
+    """The manifest's record of the compiles and timings (RunManifest's third group)."""
+    groups = [g for s in sessions for g in s["groups"]]
+    batch, stage_times = _latest_groups(groups)
+    last = sessions[-1] if sessions else None  # the latest session's device and cache
+    return {
+        "static_groups": len(
             {(g["planner"], json.dumps(g["static"], sort_keys=True)) for g in groups}
         ),
-        compiles=len(groups),
-        batch=batch,
-        occupancy=occupancy_of(batch.values()),
-        compile_s=sum(g["compile_s"] for g in groups),
-        compile_wall_s=sum(s.get("compile_wall_s", 0.0) for s in sessions),
-        run_s=sum(g["run_s"] for g in groups),
-        wall_s=sum(s.get("wall_s", 0.0) for s in sessions),
-        stage_times=stage_times,
-        processes=max([s.get("processes", 1) for s in sessions], default=1),
-        device_peak_bytes=sessions[-1].get("device_peak_bytes") if sessions else None,
-        memory=memory_of(static, batch, sessions),
-        compile_cache=sessions[-1].get("compile_cache") if sessions else None,
-        compile_cache_state=cache_state(sessions[-1]) if sessions else None,
-        sessions=sessions,
-        figures=[],
-        chunking="points sharing static values run as one context with the traced values "
-        "stacked on the batch axis; the runner's executor (batch[...].executor) is 'slots' "
-        "(continuous batching: chunk_size trial slots advanced one planning iteration a "
-        "call, a finished slot refilled from the queue) or 'chunks' (chunks of chunk_size "
-        "trials, each as long as its slowest); finished trials go to parts/ as they come; "
-        "the batch axis is sharded over all local devices; under jax.distributed process p "
-        "runs items p, p + P, ...; occupancy: busy / offered slot-iterations",
+        "compiles": len(groups),
+        "batch": batch,
+        "occupancy": occupancy_of(batch.values()),
+        "compile_s": sum(g["compile_s"] for g in groups),
+        "compile_wall_s": sum(s.get("compile_wall_s", 0.0) for s in sessions),
+        "run_s": sum(g["run_s"] for g in groups),
+        "wall_s": sum(s.get("wall_s", 0.0) for s in sessions),
+        "stage_times": stage_times,
+        "processes": max([s.get("processes", 1) for s in sessions], default=1),
+        "device_peak_bytes": last.get("device_peak_bytes") if last is not None else None,
+        "memory": memory_of(static, batch, sessions),
+        "compile_cache": last.get("compile_cache") if last is not None else None,
+        "compile_cache_state": cache_state(last) if last is not None else None,
+        "sessions": sessions,
+    }
+
+
+def manifest_record(spec: SweepSpec, out_dir, scenes: list[RunScene], n_trials: int) -> RunManifest:
+    """The run's manifest record, from its spec, scenes and sessions.json."""
+    sessions = folder.read_sessions(out_dir)
+    static = spec.static_for(spec.points[0])
+    return RunManifest(
+        git_commit=run_commit(sessions).get("git_commit"),
+        **_definition_fields(spec, static),
+        **_scene_fields(spec, scenes, n_trials),
+        **_session_fields(static, sessions),
     )
+
+
+def write_manifest(out_dir: pathlib.Path, command: str, record: RunManifest) -> dict:
+    """manifest.json: the command, the environment, then ``record``; returns it."""
+    manifest = output.manifest(command, **record.fields())
     output.write_json(out_dir / "manifest.json", manifest)
     return manifest
 
