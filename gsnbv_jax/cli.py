@@ -172,19 +172,7 @@ def scene(
     oracle_on = quick if oracle is None else oracle
     stem = f"scene-{loaded.name}{'-quick' if quick else ''}"
     out_dir = _claim(out or pathlib.Path("runs") / stem, "scene", loaded.name, preset, force, path)
-    what = (
-        "the renderer, the perception and the ring oracle"
-        if oracle_on
-        else "the renderer and the perception"
-    )
-    print(f"compiling {what} for {loaded.name} ({preset} preset): {COMPILE_NOTE} ...", flush=True)
-    ring = oracle_mod.TRUE_RING  # a scene's oracle is on the true picking ring (SPEC §8)
-    if not oracle_on:
-        print(
-            f"the ring oracle is off ({ring.points} ring views, "
-            f"{estimate.oracle_estimate(preset, ring.points)}); --oracle computes it",
-            flush=True,
-        )
+    _announce_scene(loaded.name, preset, oracle_on)
     bar = _OracleBar(preset)
     t0 = time.perf_counter()
     try:
@@ -197,7 +185,7 @@ def scene(
             oracle_on,
             on_reachable=bar.start,
             progress=bar.update,
-            ring=ring,
+            ring=oracle_mod.TRUE_RING,  # a scene's oracle is on the true picking ring (SPEC §8)
         )
     finally:
         bar.close()
@@ -212,6 +200,23 @@ def scene(
     drawn = [*scene_figures.write_scene_figures(out_dir), html.write_index(out_dir)]
     files = ["stats.json", *(["oracle_views.csv"] if oracle_on else []), "scene.json", "scene.npz"]
     print(f"wrote {out_dir}/{', '.join(files + drawn)}")
+
+
+def _announce_scene(name: str, preset: str, oracle_on: bool) -> None:
+    """What ``gsnbv scene`` compiles, and the oracle's estimate where it is off."""
+    what = (
+        "the renderer, the perception and the ring oracle"
+        if oracle_on
+        else "the renderer and the perception"
+    )
+    print(f"compiling {what} for {name} ({preset} preset): {COMPILE_NOTE} ...", flush=True)
+    ring = oracle_mod.TRUE_RING
+    if not oracle_on:
+        print(
+            f"the ring oracle is off ({ring.points} ring views, "
+            f"{estimate.oracle_estimate(preset, ring.points)}); --oracle computes it",
+            flush=True,
+        )
 
 
 class _OracleBar:
@@ -420,73 +425,58 @@ def _run(run_spec, text: str, out_dir: pathlib.Path, force: bool, chunk: int, st
         progress.close()
 
 
-@app.command()
-def bench(
-    quick: Annotated[bool, typer.Option(help="the quick preset (320 px, 6 mm voxels)")] = False,
-    trials: Annotated[int, typer.Option(help="seeded trials per planner and scene")] = 10,
-    planners: Annotated[str, typer.Option(help="comma-separated planners")] = ",".join(
-        DEFAULT_PLANNERS
+# bench's longer options as types of their own, so that its signature fits on a screen.
+_BenchPlanners = Annotated[str, typer.Option(help="comma-separated planners")]
+_DEFAULT_PLANNER_LIST = ",".join(DEFAULT_PLANNERS)
+_BenchSceneFiles = Annotated[
+    list[pathlib.Path] | None,
+    typer.Option(
+        "--scene",
+        help="MJCF files instead of the paper groups (repeat --scene, or name a folder "
+        "of .xml files)",
     ),
-    groups: Annotated[str, typer.Option(help="comma-separated paper groups")] = "1,2",
-    scene_file: Annotated[
-        list[pathlib.Path] | None,
-        typer.Option(
-            "--scene",
-            help="MJCF files instead of the paper groups (repeat --scene, or name a folder "
-            "of .xml files)",
-        ),
-    ] = None,
-    suite: Annotated[
-        str | None,
-        typer.Option(help="a built scene suite (suites/<name>/, docs/suites.md) instead"),
-    ] = None,
-    n_scenes: Annotated[
-        int | None,
-        typer.Option("--scenes", help="with --suite: its first N scenes (manifest order)"),
-    ] = None,
-    track: Annotated[
-        str | None,
-        typer.Option(help="with --suite: only the scenes of this track (docs/suites.md)"),
-    ] = None,
-    suites_dir: Annotated[
-        pathlib.Path,
-        typer.Option(help="where suites are looked for first (then the package's suites/)"),
-    ] = suite_mod.SUITES_DIR,
-    out: Annotated[
-        pathlib.Path | None,
-        typer.Option(help="output folder (default runs/<time>-paper[-quick]-<cpu|gpu>)"),
-    ] = None,
-    force: Annotated[bool, typer.Option(help="discard another run's results in --out")] = False,
-    chunk: Annotated[int, typer.Option(help="trials per compiled call (0 = automatic)")] = 0,
-    noise: Annotated[bool, typer.Option(help="sensor noise on (docs/scores.md)")] = True,
-    variant: Annotated[
-        str,
-        typer.Option(
-            help="paper: the paper's text; authors: every flag of the authors' code on; "
-            f"{', '.join(list(catalog.variants())[2:])}: a planner's own part of them "
-            "(docs/planners.md)"
-        ),
-    ] = "paper",
-    sensor: Annotated[str, typer.Option(help=SENSOR_HELP)] = "ideal",
-    stages: Annotated[bool, typer.Option(help="time Table II's sub-processes")] = True,
-    draw: Annotated[
-        bool,
-        typer.Option(
-            "--figures/--no-figures",
-            help="draw the figures (off: tables only; `gsnbv report DIR` draws them later)",
-        ),
-    ] = True,
-    distributed: Annotated[
-        bool, typer.Option(help="join a multi-process run through jax.distributed")
-    ] = False,
-    coordinator: Annotated[str, typer.Option(help="host:port of process 0")] = "127.0.0.1:12355",
-    num_processes: Annotated[int, typer.Option(help="processes in the run")] = 1,
-    process_id: Annotated[int, typer.Option(help="this process, 0 .. num-processes - 1")] = 0,
-) -> None:
-    """The paper's study: planners x groups x seeded trials, batched; tables and figures."""
-    if distributed:
-        runner.init_distributed(coordinator, num_processes, process_id)
-    names = _csv_list(planners, "--planners", catalog.planner_names())
+]
+_BenchSuite = Annotated[
+    str | None,
+    typer.Option(help="a built scene suite (suites/<name>/, docs/suites.md) instead"),
+]
+_BenchSceneCount = Annotated[
+    int | None,
+    typer.Option("--scenes", help="with --suite: its first N scenes (manifest order)"),
+]
+_BenchTrack = Annotated[
+    str | None,
+    typer.Option(help="with --suite: only the scenes of this track (docs/suites.md)"),
+]
+_BenchSuitesDir = Annotated[
+    pathlib.Path,
+    typer.Option(help="where suites are looked for first (then the package's suites/)"),
+]
+_BenchOut = Annotated[
+    pathlib.Path | None,
+    typer.Option(help="output folder (default runs/<time>-paper[-quick]-<cpu|gpu>)"),
+]
+_BenchVariant = Annotated[
+    str,
+    typer.Option(
+        help="paper: the paper's text; authors: every flag of the authors' code on; "
+        f"{', '.join(list(catalog.variants())[2:])}: a planner's own part of them "
+        "(docs/planners.md)"
+    ),
+]
+_BenchFigures = Annotated[
+    bool,
+    typer.Option(
+        "--figures/--no-figures",
+        help="draw the figures (off: tables only; `gsnbv report DIR` draws them later)",
+    ),
+]
+_BenchDistributed = Annotated[
+    bool, typer.Option(help="join a multi-process run through jax.distributed")
+]
+
+
+def _check_bench_flags(chunk: int, n_scenes, suite, scene_file, track) -> None:
     if chunk < 0:
         raise UserError(f"--chunk must be >= 0 (0 = automatic), got {chunk}")
     if n_scenes is not None and suite is None:
@@ -495,11 +485,13 @@ def bench(
         raise UserError("give either --suite or --scene, not both")
     if track is not None and suite is None:
         raise UserError("--track needs --suite")
-    suite_params: dict[str, float] = {}
+
+
+def _bench_scenes(groups: str, scene_file, suite, n_scenes, track, suites_dir, preset: str):
+    """(the study's scenes, the shared knobs its suite sets): a built suite's scenes, the
+    --scene files, or the paper groups."""
     if suite is not None:
-        on = suite_mod.suite_study(
-            suite, n_scenes, suites_dir, "quick" if quick else "paper", track
-        )
+        on = suite_mod.suite_study(suite, n_scenes, suites_dir, preset, track)
         scenes = spec.SceneSpec(
             files=on.files,
             oracle_s_pick=on.oracle_s_pick,
@@ -510,32 +502,16 @@ def bench(
             track_order=on.track_order if any(on.tracks) else (),
             oracle_preset=on.oracle_preset,
         )
-        suite_params = on.params
-    elif scene_file:
-        scenes = spec.SceneSpec(files=tuple(str(f) for f in _scene_files(scene_file)))
-    else:
-        scenes = spec.SceneSpec(
-            groups=tuple(int(g) for g in _csv_list(groups, "--groups", ("1", "2")))
-        )
-    preset = "quick" if quick else "paper"
-    variants = catalog.variants()
-    if variant not in variants:
-        raise UserError(f"--variant must be one of {', '.join(variants)}, got {variant!r}")
-    study, text = spec.study_spec(
-        names,
-        scenes,
-        trials,
-        preset,
-        noise,
-        static=variants[variant],
-        sensor=sensor,
-        params=suite_params,
-    )
-    stem = f"suite-{suite}" if suite is not None else "paper"
-    out_dir = out or _stamped(f"{stem}-{'quick-' if quick else ''}{_device()}")
-    outcome = _run(study, text, out_dir, force, chunk, stages)
-    if jax.process_index() != 0:
-        return
+        return scenes, on.params
+    if scene_file:
+        return spec.SceneSpec(files=tuple(str(f) for f in _scene_files(scene_file))), {}
+    return spec.SceneSpec(
+        groups=tuple(int(g) for g in _csv_list(groups, "--groups", ("1", "2")))
+    ), {}
+
+
+def _bench_report(study, out_dir: pathlib.Path, outcome: dict, suite, draw: bool) -> None:
+    """Draw the figures (``draw``) and print the tables, the timings and what was written."""
     manifest = outcome["manifest"]
     loaded = {s.loaded.name: s.loaded for s in run_mod.load_scenes(study, out_dir, print)}
     if draw:
@@ -560,6 +536,60 @@ def bench(
         + (", suite_table.md" if suite is not None else "")
         + "".join(f", {f}" for f in drawn)
     )
+
+
+@app.command()
+def bench(
+    quick: Annotated[bool, typer.Option(help="the quick preset (320 px, 6 mm voxels)")] = False,
+    trials: Annotated[int, typer.Option(help="seeded trials per planner and scene")] = 10,
+    planners: _BenchPlanners = _DEFAULT_PLANNER_LIST,
+    groups: Annotated[str, typer.Option(help="comma-separated paper groups")] = "1,2",
+    scene_file: _BenchSceneFiles = None,
+    suite: _BenchSuite = None,
+    n_scenes: _BenchSceneCount = None,
+    track: _BenchTrack = None,
+    suites_dir: _BenchSuitesDir = suite_mod.SUITES_DIR,
+    out: _BenchOut = None,
+    force: Annotated[bool, typer.Option(help="discard another run's results in --out")] = False,
+    chunk: Annotated[int, typer.Option(help="trials per compiled call (0 = automatic)")] = 0,
+    noise: Annotated[bool, typer.Option(help="sensor noise on (docs/scores.md)")] = True,
+    variant: _BenchVariant = "paper",
+    sensor: Annotated[str, typer.Option(help=SENSOR_HELP)] = "ideal",
+    stages: Annotated[bool, typer.Option(help="time Table II's sub-processes")] = True,
+    draw: _BenchFigures = True,
+    distributed: _BenchDistributed = False,
+    coordinator: Annotated[str, typer.Option(help="host:port of process 0")] = "127.0.0.1:12355",
+    num_processes: Annotated[int, typer.Option(help="processes in the run")] = 1,
+    process_id: Annotated[int, typer.Option(help="this process, 0 .. num-processes - 1")] = 0,
+) -> None:
+    """The paper's study: planners x groups x seeded trials, batched; tables and figures."""
+    if distributed:
+        runner.init_distributed(coordinator, num_processes, process_id)
+    names = _csv_list(planners, "--planners", catalog.planner_names())
+    _check_bench_flags(chunk, n_scenes, suite, scene_file, track)
+    preset = "quick" if quick else "paper"
+    scenes, suite_params = _bench_scenes(
+        groups, scene_file, suite, n_scenes, track, suites_dir, preset
+    )
+    variants = catalog.variants()
+    if variant not in variants:
+        raise UserError(f"--variant must be one of {', '.join(variants)}, got {variant!r}")
+    study, text = spec.study_spec(
+        names,
+        scenes,
+        trials,
+        preset,
+        noise,
+        static=variants[variant],
+        sensor=sensor,
+        params=suite_params,
+    )
+    stem = f"suite-{suite}" if suite is not None else "paper"
+    out_dir = out or _stamped(f"{stem}-{'quick-' if quick else ''}{_device()}")
+    outcome = _run(study, text, out_dir, force, chunk, stages)
+    if jax.process_index() != 0:
+        return
+    _bench_report(study, out_dir, outcome, suite, draw)
 
 
 @app.command()

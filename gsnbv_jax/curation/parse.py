@@ -18,7 +18,7 @@ import dataclasses
 import hashlib
 import pathlib
 import tomllib
-from typing import Any
+from typing import Any, NamedTuple
 
 from gsnbv_jax.curation import oracle
 from gsnbv_jax.files import loader
@@ -154,19 +154,8 @@ def _table(data: dict, key: str, allowed: tuple[str, ...]) -> dict:
     return body
 
 
-def parse_suite(text: str, source: str = "<suite>") -> Suite:
-    """Parse and check a suite file's text; every error names its key."""
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as err:
-        raise SuiteFileError(f"{source}: not valid TOML ({err})") from None
-    for k in data:
-        if k not in TOP_KEYS:
-            raise _fail(k, f"unknown key; allowed: {', '.join(TOP_KEYS)}")
-    name = data.get("name")
-    if not isinstance(name, str) or not name or "/" in name:
-        raise _fail("name", f"must be a file-name string, got {name!r}")
-    version = _int(data, "version", "suite", 1, 10_000)
+def _generator(data: dict) -> tuple[str, dict]:
+    """[generator]: (its version, the CanopyConfig fields it overrides, each checked)."""
     gen = _table(data, "generator", ("name", "version", "config"))
     if gen.get("name") != "canopy":
         raise _fail("generator.name", f"must be 'canopy', got {gen.get('name')!r}")
@@ -185,9 +174,20 @@ def parse_suite(text: str, source: str = "<suite>") -> Suite:
             raise _fail(f"generator.config.{k}", "unknown CanopyConfig field")
         default = getattr(canopy.CanopyConfig(), k)
         overrides[k] = _as_like(v, default, f"generator.config.{k}")
-    seeds = _table(data, "seeds", ("first", "max"))
-    first = _int(seeds, "first", "seeds", 0, 2**31 - 1)
-    max_seeds = _int(seeds, "max", "seeds", 1, 10_000_000)
+    return gen["version"], overrides
+
+
+class _Statistics(NamedTuple):
+    """[statistics]: where the scene statistics are computed."""
+
+    preset: str
+    ring_points: int
+    ring_radius: float
+    initial_presets: tuple[str, ...]
+    study_preset: str | None
+
+
+def _statistics(data: dict) -> _Statistics:
     stats = _table(
         data,
         "statistics",
@@ -210,6 +210,11 @@ def parse_suite(text: str, source: str = "<suite>") -> Suite:
         study_preset = _preset(study_preset, "statistics.study_preset")
         if study_preset not in initial:
             raise _fail("statistics.study_preset", "must be one of statistics.initial_presets")
+    return _Statistics(preset, ring_points, ring_radius, initial, study_preset)
+
+
+def _rules(data: dict) -> tuple[bool, int, float | None]:
+    """[rules]: (initial_view_pickable, min_oracle_pickable, max_initial_s_pick)."""
     rules = _table(
         data, "rules", ("initial_view_pickable", "min_oracle_pickable", "max_initial_s_pick")
     )
@@ -220,29 +225,55 @@ def parse_suite(text: str, source: str = "<suite>") -> Suite:
     margin = rules.get("max_initial_s_pick")
     if margin is not None:
         margin = _number(rules, "max_initial_s_pick", "rules", 0.0, 1.0)
+    return pickable, min_picks, margin
+
+
+def _tracks_or_strata(data: dict) -> tuple[Track, ...]:
+    """The tracks, or the one unnamed track of a suite with strata alone."""
     if "tracks" in data and "strata" in data:
         raise _fail("strata", "give either strata or tracks (each with its strata), not both")
     if "tracks" in data:
-        tracks = _tracks(data["tracks"])
-    else:
-        tracks = (Track("", None, None, _strata(data.get("strata"), "strata", "")),)
+        return _tracks(data["tracks"])
+    return (Track("", None, None, _strata(data.get("strata"), "strata", "")),)
+
+
+def parse_suite(text: str, source: str = "<suite>") -> Suite:
+    """Parse and check a suite file's text; every error names its key."""
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        raise SuiteFileError(f"{source}: not valid TOML ({err})") from None
+    for k in data:
+        if k not in TOP_KEYS:
+            raise _fail(k, f"unknown key; allowed: {', '.join(TOP_KEYS)}")
+    name = data.get("name")
+    if not isinstance(name, str) or not name or "/" in name:
+        raise _fail("name", f"must be a file-name string, got {name!r}")
+    version = _int(data, "version", "suite", 1, 10_000)
+    generator_version, overrides = _generator(data)
+    seeds = _table(data, "seeds", ("first", "max"))
+    first = _int(seeds, "first", "seeds", 0, 2**31 - 1)
+    max_seeds = _int(seeds, "max", "seeds", 1, 10_000_000)
+    stats = _statistics(data)
+    pickable, min_picks, margin = _rules(data)
+    tracks = _tracks_or_strata(data)
     return Suite(
         name=name,
         version=version,
         description=str(data.get("description", "")),
         generator="canopy",
-        generator_version=gen["version"],
+        generator_version=generator_version,
         canopy_overrides=overrides,
         first_seed=first,
         max_seeds=max_seeds,
-        preset=preset,
-        ring=oracle.OracleRing(radius_m=ring_radius, points=ring_points),
+        preset=stats.preset,
+        ring=oracle.OracleRing(radius_m=stats.ring_radius, points=stats.ring_points),
         initial_view_pickable=pickable,
         min_oracle_pickable=min_picks,
         tracks=tracks,
         text_sha256=hashlib.sha256(text.encode()).hexdigest(),
-        initial_presets=initial,
-        study_preset=study_preset,
+        initial_presets=stats.initial_presets,
+        study_preset=stats.study_preset,
         max_initial_s_pick=margin,
         prior=_prior(data.get("prior")),
     )

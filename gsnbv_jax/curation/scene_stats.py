@@ -184,17 +184,7 @@ def scene_record(
     stats["oracle_views"] every ring view (popped into oracle_views.csv by
     ``write_scene_record``; none without the oracle, whose entries are then null)."""
     static, params = config.preset_static(preset_name), config.Params()
-    pose = loaded.scene.initial_pose
-    render_fn = jax.jit(render.render, static_argnums=2)
-    depth, labels = render_fn(loaded.scene, pose, static, params)
-    _, clear = render_fn(without_occluders(loaded.scene), pose, static, params)
-    noise_free = params.replace(noise_on=0.0)
-    sense_fn = jax.jit(sense, static_argnums=(1, 2))
-    _, _, seen = sense_fn(
-        jax.random.key(0), static, oracle.LABEL_DETECTOR, loaded.scene, pose, noise_free
-    )
-    geom = np.asarray(jax.jit(geom_ids, static_argnums=2)(loaded.scene, pose, static, params))
-    depth, labels, clear = np.asarray(depth), np.asarray(labels), np.asarray(clear)
+    depth, labels, clear, seen, geom = _initial_view(loaded, static, params)
     valid = np.asarray(scores.valid_depth(depth, params))
     near = np.where(valid, depth, np.inf) < float(seen.d_fmin) + float(params.occlusion_offset)
     occluding = np.asarray(seen.ring) & valid & near
@@ -203,19 +193,7 @@ def scene_record(
     else:
         entries, views = dict.fromkeys(ORACLE_KEYS), []
     stats = {
-        "scene": loaded.name,
-        "preset": preset_name,
-        "image_size": static.image_size,
-        "visible_fraction": float(visible_fraction(labels, clear)),
-        "fruit_pixels_visible": int((labels == AVOCADO).sum()),
-        "fruit_pixels_unoccluded": int((clear == AVOCADO).sum()),
-        "peduncle_pixels_visible": int((labels == PEDUNCLE).sum()),
-        "s_dis": float(seen.s_dis),
-        "unoccluded_rate": float(seen.unoccluded),
-        "s_pick": float(seen.s_pick),
-        "pickable": bool(seen.pickable),
-        "fruit_position_m": [round(float(v), 4) for v in np.asarray(seen.fruit_position_new)],
-        "fruit_axis": [round(float(v), 4) for v in np.asarray(seen.fruit_axis_new)],
+        **_initial_stats(loaded, preset_name, static, labels, clear, seen),
         "oracle": oracle_on,
         **entries,
         "fields": FIELDS,
@@ -230,6 +208,42 @@ def scene_record(
         "occluding": occluding,
     }
     return stats, arrays
+
+
+def _initial_view(loaded: LoadedScene, static, params):
+    """The initial view, noise off: (depth, labels, the labels without occluders, the
+    perception, the geom ids), the images as numpy."""
+    pose = loaded.scene.initial_pose
+    render_fn = jax.jit(render.render, static_argnums=2)
+    depth, labels = render_fn(loaded.scene, pose, static, params)
+    _, clear = render_fn(without_occluders(loaded.scene), pose, static, params)
+    noise_free = params.replace(noise_on=0.0)
+    sense_fn = jax.jit(sense, static_argnums=(1, 2))
+    _, _, seen = sense_fn(
+        jax.random.key(0), static, oracle.LABEL_DETECTOR, loaded.scene, pose, noise_free
+    )
+    geom = np.asarray(jax.jit(geom_ids, static_argnums=2)(loaded.scene, pose, static, params))
+    depth, labels, clear = np.asarray(depth), np.asarray(labels), np.asarray(clear)
+    return depth, labels, clear, seen, geom
+
+
+def _initial_stats(loaded: LoadedScene, preset_name: str, static, labels, clear, seen) -> dict:
+    """stats.json's entries of the initial view (those before the oracle's)."""
+    return {
+        "scene": loaded.name,
+        "preset": preset_name,
+        "image_size": static.image_size,
+        "visible_fraction": float(visible_fraction(labels, clear)),
+        "fruit_pixels_visible": int((labels == AVOCADO).sum()),
+        "fruit_pixels_unoccluded": int((clear == AVOCADO).sum()),
+        "peduncle_pixels_visible": int((labels == PEDUNCLE).sum()),
+        "s_dis": float(seen.s_dis),
+        "unoccluded_rate": float(seen.unoccluded),
+        "s_pick": float(seen.s_pick),
+        "pickable": bool(seen.pickable),
+        "fruit_position_m": [round(float(v), 4) for v in np.asarray(seen.fruit_position_new)],
+        "fruit_axis": [round(float(v), 4) for v in np.asarray(seen.fruit_axis_new)],
+    }
 
 
 def write_scene_record(

@@ -189,6 +189,46 @@ def _extreme_pixels(
     return left_rc, right_rc, jnp.any(mask)
 
 
+def _discoverability(fruit, peduncle, detections: Detections, static: StaticConfig, params):
+    """s_dis: both detected and a fruit pixel within ``proximity`` of a peduncle pixel
+    (Chebyshev distance, as a square dilation); the authors' code compares rows only (a
+    (H, 1) column image dilated the same way)."""
+    scale = static.focal_scale
+    if static.proximity_rows_only:
+        proximity = jnp.floor(params.proximity_rows_px_640 * scale + _PX_EPS).astype(jnp.int32)
+        rows_near = morphology.dilate_radius(jnp.any(peduncle, axis=1, keepdims=True), proximity)
+        close = jnp.any(jnp.any(fruit, axis=1, keepdims=True) & rows_near)
+    else:
+        proximity = jnp.floor(params.proximity_px_640 * scale + _PX_EPS).astype(jnp.int32)
+        close = jnp.any(fruit & morphology.dilate_radius(peduncle, proximity))
+    return (detections.fruit_detected & detections.peduncle_detected & close).astype(jnp.float32)
+
+
+def _occlusion(depth, valid, safe_depth, front_of, ring, ring_outside, fruit_detected, params):
+    """(d_fmin, fruit visible, s_occ) over the ring R: a ring pixel occludes where it is
+    nearer than the fruit front + offset; ring pixels beyond the edge always do."""
+    d_fmin = jnp.min(jnp.where(front_of & valid, depth, jnp.inf))
+    fruit_visible = fruit_detected & jnp.isfinite(d_fmin)
+    ring_total = jnp.sum(ring, dtype=jnp.int32) + ring_outside
+    # A pixel without depth data (0, below near) is clipped to near by the paper's
+    # [near, far] clip, so it occludes; invalid_depth_occludes = 0 reads it as free.
+    no_data = jnp.isfinite(depth) & (depth < params.near) & (params.invalid_depth_occludes > 0.5)
+    occluding = ring & ((valid & (safe_depth < d_fmin + params.occlusion_offset)) | no_data)
+    occluded = jnp.sum(occluding, dtype=jnp.int32) + ring_outside
+    s_occ = occluded.astype(jnp.float32) / jnp.maximum(ring_total, 1).astype(jnp.float32)
+    s_occ = jnp.where(fruit_visible & (ring_total > 0), s_occ, 1.0)
+    return d_fmin, fruit_visible, s_occ
+
+
+def _obstacle_pair(ring, valid, safe_depth, d_fmin, fruit_visible, points):
+    """(the leftmost and rightmost ring pixels in front of the fruit's nearest point as
+    world points (2, 3), whether there is any)."""
+    obstacle_mask = ring & valid & (safe_depth < d_fmin) & fruit_visible
+    left_rc, right_rc, any_obstacle = _extreme_pixels(obstacle_mask)
+    obstacle_pair = jnp.stack([points[left_rc[0], left_rc[1]], points[right_rc[0], right_rc[1]]])
+    return obstacle_pair, any_obstacle
+
+
 def perceive(
     detections: Detections,
     depth: Float[Array, "H W"],
@@ -204,56 +244,31 @@ def perceive(
     size = static.image_size
     if depth.shape != (size, size) or detections.fruit_mask.shape != (size, size):
         raise ValueError(f"depth and masks must be {size}^2, got {depth.shape}")
-    scale = static.focal_scale
     fruit = detections.fruit_mask & detections.fruit_detected
     peduncle = detections.peduncle_mask & detections.peduncle_detected
     valid = valid_depth(depth, params)
     safe_depth = jnp.where(valid, depth, 0.0)
-
-    # Discoverability: Chebyshev distance <= proximity, as a square dilation; the authors'
-    # code compares rows only (a (H, 1) column image dilated the same way).
-    if static.proximity_rows_only:
-        proximity = jnp.floor(params.proximity_rows_px_640 * scale + _PX_EPS).astype(jnp.int32)
-        rows_near = morphology.dilate_radius(jnp.any(peduncle, axis=1, keepdims=True), proximity)
-        close = jnp.any(jnp.any(fruit, axis=1, keepdims=True) & rows_near)
-    else:
-        proximity = jnp.floor(params.proximity_px_640 * scale + _PX_EPS).astype(jnp.int32)
-        close = jnp.any(fruit & morphology.dilate_radius(peduncle, proximity))
-    s_dis = (detections.fruit_detected & detections.peduncle_detected & close).astype(jnp.float32)
-
+    s_dis = _discoverability(fruit, peduncle, detections, static, params)
     # Contour and ring of the opened mask.
     mask_open = morphology.opening(fruit, static.kernel("open"))
     contour = morphology.contour(mask_open, static.kernel("contour_erode"))
     ring, ring_outside = morphology.ring(
         mask_open, static.kernel("ring_outer"), static.kernel("ring_inner")
     )
-
-    # Occlusion over R: nearer than the fruit front + offset, or beyond the edge.
     front_of = contour if static.dfmin_contour_only else mask_open
-    d_fmin = jnp.min(jnp.where(front_of & valid, depth, jnp.inf))
-    fruit_visible = detections.fruit_detected & jnp.isfinite(d_fmin)
-    ring_total = jnp.sum(ring, dtype=jnp.int32) + ring_outside
-    # A pixel without depth data (0, below near) is clipped to near by the paper's
-    # [near, far] clip, so it occludes; invalid_depth_occludes = 0 reads it as free.
-    no_data = jnp.isfinite(depth) & (depth < params.near) & (params.invalid_depth_occludes > 0.5)
-    occluding = ring & ((valid & (safe_depth < d_fmin + params.occlusion_offset)) | no_data)
-    occluded = jnp.sum(occluding, dtype=jnp.int32) + ring_outside
-    s_occ = occluded.astype(jnp.float32) / jnp.maximum(ring_total, 1).astype(jnp.float32)
-    s_occ = jnp.where(fruit_visible & (ring_total > 0), s_occ, 1.0)
+    d_fmin, fruit_visible, s_occ = _occlusion(
+        depth, valid, safe_depth, front_of, ring, ring_outside, detections.fruit_detected, params
+    )
     s_pick = s_dis * (1.0 - s_occ)
-
     # Fruit pose from the valid-depth pixels of M (the detected mask, not M_open).
     points = camera.backproject(pose, safe_depth, static, params)
     fruit_points = fruit & valid
     position, axis, count = estimate_fruit_pose(
         points.reshape(-1, 3), fruit_points.reshape(-1), params, static.fruit_axis
     )
-
-    # Obstacles: ring pixels in front of the fruit's nearest point.
-    obstacle_mask = ring & valid & (safe_depth < d_fmin) & fruit_visible
-    left_rc, right_rc, any_obstacle = _extreme_pixels(obstacle_mask)
-    obstacle_pair = jnp.stack([points[left_rc[0], left_rc[1]], points[right_rc[0], right_rc[1]]])
-
+    obstacle_pair, any_obstacle = _obstacle_pair(
+        ring, valid, safe_depth, d_fmin, fruit_visible, points
+    )
     return Perception(
         s_dis=s_dis,
         s_occ=s_occ,

@@ -185,10 +185,10 @@ def peduncle_tip_world(layout: TreeLayout) -> np.ndarray:
     return np.asarray(layout.fruit_center) + rot @ tip_local
 
 
-def layout_to_mjcf(layout: TreeLayout, name: str = "avocado_tree") -> str:
-    """The MJCF text of one tree scene."""
+def _header_lines(layout: TreeLayout, name: str) -> list[str]:
+    """The model's settings and materials, the world's light and ground, pot and trunk."""
     root = np.asarray(layout.root)
-    lines = [
+    return [
         f'<mujoco model="{name}">',
         '  <compiler angle="radian"/>',
         '  <visual><global offwidth="640" offheight="640"/>'
@@ -210,6 +210,11 @@ def layout_to_mjcf(layout: TreeLayout, name: str = "avocado_tree") -> str:
         f'    <geom name="trunk" type="capsule" size="{layout.trunk_radius:.6g}" '
         f'fromto="{_fmt([*root, root[0], root[1], layout.trunk_top])}" material="bark"/>',
     ]
+
+
+def _canopy_lines(layout: TreeLayout) -> list[str]:
+    """The branches, leaves and boards, then the invisible spare geoms padding the scene."""
+    lines = []
     for i, b in enumerate(layout.branches):
         lines.append(
             f'    <geom name="branch_{i}" type="capsule" size="{b.radius:.6g}" '
@@ -234,15 +239,20 @@ def layout_to_mjcf(layout: TreeLayout, name: str = "avocado_tree") -> str:
             f'    <geom name="spare_{i}" type="sphere" size="0.001" '
             f'pos="{_fmt([50.0 + i, 50, -50])}" rgba="0 0 0 0"/>'
         )
-    lines.append(
+    return lines
+
+
+def _footer_lines(layout: TreeLayout) -> list[str]:
+    """The fruit body, the map and canopy box sites and the initial camera."""
+    lines = [
         f'    <body name="avocado" pos="{_fmt(layout.fruit_center)}" '
         f'quat="{_fmt(_fruit_quat(layout))}">'
-    )
+    ]
     lines += [f"      {g}" for g in _fruit_geoms(layout)]
     lines.append("    </body>")
     map_half = np.asarray(layout.map_size) / 2
     map_center = np.asarray(layout.map_min) + map_half
-    lines += [
+    return lines + [
         f'    <site name="map_box" type="box" pos="{_fmt(map_center)}" size="{_fmt(map_half)}" '
         'rgba="0 0 1 0.05"/>',
         f'    <site name="canopy_box" type="box" pos="{_fmt(layout.canopy_center)}" '
@@ -253,4 +263,8 @@ def layout_to_mjcf(layout: TreeLayout, name: str = "avocado_tree") -> str:
         "</mujoco>",
         "",
     ]
-    return "\n".join(lines)
+
+
+def layout_to_mjcf(layout: TreeLayout, name: str = "avocado_tree") -> str:
+    """The MJCF text of one tree scene."""
+    return "\n".join([*_header_lines(layout, name), *_canopy_lines(layout), *_footer_lines(layout)])

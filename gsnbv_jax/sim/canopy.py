@@ -49,6 +49,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import pathlib
+from typing import NamedTuple
 
 import numpy as np
 
@@ -279,16 +280,16 @@ def _fruit_base(rng, cfg: CanopyConfig) -> TreeLayout:
     return dataclasses.replace(fruit, camera=camera, camera_target=centre)
 
 
-def canopy_around(
-    rng: np.random.Generator,
-    cfg: CanopyConfig,
-    fruit: TreeLayout,
-    boards: tuple[Board, ...] | None = None,
-    seed: int | None = None,
-) -> Canopy:
-    """Grow a canopy around the fruit (and camera) of ``fruit``; ``boards`` None = drawn."""
-    fruit_c = np.asarray(fruit.fruit_center)
-    fruit_radius = max(fruit.fruit_width, fruit.fruit_height) / 2
+class _Crown(NamedTuple):
+    """The crown ellipsoid drawn about a fruit: its centre and half axes, the trunk top."""
+
+    centre: np.ndarray
+    half: np.ndarray
+    trunk_top: float
+
+
+def _crown(rng: np.random.Generator, cfg: CanopyConfig, fruit_c: np.ndarray) -> _Crown:
+    """A crown whose front surface lies a drawn depth in front of the fruit."""
     half = np.array([_uniform(rng, r) for r in cfg.crown_half])
     depth = _uniform(rng, cfg.fruit_depth)
     # The fruit sits `depth` behind the crown's front surface along +y, at its x, z.
@@ -297,13 +298,14 @@ def canopy_around(
     lateral = ((fruit_c[0] - cx) / half[0]) ** 2 + ((fruit_c[2] - cz) / half[2]) ** 2
     front_y = half[1] * math.sqrt(max(1.0 - lateral, 0.05))
     cy = fruit_c[1] + depth - front_y
-    centre = np.array([cx, cy, cz])
-    root = np.array([PAPER_ROOT[0], PAPER_ROOT[1], PAPER_ROOT[2]])
-    trunk_top = float(cz - 0.55 * half[2])
+    return _Crown(np.array([cx, cy, cz]), half, float(cz - 0.55 * half[2]))
 
+
+def _scaffolds(rng: np.random.Generator, cfg: CanopyConfig, base: np.ndarray, crown: _Crown):
+    """The skeleton grown from the trunk top: (branches, tips (end, start) of the twigs)."""
     branches: list[Branch] = []
     tips: list[tuple[np.ndarray, np.ndarray]] = []
-    base = np.array([root[0], root[1], trunk_top])
+    centre, half = crown.centre, crown.half
     n_scaffold = int(rng.integers(cfg.scaffolds[0], cfg.scaffolds[1] + 1))
     azim0 = rng.uniform(0, 2 * math.pi)
     for k in range(n_scaffold):
@@ -316,8 +318,11 @@ def canopy_around(
         d = _unit(d + 0.6 * _unit(centre - base))
         length = 0.45 * float(np.min(half)) + 0.15 * _uniform(rng, (0.0, 1.0))
         _grow(rng, cfg, base, d, length, cfg.scaffold_radius, 1, centre, half, branches, tips)
+    return branches, tips
 
-    # The fruiting twig: from the peduncle tip to the nearest skeleton point above it.
+
+def _fruiting_twig(fruit: TreeLayout, branches: list[Branch], base: np.ndarray) -> Branch:
+    """From the peduncle tip to the nearest skeleton point above it (else the trunk top)."""
     tip = peduncle_tip_world(fruit)
     best, best_d = None, np.inf
     for b in branches:
@@ -329,13 +334,11 @@ def canopy_around(
             best, best_d = q, dist
     if best is None:
         best = base
-    branches.append(Branch(tuple(map(float, best)), tuple(map(float, tip)), 0.003))
-    if len(branches) > cfg.max_branches:
-        raise ValueError(
-            f"{len(branches)} skeleton capsules exceed max_branches={cfg.max_branches}"
-        )
+    return Branch(tuple(map(float, best)), tuple(map(float, tip)), 0.003)
 
-    # Leaves: the LAD-derived count, spread over the terminal twigs by length.
+
+def _leaf_count(rng: np.random.Generator, cfg: CanopyConfig, half: np.ndarray):
+    """(the drawn LAD, the leaf count it gives the crown's volume, within the bounds)."""
     lad = _uniform(rng, cfg.lad)
     volume = 4.0 / 3.0 * math.pi * float(np.prod(half))
     mean_len = np.mean(cfg.leaf_length)
@@ -347,6 +350,13 @@ def canopy_around(
     )
     count = int(round(lad * volume / mean_area))
     count = int(np.clip(count, cfg.leaf_count[0], min(cfg.leaf_count[1], cfg.max_leaves)))
+    return lad, count
+
+
+def _leaves(rng: np.random.Generator, cfg: CanopyConfig, tips, count: int, fruit: TreeLayout):
+    """``count`` leaves spread over the terminal twigs by length, clear of the fruit."""
+    fruit_c = np.asarray(fruit.fruit_center)
+    fruit_radius = max(fruit.fruit_width, fruit.fruit_height) / 2
     ends = np.array([e for e, _ in tips])
     starts = np.array([s for _, s in tips])
     lengths = np.linalg.norm(ends - starts, axis=1)
@@ -372,21 +382,51 @@ def canopy_around(
         ):
             continue
         leaves.append(leaf)
+    return leaves
 
+
+def _drawn_boards(rng: np.random.Generator, cfg: CanopyConfig, fruit_c) -> tuple[Board, ...]:
+    """A board beside the fruit with probability ``cfg.board_probability``."""
+    if rng.uniform() < cfg.board_probability:
+        return (
+            Board(
+                (fruit_c[0] - 0.11, fruit_c[1] + 0.04, 0.30),
+                (0.005, 0.065, 0.30),
+                float(rng.uniform(-0.8, -0.4)),
+            ),
+        )
+    return ()
+
+
+def canopy_around(
+    rng: np.random.Generator,
+    cfg: CanopyConfig,
+    fruit: TreeLayout,
+    boards: tuple[Board, ...] | None = None,
+    seed: int | None = None,
+) -> Canopy:
+    """Grow a canopy around the fruit (and camera) of ``fruit``; ``boards`` None = drawn.
+
+    The draws come in one order (a seed's canopy depends on it): the crown, the
+    scaffolds and their twigs, the leaf count, the leaves, then the board."""
+    fruit_c = np.asarray(fruit.fruit_center)
+    crown = _crown(rng, cfg, fruit_c)
+    root = np.array([PAPER_ROOT[0], PAPER_ROOT[1], PAPER_ROOT[2]])
+    base = np.array([root[0], root[1], crown.trunk_top])
+    branches, tips = _scaffolds(rng, cfg, base, crown)
+    branches.append(_fruiting_twig(fruit, branches, base))
+    if len(branches) > cfg.max_branches:
+        raise ValueError(
+            f"{len(branches)} skeleton capsules exceed max_branches={cfg.max_branches}"
+        )
+    lad, count = _leaf_count(rng, cfg, crown.half)
+    leaves = _leaves(rng, cfg, tips, count, fruit)
     if boards is None:
-        boards = ()
-        if rng.uniform() < cfg.board_probability:
-            boards = (
-                Board(
-                    (fruit_c[0] - 0.11, fruit_c[1] + 0.04, 0.30),
-                    (0.005, 0.065, 0.30),
-                    float(rng.uniform(-0.8, -0.4)),
-                ),
-            )
+        boards = _drawn_boards(rng, cfg, fruit_c)
     used = FIXED_GEOMS + len(branches) + len(leaves) + len(boards)
     layout = dataclasses.replace(
         fruit,
-        trunk_top=trunk_top,
+        trunk_top=crown.trunk_top,
         root=tuple(map(float, root)),
         branches=tuple(branches),
         leaves=tuple(leaves),
@@ -397,9 +437,9 @@ def canopy_around(
         layout=layout,
         seed=seed,
         lad=lad,
-        crown_center=tuple(map(float, centre)),
-        crown_half=tuple(map(float, half)),
-        tips=ends,
+        crown_center=tuple(map(float, crown.centre)),
+        crown_half=tuple(map(float, crown.half)),
+        tips=np.array([e for e, _ in tips]),
     )
 
 

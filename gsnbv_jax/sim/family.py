@@ -52,15 +52,15 @@ def _uniform(rng: np.random.Generator, lo_hi) -> float:
     return float(rng.uniform(*lo_hi))
 
 
-def family_layout(rng: np.random.Generator, cfg: FamilyConfig) -> TreeLayout:
-    """One random tree of the family."""
+def _fruit(rng: np.random.Generator, cfg: FamilyConfig) -> TreeLayout:
+    """The tree's fruit and peduncle about the paper's fruit (no canopy yet)."""
     fx, fy, fz = (
         PAPER_FRUIT[i] + rng.uniform(-cfg.fruit_offset[i], cfg.fruit_offset[i]) for i in range(3)
     )
     width = _uniform(rng, cfg.fruit_width)
     height = width * _uniform(rng, cfg.fruit_height_ratio)
     tilt = math.radians(rng.uniform(0.0, cfg.fruit_tilt_deg))
-    base = TreeLayout(
+    return TreeLayout(
         fruit_center=(fx, fy, fz),
         fruit_axis_tilt=(tilt, float(rng.uniform(0, 2 * math.pi))),
         fruit_width=width,
@@ -71,6 +71,10 @@ def family_layout(rng: np.random.Generator, cfg: FamilyConfig) -> TreeLayout:
             float(v) for v in rng.uniform(-cfg.peduncle_curve, cfg.peduncle_curve, 2)
         ),
     )
+
+
+def _branches(rng: np.random.Generator, cfg: FamilyConfig, base: TreeLayout) -> list[Branch]:
+    """The branch to the peduncle tip, then the drawn ones from the trunk."""
     root = np.asarray(PAPER_ROOT)
     tip = tuple(float(v) for v in peduncle_tip_world(base))
     branches = [Branch((root[0], root[1], min(tip[2], 0.60) - 0.02), tip, 0.004)]
@@ -82,11 +86,16 @@ def family_layout(rng: np.random.Generator, cfg: FamilyConfig) -> TreeLayout:
             z0 + rng.uniform(-0.05, 0.08),
         )
         branches.append(Branch((root[0], root[1], z0), tuple(float(v) for v in end), 0.005))
-    # The occluder: a leaf 4-6 cm in front of the fruit (toward the initial camera)
-    # whose upper edge crosses the fruit's lower half.
-    edge = fz + _uniform(rng, cfg.occluder_offset) - 0.2 * height
+    return branches
+
+
+def _occluder(rng: np.random.Generator, cfg: FamilyConfig, base: TreeLayout) -> Leaf:
+    """A leaf 4-6 cm in front of the fruit (toward the initial camera) whose upper edge
+    crosses the fruit's lower half."""
+    fx, fy, fz = base.fruit_center
+    edge = fz + _uniform(rng, cfg.occluder_offset) - 0.2 * base.fruit_height
     half_width = 0.023
-    occluder = Leaf(
+    return Leaf(
         (fx + rng.uniform(-0.01, 0.01), fy + rng.uniform(0.04, 0.06), edge - half_width),
         _uniform(rng, (0.045, 0.06)),
         half_width,
@@ -94,10 +103,13 @@ def family_layout(rng: np.random.Generator, cfg: FamilyConfig) -> TreeLayout:
         0.0,
         math.pi / 2,
     )
-    leaves = [occluder]
-    fruit = np.array([fx, fy, fz])
+
+
+def _canopy_leaves(rng: np.random.Generator, cfg: FamilyConfig, fruit: np.ndarray) -> list[Leaf]:
+    """The drawn canopy leaves, each centre ``leaf_clearance`` from the fruit or more."""
+    leaves: list[Leaf] = []
     n_leaves = int(rng.integers(cfg.leaves[0], cfg.leaves[1] + 1))
-    while len(leaves) < n_leaves + 1:
+    while len(leaves) < n_leaves:
         centre = np.array(
             [rng.uniform(-0.09, 0.11), rng.uniform(-0.70, -0.30), rng.uniform(0.30, 0.66)]
         )
@@ -114,6 +126,15 @@ def family_layout(rng: np.random.Generator, cfg: FamilyConfig) -> TreeLayout:
                 float(rng.uniform(-1.5, 1.5)),
             )
         )
+    return leaves
+
+
+def family_layout(rng: np.random.Generator, cfg: FamilyConfig) -> TreeLayout:
+    """One random tree of the family (the draws in this order: a seed's tree depends on it)."""
+    base = _fruit(rng, cfg)
+    fx, fy, fz = base.fruit_center
+    branches = _branches(rng, cfg, base)
+    leaves = [_occluder(rng, cfg, base), *_canopy_leaves(rng, cfg, np.array([fx, fy, fz]))]
     boards = ()
     if rng.uniform() < cfg.board_probability:
         boards = (

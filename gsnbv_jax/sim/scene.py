@@ -141,11 +141,9 @@ def _check_finite(model: mujoco.MjModel, data: mujoco.MjData, path: str) -> None
             )
 
 
-def load_model(model: mujoco.MjModel, path: str = "<model>", capacity: int = 0) -> LoadedScene:
-    """Check a compiled scene model against SPEC §1 and build its ``Scene`` arrays."""
-    data = mujoco.MjData(model)
-    mujoco.mj_forward(model, data)
-    _check_finite(model, data, path)
+def _checked_geom_names(model: mujoco.MjModel, path: str) -> tuple[str, ...]:
+    """Every geom's name (``geom<i>`` where it has none), each geom of an allowed type and
+    out of collisions."""
     names = tuple(
         mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, i) or f"geom{i}"
         for i in range(model.ngeom)
@@ -161,7 +159,11 @@ def load_model(model: mujoco.MjModel, path: str = "<model>", capacity: int = 0) 
                 f"{path}: geom '{names[i]}' must carry contype=\"0\" "
                 'conaffinity="0" (scene geoms are for rendering only)'
             )
-    classes = np.array([_geom_class(n) for n in names], np.int32)
+    return names
+
+
+def _fruit_body(model: mujoco.MjModel, names, classes, path: str) -> int:
+    """Body 'avocado', the one fruit body, with fruit and peduncle geoms in the scene."""
     if not np.any(classes == AVOCADO):
         raise SceneError(f"{path}: no fruit: no geom whose name starts with 'avocado'")
     if not np.any(classes == PEDUNCLE):
@@ -170,21 +172,21 @@ def load_model(model: mujoco.MjModel, path: str = "<model>", capacity: int = 0) 
     if fruit_body < 0:
         raise SceneError(f"{path}: no body named 'avocado' (its frame is the fruit truth)")
     _check_one_fruit(model, names, classes, fruit_body, path)
-    cam = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, "initial")
-    if cam < 0:
-        raise SceneError(f"{path}: no camera named 'initial'")
-    map_min, map_max = _site_box(model, data, "map_box", path)
-    canopy_min, canopy_max = _site_box(model, data, "canopy_box", path)
-    fruit = data.xpos[fruit_body]
+    return fruit_body
+
+
+def _check_fruit_in_map(fruit: np.ndarray, map_min, map_max, path: str) -> None:
     if np.any(fruit < map_min) or np.any(fruit > map_max):
         raise SceneError(
             f"{path}: the fruit (body 'avocado' at {np.round(fruit, 3).tolist()}) lies outside "
             f"the map box (site 'map_box', {np.round(map_min, 3).tolist()} to "
             f"{np.round(map_max, 3).tolist()}); the map must hold the fruit"
         )
-    base_site = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, "arm_base")
-    arm_base = data.site_xpos[base_site].copy() if base_site >= 0 else np.zeros(3)
 
+
+def _padded_geoms(model: mujoco.MjModel, data: mujoco.MjData, names, classes, capacity: int):
+    """The geoms' arrays padded to ``capacity`` (at least the model's count) with NO_GEOM
+    spheres far away: (type, size, pos, mat, class, obstacle, radius), numpy."""
     n = model.ngeom
     capacity = max(capacity, n)
     pad = capacity - n
@@ -197,6 +199,29 @@ def load_model(model: mujoco.MjModel, path: str = "<model>", capacity: int = 0) 
         [_bounding_radius(int(t), s) for t, s in zip(model.geom_type, model.geom_size, strict=True)]
         + [0.0] * pad
     )
+    geom_class = np.concatenate([classes, np.zeros(pad, np.int32)])
+    return gtype, size, pos, mat, geom_class, obstacle, radius
+
+
+def load_model(model: mujoco.MjModel, path: str = "<model>", capacity: int = 0) -> LoadedScene:
+    """Check a compiled scene model against SPEC §1 and build its ``Scene`` arrays."""
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    _check_finite(model, data, path)
+    names = _checked_geom_names(model, path)
+    classes = np.array([_geom_class(n) for n in names], np.int32)
+    fruit_body = _fruit_body(model, names, classes, path)
+    cam = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, "initial")
+    if cam < 0:
+        raise SceneError(f"{path}: no camera named 'initial'")
+    map_min, map_max = _site_box(model, data, "map_box", path)
+    canopy_min, canopy_max = _site_box(model, data, "canopy_box", path)
+    _check_fruit_in_map(data.xpos[fruit_body], map_min, map_max, path)
+    base_site = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, "arm_base")
+    arm_base = data.site_xpos[base_site].copy() if base_site >= 0 else np.zeros(3)
+    gtype, size, pos, mat, geom_class, obstacle, radius = _padded_geoms(
+        model, data, names, classes, capacity
+    )
     pose = geometry.mujoco_camera_to_pose(data.cam_xpos[cam], data.cam_xmat[cam].reshape(3, 3))
     f32 = lambda x: jnp.asarray(x, jnp.float32)  # noqa: E731
     scene = Scene(
@@ -204,7 +229,7 @@ def load_model(model: mujoco.MjModel, path: str = "<model>", capacity: int = 0) 
         geom_size=f32(size),
         geom_pos=f32(pos),
         geom_mat=f32(mat),
-        geom_class=jnp.asarray(np.concatenate([classes, np.zeros(pad, np.int32)])),
+        geom_class=jnp.asarray(geom_class),
         geom_obstacle=jnp.asarray(obstacle),
         geom_radius=f32(radius),
         fruit_position=f32(data.xpos[fruit_body]),

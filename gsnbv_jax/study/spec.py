@@ -150,6 +150,75 @@ class SweepSpec:
         return (point.planner, tuple(sorted(point.static_values.items())))
 
 
+def _check_study_args(
+    planners: tuple[str, ...],
+    scenes: SceneSpec,
+    trials: int,
+    preset: str,
+    first_seed: int,
+    sensor: str,
+) -> None:
+    """``study_spec``'s input checks, each refusal named by its CLI flag."""
+    if not planners:
+        raise _fail("--planners", "give at least one planner")
+    for name in planners:
+        catalog.check_planner(name, "--planners")
+    if len(set(planners)) != len(planners):
+        raise _fail("--planners", f"lists a planner twice: {', '.join(planners)}")
+    if not 1 <= trials <= 100_000:
+        raise _fail("--trials", f"must be in [1, 100000], got {trials}")
+    check_seed(first_seed, "--first-seed", trials)
+    if preset not in ("paper", "quick"):
+        raise _fail("preset", f"must be 'paper' or 'quick', got {preset!r}")
+    if not scenes.groups and not scenes.files:
+        raise _fail("--groups", "give at least one scene")
+    if sensor not in config.sensor_names():
+        names = ", ".join(config.sensor_names())
+        raise _fail("--sensor", f"must be one of {names}, got {sensor!r}")
+
+
+def _suite_definition(scenes: SceneSpec) -> dict:
+    """A suite study's scene fields in study.json (none for other scenes; the tracks only
+    for a suite with tracks, so that older definitions keep their hash)."""
+    if not scenes.suite:
+        return {}
+    tracks = {}
+    if any(scenes.tracks):
+        tracks = {
+            "tracks": list(scenes.tracks),
+            "track_order": list(scenes.track_order),
+            "oracle_preset": scenes.oracle_preset,
+        }
+    return {
+        "suite": scenes.suite,
+        "oracle_s_pick": list(scenes.oracle_s_pick),
+        "strata": list(scenes.strata),
+        "strata_order": list(scenes.strata_order),
+        **tracks,
+    }
+
+
+def _study_definition(
+    planners: tuple[str, ...],
+    scenes: SceneSpec,
+    trials: int,
+    preset: str,
+    noise: bool,
+    first_seed: int,
+) -> dict:
+    """study.json's fields, less the shared knobs and the static values."""
+    return {
+        "kind": "study",
+        "planners": list(planners),
+        "scenes": {"groups": list(scenes.groups), "files": list(scenes.files)},
+        **_suite_definition(scenes),
+        "trials": trials,
+        "first_seed": first_seed,
+        "preset": preset,
+        "noise": noise,
+    }
+
+
 def study_spec(
     planners: tuple[str, ...],
     scenes: SceneSpec,
@@ -170,50 +239,8 @@ def study_spec(
     ``study.json``; its hash names the run for resuming). Bad input is refused by the
     CLI flag's name.
     """
-    if not planners:
-        raise _fail("--planners", "give at least one planner")
-    for name in planners:
-        catalog.check_planner(name, "--planners")
-    if len(set(planners)) != len(planners):
-        raise _fail("--planners", f"lists a planner twice: {', '.join(planners)}")
-    if not 1 <= trials <= 100_000:
-        raise _fail("--trials", f"must be in [1, 100000], got {trials}")
-    check_seed(first_seed, "--first-seed", trials)
-    if preset not in ("paper", "quick"):
-        raise _fail("preset", f"must be 'paper' or 'quick', got {preset!r}")
-    if not scenes.groups and not scenes.files:
-        raise _fail("--groups", "give at least one scene")
-    if sensor not in config.sensor_names():
-        names = ", ".join(config.sensor_names())
-        raise _fail("--sensor", f"must be one of {names}, got {sensor!r}")
-    definition = {
-        "kind": "study",
-        "planners": list(planners),
-        "scenes": {"groups": list(scenes.groups), "files": list(scenes.files)},
-        **(
-            {
-                "suite": scenes.suite,
-                "oracle_s_pick": list(scenes.oracle_s_pick),
-                "strata": list(scenes.strata),
-                "strata_order": list(scenes.strata_order),
-                **(
-                    {
-                        "tracks": list(scenes.tracks),
-                        "track_order": list(scenes.track_order),
-                        "oracle_preset": scenes.oracle_preset,
-                    }
-                    if any(scenes.tracks)
-                    else {}
-                ),
-            }
-            if scenes.suite
-            else {}
-        ),
-        "trials": trials,
-        "first_seed": first_seed,
-        "preset": preset,
-        "noise": noise,
-    }
+    _check_study_args(planners, scenes, trials, preset, first_seed, sensor)
+    definition = _study_definition(planners, scenes, trials, preset, noise, first_seed)
     if params:  # shared knobs a suite sets (its [prior]): part of the study's definition
         definition["params"] = dict(sorted(params.items()))
     static = dict(static or {})
@@ -640,18 +667,19 @@ def _draw(axis: Axis, rng: np.random.Generator) -> Any:
     return np.asarray(draw).tolist()
 
 
-def parse(text: str, source: str = "<sweep>", preset_override: str | None = None) -> SweepSpec:
-    """Parse and check a sweep file's text; every error names its key."""
+def _read_toml(text: str, source: str, allowed: set[str]) -> dict:
+    """A TOML file's top-level table, every key one of ``allowed``."""
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:
         raise SweepFileError(f"{source}: not valid TOML ({err})") from None
     for k in data:
-        if k not in TOP_KEYS:
-            raise _fail(k, f"unknown key; allowed: {', '.join(sorted(TOP_KEYS))}")
-    name = data.get("name", pathlib.Path(source).stem)
-    if not isinstance(name, str):
-        raise _fail("name", f"must be a string, got {name!r}")
+        if k not in allowed:
+            raise _fail(k, f"unknown key; allowed: {', '.join(sorted(allowed))}")
+    return data
+
+
+def _parse_planners(data: dict) -> list[str]:
     planners = data.get("planners", list(catalog.default_planners()[:1]))
     registered = catalog.registry()
     if (
@@ -665,23 +693,18 @@ def parse(text: str, source: str = "<sweep>", preset_override: str | None = None
         )
     if len(set(planners)) != len(planners):
         raise _fail("planners", f"lists a planner twice: {planners!r}")
-    # The file's preset is checked whatever the flags say: --quick must not hide a typo.
-    preset = data.get("preset", "paper")
-    if preset not in ("paper", "quick"):
-        raise _fail("preset", f"must be 'paper' or 'quick', got {preset!r}")
-    preset = preset_override or preset
+    return planners
+
+
+def _parse_trials(data: dict) -> int:
     trials = data.get("trials", 10)
     if not isinstance(trials, int) or isinstance(trials, bool) or not 1 <= trials <= 100_000:
         raise _fail("trials", f"must be an integer in [1, 100000], got {trials!r}")
-    first_seed = check_seed(data.get("first_seed", 0), "first_seed", trials)
-    # Scene files are named relative to the sweep file's folder.
-    here = pathlib.Path(source).parent if source != "<sweep>" else pathlib.Path(".")
-    scenes_body = data.get("scenes", {"groups": [1, 2]})
-    suite_params: dict[str, float] = {}
-    if isinstance(scenes_body, dict) and "suite" in scenes_body:
-        scenes, suite_params = _suite_scenes(scenes_body, preset)
-    else:
-        scenes = _parse_scenes(scenes_body, here)
+    return trials
+
+
+def _parse_search(data: dict) -> tuple[str, dict]:
+    """(search kind, the [search] table)."""
     search_body = data.get("search", {"kind": "grid"})
     if not isinstance(search_body, dict):
         raise _fail("search", "must be a table {kind, count, seed}")
@@ -691,7 +714,11 @@ def parse(text: str, source: str = "<sweep>", preset_override: str | None = None
     for k in search_body:
         if k not in ("kind", "count", "seed"):
             raise _fail(f"search.{k}", "unknown key; allowed: kind, count, seed")
+    return search, search_body
 
+
+def _parse_sections(data: dict, planners: list[str], search: str):
+    """The [params] and [static] entries: (axes, fixed traced values, fixed static values)."""
     axes: list[Axis] = []
     fixed_params: dict[str, Any] = {}
     fixed_static: dict[str, Any] = {}
@@ -709,20 +736,17 @@ def parse(text: str, source: str = "<sweep>", preset_override: str | None = None
                 fixed_static[pname] = _check_static_value(pname, value, f"static.{pname}")
             else:
                 fixed_params[pname] = _check_traced_value(pname, value, f"params.{pname}")
-    # The suite's knobs ([prior]) hold unless the file sets them itself.
-    fixed_params = {**suite_params, **fixed_params}
-    if not axes:
-        raise _fail(
-            "params",
-            "no parameter to vary: give at least one axis, e.g. near = { values = [0.03, 0.05] }",
-        )
+    return axes, fixed_params, fixed_static
 
+
+def _combinations(axes: list[Axis], search: str, search_body: dict, n_planners: int) -> list:
+    """The swept values of every point: the grid's product, or ``count`` random draws."""
     if search == "grid":
         if "count" in search_body or "seed" in search_body:
             raise _fail("search.count", "is for random search; a grid runs every combination")
         size = math.prod(len(a.spec) for a in axes)  # before the product is made
-        if size * len(planners) > MAX_POINTS:
-            raise _fail("params", f"{size * len(planners)} points; at most {MAX_POINTS}")
+        if size * n_planners > MAX_POINTS:
+            raise _fail("params", f"{size * n_planners} points; at most {MAX_POINTS}")
         combos = list(itertools.product(*(a.spec for a in axes)))
     else:
         count = search_body.get("count")
@@ -732,8 +756,43 @@ def parse(text: str, source: str = "<sweep>", preset_override: str | None = None
         check_seed(seed, "search.seed")
         rng = np.random.default_rng(seed)
         combos = [tuple(_draw(a, rng) for a in axes) for _ in range(count)]
-    if len(combos) * len(planners) > MAX_POINTS:
-        raise _fail("params", f"{len(combos) * len(planners)} points; at most {MAX_POINTS}")
+    if len(combos) * n_planners > MAX_POINTS:
+        raise _fail("params", f"{len(combos) * n_planners} points; at most {MAX_POINTS}")
+    return combos
+
+
+def parse(text: str, source: str = "<sweep>", preset_override: str | None = None) -> SweepSpec:
+    """Parse and check a sweep file's text; every error names its key."""
+    data = _read_toml(text, source, TOP_KEYS)
+    name = data.get("name", pathlib.Path(source).stem)
+    if not isinstance(name, str):
+        raise _fail("name", f"must be a string, got {name!r}")
+    planners = _parse_planners(data)
+    # The file's preset is checked whatever the flags say: --quick must not hide a typo.
+    preset = data.get("preset", "paper")
+    if preset not in ("paper", "quick"):
+        raise _fail("preset", f"must be 'paper' or 'quick', got {preset!r}")
+    preset = preset_override or preset
+    trials = _parse_trials(data)
+    first_seed = check_seed(data.get("first_seed", 0), "first_seed", trials)
+    # Scene files are named relative to the sweep file's folder.
+    here = pathlib.Path(source).parent if source != "<sweep>" else pathlib.Path(".")
+    scenes_body = data.get("scenes", {"groups": [1, 2]})
+    suite_params: dict[str, float] = {}
+    if isinstance(scenes_body, dict) and "suite" in scenes_body:
+        scenes, suite_params = _suite_scenes(scenes_body, preset)
+    else:
+        scenes = _parse_scenes(scenes_body, here)
+    search, search_body = _parse_search(data)
+    axes, fixed_params, fixed_static = _parse_sections(data, planners, search)
+    # The suite's knobs ([prior]) hold unless the file sets them itself.
+    fixed_params = {**suite_params, **fixed_params}
+    if not axes:
+        raise _fail(
+            "params",
+            "no parameter to vary: give at least one axis, e.g. near = { values = [0.03, 0.05] }",
+        )
+    combos = _combinations(axes, search, search_body, len(planners))
     names = [a.name for a in axes]
     points = tuple(
         Point(i * len(planners) + j, planner, tuple(zip(names, combo, strict=True)))

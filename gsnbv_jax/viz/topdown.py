@@ -100,8 +100,6 @@ def top_down(
     arm base, the canopy box and any obstacle box. Returns {"status_counts": {label: n},
     "views": [the view indices on the path], "excluded_deg": {"rear": deg, "obstacle": deg}}.
     """
-    from matplotlib.patches import Polygon, Rectangle
-
     taken = np.flatnonzero(np.asarray(log.taken))
     view = int(taken[-1]) if view is None else int(view)
     ring_view = view if ring_view is None else int(ring_view)
@@ -113,36 +111,62 @@ def top_down(
     ax.plot(truth[:, 0], truth[:, 1], color="magenta", lw=1, label="true ring")
     excluded = {"rear": np.zeros(0), "obstacle": np.zeros(0)}
     if planner is not None and catalog.samples_ring(planner):
-        fruit = np.asarray(log.fruit_position)[ring_view]
-        axis = np.asarray(log.fruit_axis)[ring_view]
-        est = _ring_xy(fruit, axis, radius, theta)
-        ax.plot(
-            est[:, 0],
-            est[:, 1],
-            color="gold",
-            lw=1.5,
-            label=f"ring about the estimate (view {ring_view})",
+        excluded = _draw_estimate_ring(
+            ax, scene, log, ring_view, radius, rear_arc_deg, obstacles, planner
         )
-        deg, rear, blocked = excluded_azimuths(
-            fruit, axis, scene.arm_base, rear_arc_deg, obstacles,
-            obstacle_arcs=catalog.obstacle_arcs_of(planner),
-        )  # fmt: skip
-        pts = _ring_xy(fruit, axis, radius, np.deg2rad(deg))
-        for mask, colour, label, key in (
-            (rear, "black", "excluded: rear arc", "rear"),
-            (blocked, "tab:red", "excluded: obstacle arc", "obstacle"),
-        ):
-            if mask.any():  # NaN breaks the line between separate arcs
-                ax.plot(
-                    np.where(mask, pts[:, 0], np.nan),
-                    np.where(mask, pts[:, 1], np.nan),
-                    color=colour,
-                    lw=6,
-                    alpha=0.45,
-                    solid_capstyle="butt",
-                    label=label,
-                )
-            excluded[key] = deg[mask]
+    counts = _draw_candidates(ax, log, plans)
+    _draw_camera_path(ax, log, taken)
+    _draw_scene_marks(ax, scene)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    if title:
+        ax.set_title(title, fontsize=9)
+    return {"status_counts": counts, "views": [int(k) for k in taken], "excluded_deg": excluded}
+
+
+def _draw_estimate_ring(
+    ax, scene, log, ring_view: int, radius: float, rear_arc_deg, obstacles, planner
+) -> dict:
+    """The ring about the estimate of ``ring_view`` and the arcs ``planner`` excludes there:
+    {"rear": deg, "obstacle": deg}, each arc's azimuths."""
+    theta = np.linspace(0, 2 * np.pi, 361)
+    fruit = np.asarray(log.fruit_position)[ring_view]
+    axis = np.asarray(log.fruit_axis)[ring_view]
+    est = _ring_xy(fruit, axis, radius, theta)
+    ax.plot(
+        est[:, 0],
+        est[:, 1],
+        color="gold",
+        lw=1.5,
+        label=f"ring about the estimate (view {ring_view})",
+    )
+    deg, rear, blocked = excluded_azimuths(
+        fruit, axis, scene.arm_base, rear_arc_deg, obstacles,
+        obstacle_arcs=catalog.obstacle_arcs_of(planner),
+    )  # fmt: skip
+    pts = _ring_xy(fruit, axis, radius, np.deg2rad(deg))
+    excluded = {}
+    for mask, colour, label, key in (
+        (rear, "black", "excluded: rear arc", "rear"),
+        (blocked, "tab:red", "excluded: obstacle arc", "obstacle"),
+    ):
+        if mask.any():  # NaN breaks the line between separate arcs
+            ax.plot(
+                np.where(mask, pts[:, 0], np.nan),
+                np.where(mask, pts[:, 1], np.nan),
+                color=colour,
+                lw=6,
+                alpha=0.45,
+                solid_capstyle="butt",
+                label=label,
+            )
+        excluded[key] = deg[mask]
+    return excluded
+
+
+def _draw_candidates(ax, log, plans: list[int]) -> dict[str, int]:
+    """The candidates of ``plans`` by status; {status label: count}."""
     counts: dict[str, int] = {}
     status_all = np.asarray(log.candidates.status)
     positions_all = np.asarray(log.candidates.positions)
@@ -162,6 +186,11 @@ def top_down(
                 label=None if label in counts else label,
             )
             counts[label] = counts.get(label, 0) + 1
+    return counts
+
+
+def _draw_camera_path(ax, log, taken: np.ndarray) -> None:
+    """The camera path through the ``taken`` views, one label per spot naming its views."""
     path = np.asarray(log.position)[taken]
     ax.plot(path[:, 0], path[:, 1], "-o", color="tab:blue", ms=4, zorder=3, label="camera path")
     labelled: list[tuple[np.ndarray, list[int]]] = []  # views at one spot share a label
@@ -180,6 +209,12 @@ def top_down(
             fontsize=8,
             color="tab:blue",
         )
+
+
+def _draw_scene_marks(ax, scene) -> None:
+    """The fruit (truth), the arm base, the canopy box and any obstacle box."""
+    from matplotlib.patches import Polygon, Rectangle
+
     ax.scatter(
         *np.asarray(scene.fruit_position)[:2], c="green", s=60, zorder=5, label="fruit (truth)"
     )
@@ -206,9 +241,3 @@ def top_down(
                 label="obstacle (board)" if i == 0 else None,
             )
         )
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
-    if title:
-        ax.set_title(title, fontsize=9)
-    return {"status_counts": counts, "views": [int(k) for k in taken], "excluded_deg": excluded}

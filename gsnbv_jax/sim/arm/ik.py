@@ -108,6 +108,38 @@ def _dls_step(
     return jnp.clip(q + dq, arm.q_min, arm.q_max)
 
 
+def _descend(arm: Arm, q0, target_position, target_axis, static: StaticConfig, params: Params):
+    """``static.ik_iterations`` DLS steps from ``q0``, the joints wrapped continuous."""
+
+    def step(_, q):
+        return _dls_step(arm, q, target_position, target_axis, params.ik_damping)
+
+    return wrap_continuous(
+        arm,
+        jax.lax.fori_loop(
+            0, static.ik_iterations, step, q0, unroll=static.unroll(static.ik_iterations)
+        ),
+    )
+
+
+def _restart_errors(arm: Arm, qs, target_position, target_axis, params: Params, scene):
+    """Each restart's (position error, axis error in deg, reachable): within tolerance,
+    inside the joint limits and, given a scene, collision-free."""
+    positions, rotations = jax.vmap(chain_frames, in_axes=(None, 0))(arm, qs)
+    pos_err = jnp.linalg.norm(positions[:, -1] - target_position[None], axis=-1)
+    axis_err = jnp.degrees(
+        jax.vmap(geometry.angle_between, in_axes=(0, None))(rotations[:, -1, :, 2], target_axis)
+    )
+    ok = (pos_err <= params.ik_position_tol) & (axis_err <= params.ik_axis_tol_deg)
+    ok = ok & jnp.all((qs >= arm.q_min[None]) & (qs <= arm.q_max[None]), axis=1)
+    if scene is not None:
+        collides = jax.vmap(link_collides, in_axes=(None, 0, None, None, None))(
+            arm, qs, scene.canopy_min, scene.canopy_max, obstacle_boxes(scene)
+        )
+        ok = ok & ~collides
+    return pos_err, axis_err, ok
+
+
 def solve_ik(
     arm: Arm,
     target_position: Float[Array, " 3"],
@@ -132,31 +164,10 @@ def solve_ik(
     target_position = jnp.asarray(target_position, jnp.float32)
     target_axis = geometry.normalize(jnp.asarray(target_axis, jnp.float32))
     q_seed = jnp.clip(jnp.asarray(q_seed, jnp.float32), arm.q_min, arm.q_max)
-
-    def descend(q0):
-        def step(_, q):
-            return _dls_step(arm, q, target_position, target_axis, params.ik_damping)
-
-        return wrap_continuous(
-            arm,
-            jax.lax.fori_loop(
-                0, static.ik_iterations, step, q0, unroll=static.unroll(static.ik_iterations)
-            ),
-        )
-
-    qs = jax.vmap(descend)(jnp.concatenate([q_seed[None], arm.seeds[:n_seeds]]))
-    positions, rotations = jax.vmap(chain_frames, in_axes=(None, 0))(arm, qs)
-    pos_err = jnp.linalg.norm(positions[:, -1] - target_position[None], axis=-1)
-    axis_err = jnp.degrees(
-        jax.vmap(geometry.angle_between, in_axes=(0, None))(rotations[:, -1, :, 2], target_axis)
+    qs = jax.vmap(lambda q0: _descend(arm, q0, target_position, target_axis, static, params))(
+        jnp.concatenate([q_seed[None], arm.seeds[:n_seeds]])
     )
-    ok = (pos_err <= params.ik_position_tol) & (axis_err <= params.ik_axis_tol_deg)
-    ok = ok & jnp.all((qs >= arm.q_min[None]) & (qs <= arm.q_max[None]), axis=1)
-    if scene is not None:
-        collides = jax.vmap(link_collides, in_axes=(None, 0, None, None, None))(
-            arm, qs, scene.canopy_min, scene.canopy_max, obstacle_boxes(scene)
-        )
-        ok = ok & ~collides
+    pos_err, axis_err, ok = _restart_errors(arm, qs, target_position, target_axis, params, scene)
     motion = jnp.sum(jnp.abs(wrap_continuous(arm, qs - q_seed[None])), axis=1)
     miss = pos_err / params.ik_position_tol + axis_err / params.ik_axis_tol_deg
     best = jnp.argmin(jnp.where(ok, motion, 1e6 + miss))
