@@ -56,6 +56,39 @@ def test_no_function_level_imports():
     assert not found, "function-level imports:\n" + "\n".join(found)
 
 
+# A function fits on a screen (issue 24): its lines from ``def`` to its last, nested
+# functions counted in the function that holds them.
+MAX_FUNCTION_LINES = 60
+# "path:qualified name" of a function allowed to be longer (a generated table, say): none.
+LONG_FUNCTIONS_ALLOWED: frozenset[str] = frozenset()
+
+
+def _outermost_functions(node: ast.AST, prefix: str = ""):
+    """(qualified name, node) of every function not inside another, methods included."""
+    for child in ast.iter_child_nodes(node):
+        if isinstance(child, ast.FunctionDef | ast.AsyncFunctionDef):
+            yield prefix + child.name, child
+        elif isinstance(child, ast.ClassDef):
+            yield from _outermost_functions(child, f"{prefix}{child.name}.")
+        else:
+            yield from _outermost_functions(child, prefix)
+
+
+def test_functions_fit_on_a_screen():
+    found, lengths = [], {}
+    for path in sorted(PACKAGE.rglob("*.py")):
+        for name, node in _outermost_functions(ast.parse(path.read_text())):
+            where = f"{path.relative_to(PACKAGE.parent)}:{name}"
+            lengths[where] = node.end_lineno - node.lineno + 1
+            if lengths[where] > MAX_FUNCTION_LINES and where not in LONG_FUNCTIONS_ALLOWED:
+                found.append(f"{where}: {lengths[where]} lines")
+    assert not found, f"functions over {MAX_FUNCTION_LINES} lines (split them):\n" + "\n".join(
+        found
+    )
+    stale = [w for w in LONG_FUNCTIONS_ALLOWED if lengths.get(w, 0) <= MAX_FUNCTION_LINES]
+    assert not stale, f"allowed long functions that are gone or short now: {stale}"
+
+
 def test_the_shipped_scenes_are_package_data():
     from gsnbv_jax.sim import scene
     from gsnbv_jax.sim.arm import ARM_XML
