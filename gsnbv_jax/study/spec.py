@@ -179,7 +179,7 @@ def _check_study_args(
 
 def _suite_definition(scenes: SceneSpec) -> dict:
     """A suite study's scene fields in study.json (none for other scenes; the tracks only
-    for a suite with tracks, so that older definitions keep their hash)."""
+    for a suite with tracks)."""
     if not scenes.suite:
         return {}
     tracks = {}
