@@ -83,3 +83,55 @@ def octomap():
     except ImportError as error:
         pytest.fail(f"pyoctomap is missing, install the dev extra: {error}")
     return pyoctomap
+
+
+# The modules that take longest, by their tests' sum in a `pytest --durations=60` run on
+# 2 cores (seconds there, a weight here). Left in file order, they ran wherever
+# worksteal's first split put them, and CI waited on the worker that drew two of them
+# last. Here whole modules (so that a module's fixtures are set up once a worker) are
+# dealt out greedily, longest first, to the head of each worker's share of the list;
+# the other modules keep their order behind them.
+LONG_MODULES = {
+    "tests/sim/test_scene_frames.py": 633,
+    "tests/runner/test_continuous_batching.py": 540,
+    "tests/planners/test_truth_blind.py": 525,
+    "tests/study/test_bad_input.py": 383,
+    "tests/runner/test_runner.py": 267,
+    "tests/study/test_sweep.py": 233,
+    "tests/planners/test_planners.py": 230,
+    "tests/planners/test_plugins.py": 203,
+    "tests/sim/test_arm.py": 192,
+    "tests/runner/test_executables.py": 185,
+    "tests/sim/test_render_cull.py": 128,
+}
+
+
+def _module(item) -> str:
+    return item.nodeid.split("::", 1)[0]
+
+
+def pytest_collection_modifyitems(config, items):
+    """Deal the long modules out over the xdist workers (worksteal first gives each worker
+    a contiguous share of this list, then steals from the tails); a lone run (no xdist)
+    takes the long modules first."""
+    workers = getattr(config, "workerinput", {}).get("workercount", 1)
+    by_module: dict[str, list] = {}
+    for item in items:
+        by_module.setdefault(_module(item), []).append(item)
+    long = sorted((m for m in by_module if m in LONG_MODULES), key=LONG_MODULES.get, reverse=True)
+    rest = [i for i in items if _module(i) not in LONG_MODULES]
+    bins: list[list] = [[] for _ in range(workers)]
+    loads = [0.0] * workers
+    for module in long:
+        k = loads.index(min(loads))
+        bins[k] += by_module[module]
+        loads[k] += LONG_MODULES[module]
+    ordered: list = []
+    remaining = len(items)
+    for k in range(workers):
+        share = remaining // (workers - k)  # worksteal's first split (check_schedule)
+        remaining -= share
+        fill = max(0, share - len(bins[k]))
+        ordered += bins[k] + rest[:fill]
+        rest = rest[fill:]
+    items[:] = ordered + rest

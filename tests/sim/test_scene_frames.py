@@ -86,17 +86,18 @@ def test_moved_scenes_run_in_one_compile_each_as_it_runs_alone(moved, monkeypatc
     monkeypatch.setattr(runner, "compile_lowered", lambda *a: compiles.append(1) or real(*a))
     params = runner.stack([cfg.params])
     items = [runner.BatchItem(0, i, 0, s.stream) for i, s in enumerate(moved)]
-    batch = runner.run_trials(ctx, stacked_scenes(moved), params, items, chunk_size=2)[:2]
+    batch = runner.run_trials(ctx, stacked_scenes(moved), params, items, chunk_size=2)
     assert len(compiles) == 1
-    # Alone: each scene the only one of its stack, on the same slots. One program serves
-    # the three (same shapes), which is the point: the place is data.
-    alone = [stacked_scenes([s]) for s in moved]
-    first = [runner.BatchItem(0, 0, 0, moved[0].stream)]
-    compiled = runner.compile_trials(ctx, alone[0], params, first, chunk_size=2)
+    # Alone: each scene the only one of its stack (three copies of it, so that the stack
+    # has the batch's shape), run by one program compiled for the first. One program serves
+    # the three, which is the point: the place is data. (One compile here, not one a scene:
+    # each compile of a whole trial costs a minute of CI.)
+    alone = [stacked_scenes([s] * len(moved)) for s in moved]
+    compiled = runner.compile_trials(ctx, alone[0], params, items, chunk_size=2)
     for i, scene in enumerate(moved):
-        one = [runner.BatchItem(0, 0, 0, scene.stream)]
+        one = [runner.BatchItem(0, i, 0, scene.stream)]
         got = runner.run_trials(ctx, alone[i], params, one, chunk_size=2, compiled=compiled)
-        assert_same(jax.tree.map(lambda a, i=i: a[i : i + 1], batch), got[:2])
+        assert_same(jax.tree.map(lambda a, i=i: a[i : i + 1], batch[:2]), got[:2])
     assert len(compiles) == 2
     assert np.asarray(batch[1].taken).sum() > len(moved)  # the trials went past view 0
 
