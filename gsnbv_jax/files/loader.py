@@ -83,7 +83,7 @@ def first_line(path: pathlib.Path) -> bytes:
     if found is None:
         return b""
     try:
-        with (gzip.open if found != pathlib.Path(path) else open)(found, "rb") as handle:
+        with (gzip.open if found.name.endswith(GZ) else open)(found, "rb") as handle:
             return handle.readline()
     except (OSError, EOFError):
         return b""
@@ -93,18 +93,18 @@ def read_text(path: pathlib.Path, fix: str) -> str:
     """A file's text (UTF-8), read from NAME.gz when only that exists; a missing or
     undecodable file names itself and the line."""
     path = pathlib.Path(path)
+    found = present(path)
+    if found is None:
+        raise ResultsFileError(path, "", "missing", fix)
     try:
-        data = path.read_bytes()
-    except FileNotFoundError:
-        if not _gzipped(path).is_file():
-            raise ResultsFileError(path, "", "missing", fix) from None
-        try:
-            data = gzip.decompress(_gzipped(path).read_bytes())
-        except (OSError, EOFError) as err:
-            problem = f"not a gzip file ({err})"
-            raise ResultsFileError(_gzipped(path), "", problem, fix) from None
+        data = found.read_bytes()
     except OSError as err:
-        raise ResultsFileError(path, "", f"cannot be read ({err.strerror or err})", fix) from None
+        raise ResultsFileError(found, "", f"cannot be read ({err.strerror or err})", fix) from None
+    if found.name.endswith(GZ):  # NAME.gz beside NAME, or a .gz named itself
+        try:
+            data = gzip.decompress(data)
+        except (OSError, EOFError) as err:
+            raise ResultsFileError(found, "", f"not a gzip file ({err})", fix) from None
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as err:

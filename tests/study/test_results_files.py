@@ -461,6 +461,8 @@ def test_a_gzipped_sweep_trials_file_keeps_the_sweep_schema(tmp_path):
     assert loader.first_line(packed) == plain.read_bytes().splitlines(keepends=True)[0]
     assert records.read_trials(packed) == records.read_trials(plain)
     assert loader.first_line(tmp_path / "none.csv") == b""
+    # Named by its own .gz name, it reads the same (it was "not UTF-8 text").
+    assert records.read_trials(packed.with_name("trials.csv.gz")) == records.read_trials(plain)
 
 
 # ---------------------------------------------------------------- every committed folder
