@@ -598,7 +598,7 @@ def report(
     folders: Annotated[
         list[pathlib.Path],
         typer.Argument(
-            help="a folder written by gsnbv run, scene, bench or sweep "
+            help="folders written by gsnbv run, scene, bench or sweep, each redrawn "
             "(two study folders with --compare)"
         ),
     ],
@@ -615,9 +615,10 @@ def report(
     ] = None,
     force: Annotated[bool, typer.Option(help="--compare: discard other results in --out")] = False,
 ) -> None:
-    """Re-make a folder's tables, figures and index.html from its files alone (e.g. after
-    a GPU run): a run folder (trial.json), a scene folder (scene.json), a study or sweep
-    folder (manifest.json). With --compare A B: one page with both studies side by side."""
+    """Re-make each folder's tables, figures and index.html from its files alone (e.g.
+    after a GPU run): a run folder (trial.json), a scene folder (scene.json), a study or
+    sweep folder (manifest.json). With --compare A B: one page with both studies side by
+    side."""
     for given in folders:
         if not given.is_dir():
             raise UserError(f"{given}: no such folder")
@@ -632,11 +633,27 @@ def report(
         page = html.write_compare(a, b, folder.claim_folder(out_dir, state, force))
         print(f"wrote {page}")
         return
-    if len(folders) != 1:
-        raise UserError(f"give one folder (or two with --compare), got {len(folders)}")
     if out is not None:
         raise UserError("--out is for --compare (a folder's report is written into it)")
-    _report(folders[0], seed)
+    for given in folders:  # every folder's kind known before the first is redrawn
+        _report_kind(given)
+    for given in folders:
+        _report(given, seed)
+
+
+def _report_kind(out_dir: pathlib.Path) -> str:
+    """What ``_report`` redraws in ``out_dir``: by the file that says what wrote it."""
+    for name, kind in (
+        (single.TRIAL_FILE, "run"),
+        (scene_stats.SCENE_FILE, "scene"),
+        ("manifest.json", "study or sweep"),
+    ):
+        if (out_dir / name).is_file():
+            return kind
+    raise UserError(
+        f"{out_dir}: no trial.json, scene.json or manifest.json "
+        "(not a run, scene, study or sweep folder)"
+    )
 
 
 def _report(out_dir: pathlib.Path, seed: int | None = None) -> None:
@@ -648,11 +665,7 @@ def _report(out_dir: pathlib.Path, seed: int | None = None) -> None:
         written = [*scene_figures.write_scene_figures(out_dir), html.write_index(out_dir)]
         print(f"wrote {out_dir}/{', '.join(written)}")
         return
-    if not (out_dir / "manifest.json").is_file():
-        raise UserError(
-            f"{out_dir}: no trial.json, scene.json or manifest.json "
-            "(not a run, scene, study or sweep folder)"
-        )
+    _report_kind(out_dir)
     # A folder written before the knobs moved into planner groups names them the old way:
     # read through the alias table (spec.aliases), its files left as they are.
     with spec.old_names_read() as mapped:

@@ -76,3 +76,21 @@ def test_a_new_sweep_file_with_an_old_name_is_still_refused(tmp_path, capsys):
         cli.main(["sweep", str(path), "--dry-run"])
     err = capsys.readouterr().err
     assert exc.value.code == 2 and "params.ring_radius: renamed; use gsnbv.ring_radius" in err
+
+
+def test_report_redraws_several_folders_and_checks_each_first(tmp_path, capsys):
+    """`gsnbv report A B` redraws both; a folder that is none of the kinds is refused
+    before any is redrawn."""
+    names = FOLDERS[:2]
+    outs = [tmp_path / n for n in names]
+    for name, out in zip(names, outs, strict=True):
+        shutil.copytree(SWEEPS / name, out)
+        (out / "points.csv").unlink()
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["report", *map(str, outs), str(tmp_path)])
+    assert (
+        exc.value.code == 2 and "not a run, scene, study or sweep folder" in capsys.readouterr().err
+    )
+    assert not any((out / "points.csv").exists() for out in outs)
+    cli.main(["report", *map(str, outs)])
+    assert all((out / "points.csv").is_file() for out in outs)
