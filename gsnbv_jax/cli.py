@@ -20,7 +20,7 @@ import jax  # noqa: E402
 import typer  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
-from gsnbv_jax import backend, runner  # noqa: E402
+from gsnbv_jax import backend, presets, runner  # noqa: E402
 from gsnbv_jax.curation import families, scene_stats  # noqa: E402
 from gsnbv_jax.curation import oracle as oracle_mod  # noqa: E402
 from gsnbv_jax.curation import suite as suite_mod  # noqa: E402
@@ -169,7 +169,7 @@ def scene(
     if group is None and scene_file is None:
         group = 1
     loaded, path = _scene_arg(group, scene_file)
-    preset = "quick" if quick else "paper"
+    preset = presets.of_flag(quick)
     oracle_on = quick if oracle is None else oracle
     stem = f"scene-{loaded.name}{'-quick' if quick else ''}"
     out_dir = _claim(out or pathlib.Path("runs") / stem, "scene", loaded.name, preset, force, path)
@@ -275,7 +275,7 @@ def run(
     if sensor not in components.sensing_names():
         names = ", ".join(components.sensing_names())
         raise UserError(f"--sensor must be one of {names}, got {sensor!r}")
-    preset = "quick" if quick else "paper"
+    preset = presets.of_flag(quick)
     cfg = catalog.preset(preset, planner=planner, sensor=sensor, detector=sensor)
     if not noise:
         cfg = dataclasses.replace(cfg, params=cfg.params.replace(noise_on=0.0))
@@ -568,7 +568,7 @@ def bench(
         runner.init_distributed(coordinator, num_processes, process_id)
     names = _csv_list(planners, "--planners", catalog.planner_names())
     _check_bench_flags(chunk, n_scenes, suite, scene_file, track)
-    preset = "quick" if quick else "paper"
+    preset = presets.of_flag(quick)
     scenes, suite_params = _bench_scenes(
         groups, scene_file, suite, n_scenes, track, suites_dir, preset
     )
@@ -772,7 +772,7 @@ def family(
     spec.check_seed(seed, "--seed")
     if not 1 <= count <= 100_000:
         raise UserError(f"--count must be in [1, 100000], got {count}")
-    preset = "quick" if quick else "paper"
+    preset = presets.of_flag(quick)
     definition = json.dumps({"seed": seed, "count": count}, sort_keys=True)
     state = {"kind": "family", "name": f"family{seed}", "preset": preset}
     state["hash"] = hashlib.sha256(definition.encode()).hexdigest()

@@ -522,20 +522,6 @@ class Config:
     params: Params
 
 
-def preset_static(name: str, **changes: Any) -> StaticConfig:
-    """The shared half of a named preset's static config: ``paper`` (640 px, 3 mm) or
-    ``quick`` (320 px, 6 mm). Each planner's own preset values are its registration's
-    (``planners.catalog.preset`` applies them)."""
-    if name == "paper":
-        base: dict[str, Any] = {"image_size": 640, "voxel_size": 0.003}
-    elif name == "quick":
-        base = {"image_size": 320, "voxel_size": 0.006}
-    else:
-        raise ValueError(f"preset must be 'paper' or 'quick', got {name!r}")
-    base.update(changes)
-    return StaticConfig(**base)
-
-
 # `gsnbv bench --variant authors`: every shared flag of the authors' code on
 # (docs/planners.md); each planner's registration adds its own (``variants["authors"]``).
 AUTHORS_CODE = {

@@ -25,7 +25,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from gsnbv_jax import config, geometry
+from gsnbv_jax import config, geometry, presets
 from gsnbv_jax.curation import oracle, scene_stats
 from gsnbv_jax.perception import detector
 from gsnbv_jax.perception import scores as perception
@@ -146,9 +146,9 @@ def culled_ring_oracle(
 
 def shared_preset(preset_name: str):
     """(static, params) of a preset with the shared knobs only: scene statistics read no
-    planner's knobs, so they need no planner (``config.preset_static``, ``config.Params``).
+    planner's knobs, so they need no planner (``presets.static``, ``config.Params``).
     The oracle's ring is no part of it (``oracle.OracleRing``, passed on its own)."""
-    return config.preset_static(preset_name), config.Params()
+    return presets.static(preset_name), config.Params()
 
 
 def canopy_scene_stats(

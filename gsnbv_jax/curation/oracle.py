@@ -112,7 +112,7 @@ def ring_oracle(
     """Evaluate every point of ``ring`` (host loop over batches of ``oracle_batch()`` views).
 
     ``ring.points`` points on the ring of ``ring.radius_m`` m around the true fruit;
-    ``static`` and ``params`` are a preset's shared part (``config.preset_static``,
+    ``static`` and ``params`` are a preset's shared part (``presets.static``,
     ``config.Params()``): no planner group, and ``static.ring_points`` is not read.
     ``on_reachable(n)`` learns how many views will be rendered (once the IK is done),
     ``progress(k)`` of every ``k`` views just scored.

@@ -20,6 +20,7 @@ import pathlib
 import tomllib
 from typing import Any, NamedTuple
 
+from gsnbv_jax import presets
 from gsnbv_jax.curation import oracle
 from gsnbv_jax.files import loader
 from gsnbv_jax.files.loader import BOOL, INT, NUMBER, OBJECT, STR, Doc
@@ -41,7 +42,6 @@ TOP_KEYS = (
 )
 # A suite's [prior] keys: the no-detection prior a study on it uses (perception/prior.py).
 PRIOR_KEYS = ("aim_error_deg", "depth_m")
-PRESETS = ("quick", "paper")
 
 
 class SuiteFileError(ValueError):
@@ -280,8 +280,8 @@ def parse_suite(text: str, source: str = "<suite>") -> Suite:
 
 
 def _preset(value, key: str) -> str:
-    if value not in PRESETS:
-        raise _fail(key, f"must be 'quick' or 'paper', got {value!r}")
+    if presets.refusal(value):
+        raise _fail(key, presets.refusal(value))
     return value
 
 
@@ -472,7 +472,7 @@ FAMILY = Doc(
             )
         )
     },
-    optional={"seed": INT, "preset": loader.one_of(*PRESETS)},
+    optional={"seed": INT, "preset": loader.one_of(*presets.NAMES)},
     fix="write the family again with `gsnbv family` (or --force)",
 )
 

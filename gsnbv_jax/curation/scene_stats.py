@@ -18,7 +18,7 @@ import jax.numpy as jnp
 import numpy as np
 from jaxtyping import Array, Float, Int
 
-from gsnbv_jax import backend, camera, config
+from gsnbv_jax import backend, camera, config, presets
 from gsnbv_jax.camera import intrinsics
 from gsnbv_jax.curation import oracle
 from gsnbv_jax.files import output
@@ -183,7 +183,7 @@ def scene_record(
     ``occluding`` (the ring pixels nearer than the fruit front + occlusion offset), and
     stats["oracle_views"] every ring view (popped into oracle_views.csv by
     ``write_scene_record``; none without the oracle, whose entries are then null)."""
-    static, params = config.preset_static(preset_name), config.Params()
+    static, params = presets.static(preset_name), config.Params()
     depth, labels, clear, seen, geom = _initial_view(loaded, static, params)
     valid = np.asarray(scores.valid_depth(depth, params))
     near = np.where(valid, depth, np.inf) < float(seen.d_fmin) + float(params.occlusion_offset)
@@ -263,7 +263,7 @@ def write_scene_record(
     oracle on ``ring`` (``oracle_on``), oracle_views.csv. Returns the stats."""
     stats, arrays = scene_record(loaded, preset_name, oracle_on, on_reachable, progress, ring=ring)
     oracle_views = stats.pop("oracle_views")
-    static, params = config.preset_static(preset_name), config.Params()
+    static, params = presets.static(preset_name), config.Params()
     pose = loaded.scene.initial_pose
     scene_file = pathlib.Path(scene_file).resolve()
     meta = output.manifest(

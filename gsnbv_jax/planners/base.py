@@ -19,7 +19,7 @@ import jax
 import jax.numpy as jnp
 from jaxtyping import Array, Bool, Float, Int
 
-from gsnbv_jax import config, geometry
+from gsnbv_jax import config, geometry, presets
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.mapping import traversal
 from gsnbv_jax.mapping.traversal import GridSpec
@@ -231,6 +231,9 @@ def registration(
     _check_params_group(name, params)
     shared = dict(shared_defaults or {})
     _check_shared_defaults(name, shared)
+    for preset in static_presets or {}:
+        if presets.refusal(preset):
+            raise ValueError(f"register({name!r}): static_presets: {presets.refusal(preset)}")
     _check_static_values(name, static, {**(static_presets or {}), **(variants or {})})
     return Registration(
         name,

@@ -17,7 +17,7 @@ from collections.abc import Callable, Mapping
 from types import MappingProxyType
 from typing import Any
 
-from gsnbv_jax import config
+from gsnbv_jax import config, presets
 from gsnbv_jax.config import Config, Params, StaticConfig
 from gsnbv_jax.perception import components
 from gsnbv_jax.planners import gnbv, gsnbv, scnbvp
@@ -158,7 +158,7 @@ def preset(name: str, planner: str = "gsnbv", **static_changes: Any) -> Config:
     its values in the preset, then ``static_changes`` (``replace_static``'s names: a
     planner's field dotted, ``**{"gnbv.ray_stride": 4}``), and every planner's params group."""
     check_planner(planner)
-    static = config.preset_static(name, planner=planner)
+    static = presets.static(name, planner=planner)
     for found in registry().values():
         values = found.static_presets.get(name)
         if values:
