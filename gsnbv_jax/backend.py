@@ -5,7 +5,8 @@
 casting (``sim.render``) and the voxel walks (``mapping.walks``) ask here, and only
 here, so the choice cannot differ between them. The sizes that differ by platform
 (rays mapped and image rows cast a step, the study's chunks, the oracle's batch) and
-the manifests' ``backend`` read ``platform`` / ``on_cpu`` too.
+the manifests' ``backend`` read ``platform`` / ``on_cpu`` too, and the executable
+store's key the devices (``devices``).
 """
 
 from __future__ import annotations
@@ -18,6 +19,13 @@ from gsnbv_jax.config import StaticConfig
 def platform() -> str:
     """JAX's default backend: "cpu", "gpu" (or another that a plugin brings)."""
     return jax.default_backend()
+
+
+def devices() -> list:
+    """This process's devices, as the executable store keys its programs
+    (``executables.key``): [platform, device kind, local device count]."""
+    local = jax.local_devices()
+    return [platform(), local[0].device_kind, len(local)]
 
 
 def on_gpu() -> bool:

@@ -99,10 +99,10 @@ def directory() -> pathlib.Path | None:
     return pathlib.Path(jax.config.jax_compilation_cache_dir) / SUBDIR
 
 
-def key(what: dict) -> str:
+def key(what: dict, devices: list) -> str:
     """The key of a program made from ``what`` (JSON-able, or by repr) in this package,
-    these versions and on these devices."""
-    devices = jax.local_devices()
+    these versions and on the devices ``devices`` describes (``backend.devices``: this
+    module sits below ``backend`` and reads no platform itself)."""
     record = {
         "package": package_digest(),
         "versions": {
@@ -110,7 +110,7 @@ def key(what: dict) -> str:
         },
         "x64": bool(jax.config.jax_enable_x64),
         "xla_flags": os.environ.get("XLA_FLAGS", ""),
-        "devices": [jax.default_backend(), devices[0].device_kind, len(devices)],
+        "devices": devices,
         "what": what,
     }
     text = json.dumps(record, sort_keys=True, default=repr)

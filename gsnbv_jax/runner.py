@@ -15,13 +15,16 @@ slots, not by chunks).
 * ``"chunks"``: ``jit(vmap(run_trial))`` on chunks of ``chunk`` items; a vmapped
   ``while_loop`` runs every trial of a chunk until the chunk's slowest is done. A
   short last chunk is padded with copies of its first item and the padding dropped.
+
+What is not about trials (the mesh and its shardings, padding and running chunks, the
+processes' shares and the gather) is ``batching``'s, which the ring oracle's views run
+through too. ``run_one`` runs a single trial unbatched, for ``gsnbv run``.
 """
 
 from __future__ import annotations
 
 import concurrent.futures
 import dataclasses
-import itertools
 import time
 from collections.abc import Callable, Sequence
 from typing import Any, NamedTuple
@@ -29,11 +32,9 @@ from typing import Any, NamedTuple
 import jax
 import jax.numpy as jnp
 import numpy as np
-from jax._src import distributed as jax_distributed  # the barrier below; no public one
-from jax.experimental import multihost_utils
-from jax.sharding import Mesh, NamedSharding, PartitionSpec
+from jax.sharding import PartitionSpec
 
-from gsnbv_jax import backend, executables, trial
+from gsnbv_jax import backend, batching, executables, trial
 from gsnbv_jax.config import Params
 from gsnbv_jax.planners import base
 from gsnbv_jax.sim import sensor
@@ -66,7 +67,7 @@ class BatchTiming:
     chunk_size: int = 0  # trials in flight: the chunk, or the slot count
     devices: int = 1
     trials: int = 0
-    executor: str = "slots"
+    executor: str = "slots"  # or "chunks"; "one": run_one
     # Slot-iterations: ``offered`` = calls x iterations a call x slots (a chunk offers its
     # size times its longest trial), ``busy`` = those that ran a live trial's step.
     busy_slot_steps: int = 0
@@ -120,10 +121,6 @@ def default_chunk_size(static, n_items: int, n_devices: int) -> int:
     return int(-(-size // n_devices) * n_devices)  # a multiple of the device count
 
 
-def _mesh() -> Mesh:
-    return Mesh(np.array(jax.local_devices()), ("batch",))
-
-
 def make_batched(ctx: trial.TrialContext) -> Callable:
     """jit(vmap(run_trial)) for one context; the batch axis is sharded over local devices."""
 
@@ -131,22 +128,6 @@ def make_batched(ctx: trial.TrialContext) -> Callable:
         return trial.run_trial(key, ctx, scene, params)
 
     return jax.jit(jax.vmap(batched_trials))
-
-
-_GATHERS = itertools.count()  # barrier names: one per gather, the same in every process
-
-
-def _wait_for_every_process(timeout_s: float = 6 * 3600) -> None:
-    """Block until every process has finished its share of the trials.
-
-    The all-gather's CPU (Gloo) context gives up after 30 s when one process is
-    still compiling or running, as on a loaded machine; the coordination service's
-    barrier waits as long as a share can take. JAX's own serialization code uses the
-    same client (there is no public barrier with a timeout).
-    """
-    client = jax_distributed.global_state.client
-    if client is not None:
-        client.wait_at_barrier(f"gsnbv_jax.gather_{next(_GATHERS)}", int(timeout_s * 1000))
 
 
 def init_distributed(coordinator: str, num_processes: int, process_id: int) -> None:
@@ -159,6 +140,7 @@ def init_distributed(coordinator: str, num_processes: int, process_id: int) -> N
     jax.distributed.initialize(
         coordinator_address=coordinator, num_processes=num_processes, process_id=process_id
     )
+    batching.open_collectives()
 
 
 def run_trials(
@@ -193,25 +175,17 @@ def run_trials(
     if executor not in EXECUTORS:
         raise ValueError(f"executor must be one of {EXECUTORS}, got {executor!r}")
     scenes = _bound(ctx, scenes, items)
-    count, index = jax.process_count(), jax.process_index()
-    if count == 1:
+    if jax.process_count() == 1:
         compiled = compiled or compile_trials(
             ctx, scenes, params, items, chunk_size, executor=executor
         )
         return _RUNS[compiled.executor](compiled, scenes, params, items, progress, on_chunk)
     if on_chunk is not None:
         raise ValueError("on_chunk is for single-process runs (results gather at the end)")
-    mine = list(items[index::count])
-    per = -(-len(items) // count)
-    mine += [mine[0]] * (per - len(mine))  # equal shapes for the all-gather
+    mine = batching.share(items)
     own = compile_trials(ctx, scenes, params, mine, chunk_size, executor=executor)
     result, log, timing = _RUNS[executor](own, scenes, params, mine, progress, None)
-    _wait_for_every_process()
-    gathered = multihost_utils.process_allgather((result, log))  # (P, per, ...)
-    order = [(i % count, i // count) for i in range(len(items))]
-    result, log = jax.tree.map(
-        lambda a: np.stack([np.asarray(a)[p, j] for p, j in order]), gathered
-    )
+    result, log = batching.gather((result, log), len(items))
     timing.trials = len(items)
     return result, log, timing
 
@@ -237,24 +211,27 @@ class Compiled:
 
 def _chunk_size(ctx: trial.TrialContext, n_items: int, chunk_size: int) -> int:
     devices = jax.local_device_count()
-    chunk = chunk_size or default_chunk_size(ctx.static, n_items, devices)
-    return int(-(-chunk // devices) * devices)
+    return batching.device_multiple(chunk_size or default_chunk_size(ctx.static, n_items, devices))
+
+
+def _item_args(scenes: Scene, params: Params, items: Sequence[BatchItem], pad: np.ndarray):
+    """Keys, scenes and params of the items at positions ``pad`` (a padded chunk)."""
+    seeds = np.array([items[i].seed for i in pad], np.uint32)
+    streams = np.array([items[i].stream for i in pad], np.uint32)
+    keys = jax.vmap(trial.trial_key)(jnp.asarray(seeds), jnp.asarray(streams))
+    return (
+        keys,
+        _pick(scenes, np.array([items[i].scene for i in pad], np.int64)),
+        _pick(params, np.array([items[i].point for i in pad], np.int64)),
+    )
 
 
 def _chunk_args(
     scenes: Scene, params: Params, items: Sequence[BatchItem], idx: np.ndarray, chunk: int
 ):
     """Keys, scenes and params of items ``idx``, padded to ``chunk`` and sharded."""
-    pad = np.concatenate([idx, np.full(chunk - len(idx), idx[0])])
-    seeds = np.array([items[i].seed for i in pad], np.uint32)
-    streams = np.array([items[i].stream for i in pad], np.uint32)
-    keys = jax.vmap(trial.trial_key)(jnp.asarray(seeds), jnp.asarray(streams))
-    args = (
-        keys,
-        _pick(scenes, np.array([items[i].scene for i in pad], np.int64)),
-        _pick(params, np.array([items[i].point for i in pad], np.int64)),
-    )
-    return jax.device_put(args, NamedSharding(_mesh(), PartitionSpec("batch")))
+    args = _item_args(scenes, params, items, batching.padded(idx, chunk))
+    return jax.device_put(args, batching.sharded())
 
 
 class Lowering(NamedTuple):
@@ -328,7 +305,8 @@ def program_key(ctx: trial.TrialContext, params: Params, how: Lowering) -> str |
             "capacity": ctx.planner.candidate_capacity,
             "shapes": [str(jax.tree.structure((how.scenes, params))), types],
             "lowering": [how.chunk, how.executor, how.width, how.steps],
-        }
+        },
+        backend.devices(),
     )
 
 
@@ -437,24 +415,23 @@ def _run_chunks(
         executor="chunks",
     )
     outputs = []
-    for lo in range(0, len(items), chunk):
-        idx = np.arange(lo, min(lo + chunk, len(items)))
-        args = _chunk_args(scenes, params, items, idx, chunk)
-        t0 = time.perf_counter()
-        out = jax.block_until_ready(compiled.executable(*args))
-        timing.run_s += time.perf_counter() - t0
+
+    def args_of(pad: np.ndarray):
+        return _item_args(scenes, params, items, pad)
+
+    for done in batching.chunks(compiled.executable, len(items), chunk, args_of):
+        timing.run_s += done.run_s
         timing.chunks += 1
-        real = len(idx)
-        outputs.append(jax.tree.map(lambda a: np.asarray(a)[:real], out))  # noqa: B023
-        steps = _trial_steps(outputs[-1][0])
+        outputs.append(done.output)
+        steps = _trial_steps(done.output[0])
         timing.busy_slot_steps += int(steps.sum())
         timing.offered_slot_steps += chunk * int(steps.max())
         if on_chunk is not None:
-            on_chunk(idx, *outputs[-1])
+            on_chunk(done.index, *done.output)
         if progress is not None:
-            progress(len(idx))
+            progress(len(done.index))
     timing.occupancy = timing.busy_slot_steps / max(timing.offered_slot_steps, 1)
-    result, log = jax.tree.map(lambda *xs: np.concatenate(xs), *outputs)
+    result, log = batching.concatenate(outputs)
     return result, log, timing
 
 
@@ -580,13 +557,13 @@ def lower_slots(
     Each is jitted once for the context and slot count; ``advance`` and ``refill`` are
     ``shard_map``s over the local devices, so a device only touches its own slots (a
     refill's scatter never crosses devices) and donate the slots they are given."""
-    mesh = _mesh()
+    mesh = batching.mesh()
     if n_slots % mesh.size or width % mesh.size or not 0 < width <= n_slots or steps < 1:
         raise ValueError(
             f"slots ({n_slots}) and refill width ({width}) must be multiples of the "
             f"{mesh.size} devices, 0 < width <= slots, and steps a call ({steps}) >= 1"
         )
-    batch, whole = NamedSharding(mesh, PartitionSpec("batch")), NamedSharding(mesh, PartitionSpec())
+    batch, whole = batching.sharded(), batching.replicated()
 
     def shaped(tree, sharding):
         return jax.tree.map(
@@ -599,10 +576,10 @@ def lower_slots(
     slots, tables = shaped(shapes, batch), shaped((scenes, params), whole)
 
     def smap(f, in_specs):
-        b = PartitionSpec("batch")
+        b = PartitionSpec(batching.AXIS)
         return jax.shard_map(f, mesh=mesh, in_specs=in_specs, out_specs=b, check_vma=False)
 
-    b, r = PartitionSpec("batch"), PartitionSpec()
+    b, r = PartitionSpec(batching.AXIS), PartitionSpec()
     advance = jax.jit(smap(_advance_local(ctx, steps), (b,)), donate_argnums=0)
     refill = jax.jit(smap(_refill_local(ctx), (b, r, r, b)), donate_argnums=0)
     return SlotsLowered(
@@ -742,7 +719,7 @@ def _run_slots(
 ) -> tuple[trial.TrialResult, trial.ViewLog, BatchTiming]:
     """The slots executor on this process's devices: refill what is pending, advance
     every slot, read the done flags; until the queue is empty and every slot done."""
-    n, mesh = compiled.chunk, _mesh()
+    n, mesh = compiled.chunk, batching.mesh()
     timing = BatchTiming(
         chunk_size=n,
         devices=mesh.size,
@@ -753,8 +730,8 @@ def _run_slots(
         refill_width=compiled.width,
     )
     t0 = time.perf_counter()
-    tables = jax.device_put((scenes, params), NamedSharding(mesh, PartitionSpec()))
-    batch = NamedSharding(mesh, PartitionSpec("batch"))
+    tables = jax.device_put((scenes, params), batching.replicated())
+    batch = batching.sharded()
     board, got = (
         _Board(items, n, mesh.size, compiled.width),
         _Collected(len(items), n, progress, on_chunk),
@@ -782,3 +759,38 @@ def _run_slots(
 
 
 _RUNS = {"slots": _run_slots, "chunks": _run_chunks}
+
+
+# One trial on its own (``gsnbv run``).
+
+
+def run_one(
+    ctx: trial.TrialContext, scene: Scene, params: Params, item: BatchItem
+) -> tuple[trial.TrialResult, trial.ViewLog, BatchTiming]:
+    """One trial, unbatched, on the default device: ``run_trial`` jitted for ``scene``
+    and ``params`` as given (one scene, one param point; ``item``'s seed and stream draw
+    its key, its scene and point indices are not read). Numpy arrays, no batch axis.
+
+    ``gsnbv run``'s executor, whose records need one trial's every view (the ViewLog with
+    its candidates, as ``run_trials`` returns them too). It runs no ``vmap`` and maps the
+    scene at its map box as loaded (no ``bind_scenes``: the frame is the program's
+    constant), so its bits are the ones `gsnbv run` has always recorded; the same trial
+    in a batch agrees with it within DESIGN.md's float tolerance, not to the bit (the
+    batched program fuses differently)."""
+    key = trial.trial_key(item.seed, item.stream)
+
+    def one(key, scene: Scene, params: Params):
+        return trial.run_trial(key, ctx, scene, params)
+
+    t0 = time.perf_counter()
+    executable, _ = executables.compile_fresh(jax.jit(one).lower(key, scene, params))
+    timing = BatchTiming(compile_s=time.perf_counter() - t0, executor="one")
+    t0 = time.perf_counter()
+    result, log = jax.block_until_ready(executable(key, scene, params))
+    timing.run_s = time.perf_counter() - t0
+    result, log = jax.device_get((result, log))
+    steps = int(_trial_steps(result))
+    timing.chunks, timing.chunk_size, timing.trials = 1, 1, 1
+    timing.busy_slot_steps = timing.offered_slot_steps = steps
+    timing.occupancy = 1.0
+    return result, log, timing

@@ -16,7 +16,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from gsnbv_jax import backend, geometry
+from gsnbv_jax import backend, batching, geometry
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.perception import detector
 from gsnbv_jax.perception.sense import true_view
@@ -54,8 +54,9 @@ def ring_targets(scene: Scene, ring: OracleRing) -> tuple[jax.Array, jax.Array]:
 
 def oracle_batch() -> int:
     """Views rendered per compiled call: 8 bounds memory at 640 px on a laptop; a GPU
-    takes the whole reachable arc in a few calls."""
-    return 8 if backend.on_cpu() else 64
+    takes the whole reachable arc in a few calls. A batch is sharded over the local
+    devices (``batching``): rounded up to a multiple of their count."""
+    return batching.device_multiple(8 if backend.on_cpu() else 64)
 
 
 class OracleResult(NamedTuple):
@@ -100,6 +101,29 @@ def _scores(scene: Scene, positions, rotations, static: StaticConfig, params: Pa
     )
 
 
+def _score_views(
+    scene: Scene, views: Pose, todo: np.ndarray, static: StaticConfig, params: Params, progress
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(s_pick, unoccluded, pickable) of every view, the ones at ``todo`` rendered and
+    scored (``_scores``) in batches of ``oracle_batch()`` (``batching.chunks``: padded,
+    sharded over the local devices), the rest 0 / False."""
+    n = len(views.position)
+    s_pick, unoccluded, pickable = np.zeros(n), np.zeros(n), np.zeros(n, bool)
+
+    def score(positions, rotations):
+        return _scores(scene, positions, rotations, static, params)
+
+    def args_of(pad: np.ndarray):
+        return views.position[todo[pad]], views.rotation[todo[pad]]
+
+    for done in batching.chunks(score, len(todo), oracle_batch(), args_of):
+        idx = todo[done.index]
+        s_pick[idx], unoccluded[idx], pickable[idx] = done.output
+        if progress is not None:
+            progress(len(idx))
+    return s_pick, unoccluded, pickable
+
+
 def ring_oracle(
     scene: Scene,
     arm: arm_mod.Arm,
@@ -109,7 +133,9 @@ def ring_oracle(
     progress=None,
     on_reachable=None,
 ) -> OracleResult:
-    """Evaluate every point of ``ring`` (host loop over batches of ``oracle_batch()`` views).
+    """Evaluate every point of ``ring``: IK for all, the reachable ones rendered and scored
+    (``_score_views``: batches of ``oracle_batch()`` views, padded and sharded as the
+    runner's trials are).
 
     ``ring.points`` points on the ring of ``ring.radius_m`` m around the true fruit;
     ``static`` and ``params`` are a preset's shared part (``config.preset_static``,
@@ -118,7 +144,6 @@ def ring_oracle(
     ``progress(k)`` of every ``k`` views just scored.
     """
     params = params.replace(noise_on=0.0)
-    n = ring.points
     theta, points = ring_targets(scene, ring)
     axes = geometry.normalize(scene.fruit_position[None] - points)
     start = _solve_ik(
@@ -134,19 +159,11 @@ def ring_oracle(
     ik = _solve_ik_batch(arm, points, axes, start, static, params, scene)
     reachable = np.asarray(shell & ik.reachable)
     position, rotation = np.asarray(ik.pose.position), np.asarray(ik.pose.rotation)
-    s_pick, unoccluded, pickable = np.zeros(n), np.zeros(n), np.zeros(n, bool)
     todo = np.flatnonzero(reachable)
     if on_reachable is not None:
         on_reachable(len(todo))
-    batch = oracle_batch()
-    for lo in range(0, len(todo), batch):
-        idx = todo[lo : lo + batch]
-        pad = np.concatenate([idx, np.full(batch - len(idx), idx[0])])
-        scores = _scores(scene, position[pad], rotation[pad], static, params)
-        sp, un, pk = (np.asarray(a)[: len(idx)] for a in scores)
-        s_pick[idx], unoccluded[idx], pickable[idx] = sp, un, pk
-        if progress is not None:
-            progress(len(idx))
+    views = Pose(position, rotation)
+    s_pick, unoccluded, pickable = _score_views(scene, views, todo, static, params, progress)
     return OracleResult(
         np.degrees(np.asarray(theta)),
         reachable,

@@ -27,7 +27,7 @@ import jax
 import numpy as np
 
 from gsnbv_jax import config as config_mod
-from gsnbv_jax import geometry, trial
+from gsnbv_jax import geometry, runner, trial
 from gsnbv_jax.camera import intrinsics
 from gsnbv_jax.curation import oracle
 from gsnbv_jax.files import output
@@ -35,7 +35,7 @@ from gsnbv_jax.perception.sense import sense
 from gsnbv_jax.planners import base, catalog
 from gsnbv_jax.sim import render
 from gsnbv_jax.sim import scene as scene_mod
-from gsnbv_jax.study import records, timing, workers
+from gsnbv_jax.study import records, workers
 from gsnbv_jax.types import Pose
 
 TRIAL_FILE = "trial.json"
@@ -57,27 +57,23 @@ class RunRecord(NamedTuple):
 
 
 def run_one(loaded: scene_mod.LoadedScene, cfg: config_mod.Config, seed: int):
-    """Run one trial: (ctx, result, log, timing), the result and log as numpy arrays and
-    timing {compile_s, run_s} (the compile may be a load from the persistent cache)."""
+    """Run one trial (``runner.run_one``): (ctx, result, log, timing), the result and log
+    as numpy arrays and timing {compile_s, run_s} (the compile may be a load from the
+    persistent cache)."""
     ctx = trial.make_context(cfg.static, loaded.scene)
-
-    def run(key, scene, params):
-        return trial.run_trial(key, ctx, scene, params)
-
-    key = trial.trial_key(seed, loaded.stream)
+    item = runner.BatchItem(seed=seed, scene=0, stream=loaded.stream)
 
     def compile_and_run():
-        return timing.timed(run, key, loaded.scene, cfg.params, repeats=1, warm=False)
+        return runner.run_one(ctx, loaded.scene, cfg.params, item)
 
     # In a pool thread, waited for in short steps: Ctrl-C acts during the compile too.
     pool = workers.Pool(1)
     pool.submit({"trial": compile_and_run})
     try:
-        once = pool.wait(["trial"])["trial"]
+        result, log, took = pool.wait(["trial"])["trial"]
     finally:
         pool.abandon()
-    result, log = once.output
-    return ctx, jax.device_get(result), jax.device_get(log), once.as_dict()
+    return ctx, result, log, {"compile_s": took.compile_s, "run_s": took.run_s}
 
 
 def logged_pose(log: trial.ViewLog, k: int) -> Pose:
