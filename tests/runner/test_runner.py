@@ -114,7 +114,7 @@ def test_noise_off_makes_gsnbv_trials_identical(setup):
 SCRIPT = textwrap.dedent("""
     import json, sys
     from gsnbv_jax import runner, trial
-    from gsnbv_jax.planners import base
+    from gsnbv_jax.planners import base, catalog
     from gsnbv_jax.sim import scene
     from gsnbv_jax.sim.stack import stacked_scenes
     from gsnbv_jax.study import records
@@ -167,7 +167,7 @@ DIST_SCRIPT = textwrap.dedent("""
     from gsnbv_jax import runner
     runner.init_distributed(sys.argv[2], 2, int(sys.argv[3]))
     from gsnbv_jax import trial
-    from gsnbv_jax.planners import base
+    from gsnbv_jax.planners import base, catalog
     from gsnbv_jax.sim import scene
     from gsnbv_jax.sim.stack import stacked_scenes
     from gsnbv_jax.study import records
