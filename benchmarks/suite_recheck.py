@@ -25,7 +25,7 @@ import jax
 
 from gsnbv_jax.curation import suite as suite_mod
 from gsnbv_jax.files import output
-from gsnbv_jax.sim import arm as arm_mod
+from gsnbv_jax.sim.arm import load_arm
 
 
 def chosen(manifest: dict, per_stratum: int, last: bool) -> list[dict]:
@@ -64,7 +64,7 @@ def main() -> None:
         ring = the_suite.ring._replace(points=args.ring_points)
         the_suite = dataclasses.replace(the_suite, ring=ring)
     out_dir = output.prepare_out_dir(args.out)
-    arm = arm_mod.load_arm()
+    arm = load_arm()
     rows = []
     entries = chosen(manifest, args.per_stratum, args.last)
     for entry in entries[: args.scenes] if args.scenes else entries:

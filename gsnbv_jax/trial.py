@@ -19,14 +19,13 @@ from gsnbv_jax import geometry
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.mapping import traversal, voxel_map
 from gsnbv_jax.mapping.traversal import grid_spec
-from gsnbv_jax.perception import components
+from gsnbv_jax.perception import components, scores
 from gsnbv_jax.perception import detector as detector_mod
-from gsnbv_jax.perception import scores as perception
 from gsnbv_jax.perception.prior import no_detection_prior
 from gsnbv_jax.perception.sense import sense_view
 from gsnbv_jax.planners import base, catalog
-from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import render, sensor
+from gsnbv_jax.sim.arm import load_arm, solve_ik
 from gsnbv_jax.types import AVOCADO, Pose, Scene
 
 # A trial's outcome beyond the planners' codes (planners.base): it stopped on a view it
@@ -68,7 +67,7 @@ def make_context(static: StaticConfig, scene: Scene, detector: str | None = None
             f"got {static.silhouette_geoms}"
         )
     grid = grid_spec(np.asarray(scene.map_min), np.asarray(scene.map_max), static.voxel_size)
-    arm = arm_mod.load_arm(base=tuple(float(v) for v in np.asarray(scene.arm_base)))
+    arm = load_arm(base=tuple(float(v) for v in np.asarray(scene.arm_base)))
     plan_ctx = base.PlanContext(static=static, grid=grid, arm=arm)
     return TrialContext(
         plan=plan_ctx,
@@ -182,10 +181,10 @@ class TrialState(NamedTuple):
     pose: Pose
     q: Float[Array, " 6"]
     voxel_map: voxel_map.VoxelMap
-    fruit: perception.FruitEstimate
-    first_fruit: perception.FruitEstimate
-    obstacles: perception.ObstacleBuffer
-    last: perception.Perception
+    fruit: scores.FruitEstimate
+    first_fruit: scores.FruitEstimate
+    obstacles: scores.ObstacleBuffer
+    last: scores.Perception
     prior: Float[Array, " 3"]  # the no-detection prior (used where view 0 found no fruit)
     view0_visible_fraction: Float[Array, ""]
     view0_true_s_dis: Float[Array, ""]
@@ -263,12 +262,12 @@ def reset(key, ctx: TrialContext, scene: Scene, params: Params) -> TrialState:
     """The initial view: sense, first fruit estimate, ROI, first map update, planner init."""
     keys = trial_keys(key, ctx.static.views)
     pose = scene.initial_pose
-    q0 = arm_mod.solve_ik(
+    q0 = solve_ik(
         ctx.plan.arm, pose.position, pose.rotation[:, 2], ctx.plan.arm.home, ctx.static, params
     ).q
     view = sense_view(keys.sense[0], ctx.static, ctx.detector, scene, pose, params)
     seen = view.seen
-    fruit = perception.update_fruit(perception.init_fruit_estimate(), seen, params)
+    fruit = scores.update_fruit(scores.init_fruit_estimate(), seen, params)
     # No fruit found: every planner is told the same prior, drawn from the camera pose
     # and a stated error model, never from the truth (perception/prior.py).
     prior = no_detection_prior(keys.prior, pose, params)
@@ -281,7 +280,7 @@ def reset(key, ctx: TrialContext, scene: Scene, params: Params) -> TrialState:
     else:
         vmap_ = voxel_map.init_map(grid, roi_center, params)
     vmap_ = _map_update(ctx, grid, vmap_, view.depth, view.detections, pose, params)
-    obstacles = perception.append_obstacles(perception.init_obstacles(ctx.static), seen)
+    obstacles = scores.append_obstacles(scores.init_obstacles(ctx.static), seen)
     log = _empty_log(ctx.static.views, ctx.planner.candidate_capacity)
     log = _log_view(
         log,
@@ -330,13 +329,13 @@ def step(ctx: TrialContext, scene: Scene, params: Params, state: TrialState) -> 
     pose, q = result.pose, result.q
     sensed = sense_view(state.keys.sense[view], ctx.static, ctx.detector, scene, pose, params)
     seen = sensed.seen
-    fruit = perception.update_fruit(state.fruit, seen, params)
+    fruit = scores.update_fruit(state.fruit, seen, params)
     if ctx.static.freeze_fruit_on_discovery:  # the authors' code: no update once s_dis = 1
         discovered = jnp.any(state.log.taken & (state.log.s_dis > 0.5))
         fruit = jax.tree.map(lambda old, new: jnp.where(discovered, old, new), state.fruit, fruit)
     grid = ctx.plan.grid_of(scene)
     vmap_ = _map_update(ctx, grid, state.voxel_map, sensed.depth, sensed.detections, pose, params)
-    obstacles = perception.append_obstacles(state.obstacles, seen)
+    obstacles = scores.append_obstacles(state.obstacles, seen)
     log = _log_view(state.log, view, pose, q, sensed, fruit, result.moved, result.info)
     new = state._replace(
         keys=state.keys,

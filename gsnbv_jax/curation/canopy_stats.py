@@ -27,10 +27,9 @@ import numpy as np
 
 from gsnbv_jax import config, geometry, presets
 from gsnbv_jax.curation import oracle, scene_stats
-from gsnbv_jax.perception import detector
-from gsnbv_jax.perception import scores as perception
-from gsnbv_jax.sim import arm as arm_mod
+from gsnbv_jax.perception import detector, scores
 from gsnbv_jax.sim import canopy, render
+from gsnbv_jax.sim.arm import load_arm
 from gsnbv_jax.sim.scene import FAR_AWAY, LoadedScene, load_scene_xml
 from gsnbv_jax.types import BACKGROUND, GEOM_PLANE, NO_GEOM, Scene
 
@@ -98,7 +97,7 @@ def cull_for_views(
 
 
 _render = jax.jit(render.render, static_argnums=2)
-_perceive = jax.jit(perception.perceive, static_argnums=3)
+_perceive = jax.jit(scores.perceive, static_argnums=3)
 
 
 def initial_view_stats(scene: Scene, static, params, min_capacity: int = 0) -> dict:
@@ -168,7 +167,7 @@ def canopy_scene_stats(
     static, params = shared_preset(preset_name)
     scene = loaded.scene
     if arm is None:
-        arm = arm_mod.load_arm(base=tuple(float(v) for v in np.asarray(scene.arm_base)))
+        arm = load_arm(base=tuple(float(v) for v in np.asarray(scene.arm_base)))
     stats = {"scene": loaded.name, "preset": preset_name, "image_size": static.image_size}
     stats.update(initial_view_stats(scene, static, params, min_capacity))
     result = culled_ring_oracle(scene, arm, static, params, ring, min_capacity)
@@ -242,7 +241,7 @@ def find_dense_paper_seed(
     """The first seed whose two dense paper scenes meet ``targets`` (initial view of
     both groups, at ``preset_name`` and at each preset of ``also_initial``, then the
     oracle of both at ``preset_name``): (seed, {group: stats}), or None."""
-    arm = arm_mod.load_arm()
+    arm = load_arm()
     for seed in seeds:
         first = dense_paper_stats(seed, preset_name, initial_only=True)
         brief = {

@@ -17,8 +17,8 @@ import numpy as np
 from gsnbv_jax import geometry
 from gsnbv_jax.curation import canopy_stats, oracle, parse
 from gsnbv_jax.files import output
-from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import family, scene
+from gsnbv_jax.sim.arm import load_arm
 from gsnbv_jax.sim.builder import layout_to_mjcf
 
 # A family is judged on the true picking ring (SPEC §8), whatever a planner's ring.
@@ -41,7 +41,7 @@ def keep_solvable(
 ) -> list[FamilyScene]:
     """Run the oracle on ``ring`` on each layout (any iterable); keep those with an oracle
     view, with their best view; stop once ``want`` are kept."""
-    arm = arm_mod.load_arm()
+    arm = load_arm()
     kept = []
     for name, layout in layouts:
         xml = layout_to_mjcf(layout, name=name)

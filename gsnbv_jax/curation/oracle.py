@@ -20,8 +20,8 @@ from gsnbv_jax import backend, batching, geometry
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.perception import detector
 from gsnbv_jax.perception.sense import true_view
-from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import render
+from gsnbv_jax.sim.arm import Arm, solve_ik, solve_ik_batch
 from gsnbv_jax.types import Pose, Scene
 
 
@@ -90,8 +90,8 @@ def view_score(scene: Scene, pose: Pose, static: StaticConfig, params: Params):
 
 # Module-level jits with the scene as an argument: a family of one geom capacity
 # compiles once, not once per tree.
-_solve_ik = jax.jit(arm_mod.solve_ik, static_argnums=4)
-_solve_ik_batch = jax.jit(arm_mod.solve_ik_batch, static_argnums=4)
+_solve_ik = jax.jit(solve_ik, static_argnums=4)
+_solve_ik_batch = jax.jit(solve_ik_batch, static_argnums=4)
 
 
 @functools.partial(jax.jit, static_argnums=3)
@@ -126,7 +126,7 @@ def _score_views(
 
 def ring_oracle(
     scene: Scene,
-    arm: arm_mod.Arm,
+    arm: Arm,
     static: StaticConfig,
     params: Params,
     ring: OracleRing,

@@ -24,8 +24,8 @@ from gsnbv_jax.curation import oracle
 from gsnbv_jax.files import output
 from gsnbv_jax.perception import scores
 from gsnbv_jax.perception.sense import sense
-from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import render
+from gsnbv_jax.sim.arm import load_arm
 from gsnbv_jax.sim.scene import LoadedScene
 from gsnbv_jax.types import AVOCADO, BACKGROUND, NO_GEOM, PEDUNCLE, Scene
 
@@ -140,7 +140,7 @@ def oracle_stats(
 ):
     """The oracle's entries of stats.json and its rows of oracle_views.csv, on ``ring``;
     ``on_reachable``/``progress``: ``oracle.ring_oracle``'s."""
-    arm = arm_mod.load_arm(base=tuple(float(v) for v in np.asarray(loaded.scene.arm_base)))
+    arm = load_arm(base=tuple(float(v) for v in np.asarray(loaded.scene.arm_base)))
     result = oracle.ring_oracle(
         loaded.scene, arm, static, params, ring, progress=progress, on_reachable=on_reachable
     )

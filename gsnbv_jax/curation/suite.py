@@ -28,8 +28,8 @@ import jax
 from gsnbv_jax import backend
 from gsnbv_jax.curation import canopy_stats, parse
 from gsnbv_jax.files import output
-from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import canopy
+from gsnbv_jax.sim.arm import load_arm
 from gsnbv_jax.sim.builder import layout_to_mjcf
 from gsnbv_jax.sim.scene import load_scene_xml
 
@@ -333,7 +333,7 @@ def build_suite(
     # code (as they were when it started) so a scene decided elsewhere can be told apart.
     code_and_device = {"device": jax.devices()[0].device_kind, "git_commit": output.git_commit()}
     counts: dict = {}  # kept scenes by (track, stratum), kept current by select
-    arm = arm_mod.load_arm()  # every canopy has its arm base at the origin
+    arm = load_arm()  # every canopy has its arm base at the origin
     if stats_of is None:
         stats_of = functools.partial(scene_statistics, suite, arm=arm, counts=counts)
     if oracle_of is None and suite.study_preset not in (None, suite.preset):

@@ -12,9 +12,8 @@ from typing import NamedTuple
 import jax
 
 from gsnbv_jax.config import Params, StaticConfig
-from gsnbv_jax.perception import components
+from gsnbv_jax.perception import components, scores
 from gsnbv_jax.perception import detector as detector_mod
-from gsnbv_jax.perception import scores as perception
 from gsnbv_jax.sim import render, sensor
 from gsnbv_jax.types import Pose, Scene
 
@@ -27,21 +26,21 @@ def truth_rules(static: StaticConfig) -> StaticConfig:
 
 def true_view(
     labels, true_depth, pose: Pose, static: StaticConfig, params: Params
-) -> perception.Perception:
+) -> scores.Perception:
     """A rendered view scored as the oracle scores it: noise off, the ideal (label)
     detector, noise-free z-depth, the paper's rules. Its ``pickable`` is the truth
     about the view; a trial's own verdict (``sense``) is what its planner believes."""
     rules = truth_rules(static)
     noise_free = params.replace(noise_on=0.0)
     detections = detector_mod.detect_from_labels(jax.random.key(0), labels, rules, noise_free)
-    return perception.perceive(detections, true_depth, pose, rules, noise_free)
+    return scores.perceive(detections, true_depth, pose, rules, noise_free)
 
 
 class SensedView(NamedTuple):
     depth: jax.Array  # (H, W) measured z-depth
     detections: detector_mod.Detections
-    seen: perception.Perception  # what the planner is told
-    truth: perception.Perception  # ``true_view`` of the same render
+    seen: scores.Perception  # what the planner is told
+    truth: scores.Perception  # ``true_view`` of the same render
     labels: jax.Array  # (H, W) rendered classes
 
 
@@ -69,7 +68,7 @@ def sense_view(
         _, unoccluded = render.render(sensor.silhouette_scene(scene, static), pose, static, params)
     frame = detector_mod.Frame(labels=labels, depth=true_depth, unoccluded_labels=unoccluded)
     detections = detector.detect(k_detect, frame, static, params)
-    seen = perception.perceive(detections, depth, pose, static, params)
+    seen = scores.perceive(detections, depth, pose, static, params)
     truth = true_view(labels, true_depth, pose, static, params)
     return SensedView(depth, detections, seen, truth, labels)
 

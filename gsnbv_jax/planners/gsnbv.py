@@ -23,7 +23,7 @@ from gsnbv_jax.config import Params, StaticConfig, knob, params_group, setting, 
 from gsnbv_jax.mapping import line_of_sight as visibility
 from gsnbv_jax.mapping import voxel_map
 from gsnbv_jax.planners import base
-from gsnbv_jax.sim import arm as arm_mod
+from gsnbv_jax.sim.arm import IKResult, solve_ik_batch
 from gsnbv_jax.types import Pose
 
 RESAMPLE_OFFSETS = (0.0, 0.5, 0.25, 0.75, 0.125)  # fractions of a sample spacing (SPEC §5)
@@ -102,7 +102,7 @@ class RingSamples(NamedTuple):
     usable: Bool[Array, " N"]
     order: Int[Array, " N"]  # ring indices sorted along the arc from p_b1 (usable first)
     count: Int[Array, ""]
-    ik: arm_mod.IKResult
+    ik: IKResult
 
 
 def excluded_by_obstacles(theta: Float[Array, " N"], center, axis, obstacles) -> Bool[Array, " N"]:
@@ -150,7 +150,7 @@ def ring_samples(ctx: base.PlanContext, obs: base.Observation, params: Params) -
     blocked = excluded_by_obstacles(theta, center, axis, obs.obstacles)
     shoulder_dist = jnp.linalg.norm(points - params.shoulder[None], axis=1)
     shell = (shoulder_dist >= params.reach_min) & (shoulder_dist <= params.reach_max)
-    ik = arm_mod.solve_ik_batch(
+    ik = solve_ik_batch(
         ctx.arm,
         points,
         geometry.normalize(center[None] - points),

@@ -19,7 +19,7 @@ from gsnbv_jax.config import Params, StaticConfig, knob, params_group, setting, 
 from gsnbv_jax.mapping import voxel_map, walks
 from gsnbv_jax.mapping.voxel_map import VoxelMap
 from gsnbv_jax.planners import base
-from gsnbv_jax.sim import arm as arm_mod
+from gsnbv_jax.sim.arm import solve_ik, solve_ik_batch
 from gsnbv_jax.types import BACKGROUND
 
 NAME = "scnbvp"
@@ -171,7 +171,7 @@ def first_reachable(
     """The first ``per_sphere`` pool points within reach and reachable by IK (and a mask)."""
     dist = jnp.linalg.norm(positions - params.shoulder[None], axis=1)
     shell = (dist >= params.reach_min) & (dist <= params.reach_max)
-    ik = arm_mod.solve_ik_batch(
+    ik = solve_ik_batch(
         ctx.arm,
         positions,
         geometry.normalize(q_point[None] - positions),
@@ -244,7 +244,7 @@ def rrt_pose(ctx: base.PlanContext, key, obs: base.Observation, goal, q_point, p
         ctx,
         params,
     )
-    return arm_mod.solve_ik(
+    return solve_ik(
         ctx.arm, end, geometry.normalize(q_point - end), obs.q, ctx.static, params, obs.scene
     )
 

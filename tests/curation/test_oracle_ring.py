@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 
 from gsnbv_jax.curation import canopy_stats, oracle
-from gsnbv_jax.sim import arm as arm_mod
 from gsnbv_jax.sim import scene
+from gsnbv_jax.sim.arm import load_arm
 
 RING = oracle.OracleRing(0.21, 440)
 
@@ -73,7 +73,7 @@ def test_oracle_on_the_true_ring_reaches_the_recorded_views(monkeypatch):
 
     monkeypatch.setattr(oracle, "_scores", unrendered)
     static, params = canopy_stats.shared_preset("quick")
-    result = oracle.ring_oracle(loaded.scene, arm_mod.load_arm(), static, params, RING)
+    result = oracle.ring_oracle(loaded.scene, load_arm(), static, params, RING)
     theta, points = numpy_ring(loaded.scene.fruit_position, loaded.scene.fruit_axis, 0.21, 440)
     np.testing.assert_allclose(result.theta_deg, np.degrees(theta), atol=1e-4, rtol=0)
     assert int(result.reachable.sum()) == want["oracle_reachable_views"] == 229

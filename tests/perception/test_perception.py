@@ -17,8 +17,7 @@ import pytest
 
 from gsnbv_jax.config import Params, StaticConfig
 from gsnbv_jax.geometry import look_at
-from gsnbv_jax.perception import detector
-from gsnbv_jax.perception import scores as perception
+from gsnbv_jax.perception import detector, scores
 from gsnbv_jax.types import AVOCADO, BACKGROUND, PEDUNCLE
 
 # float32 kernels against float64 references: a fraction of <= 1e5 pixels is a ratio
@@ -40,7 +39,7 @@ POSE = look_at(np.array([0.01, -0.10, 0.575]), np.array([0.01, -0.50, 0.55]))  #
 @functools.partial(jax.jit, static_argnames=("static",))
 def run_perceive(labels, depth, pose, params, key, static=STATIC):
     detections = detector.label_detector.detect(key, labels, static, params)
-    return detections, perception.perceive(detections, depth, pose, static, params)
+    return detections, scores.perceive(detections, depth, pose, static, params)
 
 
 def perceive(labels, depth, params=PARAMS_OFF, static=STATIC, key=0):
@@ -232,16 +231,16 @@ def test_obstacle_pair_is_leftmost_and_rightmost():
     assert bool(got.obstacle_valid)
     np.testing.assert_allclose(np.asarray(got.obstacle_pair), expected, atol=POSITION_TOL)
 
-    buffer = perception.init_obstacles(STATIC)
+    buffer = scores.init_obstacles(STATIC)
     assert buffer.pairs.shape == (STATIC.obstacle_capacity // 2, 2, 3)
-    buffer = perception.append_obstacles(buffer, got)
+    buffer = scores.append_obstacles(buffer, got)
     assert int(buffer.count) == 1 and bool(buffer.valid[0]) and not bool(buffer.valid[1])
     np.testing.assert_array_equal(np.asarray(buffer.pairs[0]), np.asarray(got.obstacle_pair))
     _, clear = perceive(*scene(leaf=False))
     assert not bool(clear.obstacle_valid)
-    assert int(perception.append_obstacles(buffer, clear).count) == 1
+    assert int(scores.append_obstacles(buffer, clear).count) == 1
     for _ in range(buffer.valid.shape[0] + 2):  # a full buffer keeps its pairs
-        buffer = perception.append_obstacles(buffer, got)
+        buffer = scores.append_obstacles(buffer, got)
     assert int(buffer.count) == buffer.valid.shape[0] and bool(buffer.valid.all())
 
 
@@ -298,7 +297,7 @@ def test_axis_clamped_to_exactly_max_tilt():
         points = t[:, None] * direction + rng.normal(0, 0.002, (400, 3)) + [0.0, -0.4, 0.55]
         weights = np.ones(400, bool)
         weights[::7] = False  # masked points must not count
-        position, axis, count = perception.estimate_fruit_pose(
+        position, axis, count = scores.estimate_fruit_pose(
             jnp.asarray(points, jnp.float32), jnp.asarray(weights), params
         )
         ref_position, ref_axis = reference_pose(points[weights])
@@ -307,10 +306,10 @@ def test_axis_clamped_to_exactly_max_tilt():
         np.testing.assert_allclose(np.asarray(axis), ref_axis, atol=AXIS_TOL)
         assert np.degrees(np.arccos(float(axis[2]))) == pytest.approx(30.0, abs=1e-3)
         # Clamping alone keeps the vertical plane (the azimuth) of the axis.
-        clamped = perception.clamp_tilt(jnp.asarray(direction, jnp.float32), jnp.float32(30.0))
+        clamped = scores.clamp_tilt(jnp.asarray(direction, jnp.float32), jnp.float32(30.0))
         np.testing.assert_allclose(np.arctan2(clamped[1], clamped[0]), azimuth, atol=AXIS_TOL)
         assert np.degrees(np.arccos(float(clamped[2]))) == pytest.approx(30.0, abs=1e-3)
-    upright = perception.clamp_tilt(jnp.asarray([0.0, 0.1, 0.995]), jnp.float32(30.0))
+    upright = scores.clamp_tilt(jnp.asarray([0.0, 0.1, 0.995]), jnp.float32(30.0))
     np.testing.assert_array_equal(np.asarray(upright), np.float32([0.0, 0.1, 0.995]))
 
 
@@ -331,7 +330,7 @@ def test_pca_axis_matches_numpy(tilt_deg, azimuth, downward):
     weights[5::9] = False
     points[~weights] = np.nan  # masked points must not leak
     params = Params()
-    position, axis, count = perception.estimate_fruit_pose(
+    position, axis, count = scores.estimate_fruit_pose(
         jnp.asarray(points, jnp.float32), jnp.asarray(weights), params, "pca"
     )
     ref_position, ref_axis = reference_pca_pose(points[weights])
@@ -346,9 +345,9 @@ def test_pca_axis_matches_numpy(tilt_deg, azimuth, downward):
 def test_pca_axis_degenerate_and_static_flag():
     params = Params()
     one = jnp.asarray([[0.0, -0.4, 0.5]] * 5, jnp.float32)  # no spread: +z
-    _, axis, _ = perception.estimate_fruit_pose(one, jnp.ones(5, bool), params, "pca")
+    _, axis, _ = scores.estimate_fruit_pose(one, jnp.ones(5, bool), params, "pca")
     np.testing.assert_array_equal(np.asarray(axis), [0.0, 0.0, 1.0])
-    _, axis, count = perception.estimate_fruit_pose(one, jnp.zeros(5, bool), params, "pca")
+    _, axis, count = scores.estimate_fruit_pose(one, jnp.zeros(5, bool), params, "pca")
     assert int(count) == 0
     np.testing.assert_array_equal(np.asarray(axis), [0.0, 0.0, 1.0])
     with pytest.raises(ValueError, match="fruit_axis must be one of"):
@@ -376,22 +375,20 @@ def test_fruit_update_ema():
         fruit_position_new=jnp.asarray([1.0, 2.0, 3.0]),
         fruit_axis_new=jnp.asarray([1.0, 0.0, 0.0]),
     )
-    first = perception.update_fruit(perception.init_fruit_estimate(), new, PARAMS_OFF)
+    first = scores.update_fruit(scores.init_fruit_estimate(), new, PARAMS_OFF)
     assert bool(first.valid)  # the first estimate is taken as is
     np.testing.assert_allclose(np.asarray(first.position), [1.0, 2.0, 3.0])
-    prev = perception.FruitEstimate(
+    prev = scores.FruitEstimate(
         position=jnp.zeros(3), axis=jnp.asarray([0.0, 0.0, 1.0]), valid=jnp.asarray(True)
     )
-    updated = perception.update_fruit(prev, new, PARAMS_OFF)
+    updated = scores.update_fruit(prev, new, PARAMS_OFF)
     np.testing.assert_allclose(np.asarray(updated.position), [0.7, 1.4, 2.1], atol=1e-6)
     blended = np.array([0.7, 0.0, 0.3]) / np.linalg.norm([0.7, 0.0, 0.3])
     np.testing.assert_allclose(np.asarray(updated.axis), blended, atol=1e-6)
     missing = dataclasses.replace(new, fruit_valid=jnp.asarray(False))
-    unchanged = perception.update_fruit(prev, missing, PARAMS_OFF)
+    unchanged = scores.update_fruit(prev, missing, PARAMS_OFF)
     np.testing.assert_array_equal(np.asarray(unchanged.position), np.zeros(3))
-    assert not bool(
-        perception.update_fruit(perception.init_fruit_estimate(), missing, PARAMS_OFF).valid
-    )
+    assert not bool(scores.update_fruit(scores.init_fruit_estimate(), missing, PARAMS_OFF).valid)
 
 
 def test_quick_width_vmap_and_no_recompile():

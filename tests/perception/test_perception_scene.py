@@ -9,8 +9,7 @@ from mujoco_reference import c_depth_and_labels
 
 from gsnbv_jax import camera, geometry
 from gsnbv_jax.curation import scene_stats
-from gsnbv_jax.perception import detector
-from gsnbv_jax.perception import scores as perception
+from gsnbv_jax.perception import detector, scores
 from gsnbv_jax.types import AVOCADO
 
 POSITION_TOL_M = 1e-3  # float32 JAX vs float64 C points; the bound
@@ -31,7 +30,7 @@ def _perceive(loaded, pose, cfg, scene=None):
 
     depth, labels = render.render(s, pose, cfg.static, params)
     dets = detector.detect_from_labels(jax.random.key(0), labels, cfg.static, params)
-    return perception.perceive(dets, depth, pose, cfg.static, params), params
+    return scores.perceive(dets, depth, pose, cfg.static, params), params
 
 
 def test_fruit_position_equals_numpy_mean_of_c_points(paper_scenes, quick):

@@ -23,7 +23,7 @@ import pytest
 from gsnbv_jax import config
 from gsnbv_jax.mapping import line_of_sight, voxel_map
 from gsnbv_jax.planners import base, catalog, gsnbv
-from gsnbv_jax.sim import arm as arm_mod
+from gsnbv_jax.sim.arm import IKResult
 from gsnbv_jax.types import Pose
 
 N_SAMPLES = 4  # SPEC's n
@@ -53,7 +53,7 @@ def stub_ring(points: np.ndarray) -> gsnbv.RingSamples:
     """Every point usable and reachable at itself (FK = the target), in index order."""
     n = len(points)
     pts = jnp.asarray(points, jnp.float32)
-    ik = arm_mod.IKResult(
+    ik = IKResult(
         q=jnp.tile(jnp.arange(n, dtype=jnp.float32)[:, None], (1, 6)),  # q tells the index
         pose=Pose(pts, jnp.tile(jnp.asarray(EYE), (n, 1, 1))),
         reachable=jnp.ones(n, bool),

@@ -36,7 +36,7 @@ PLUGIN_SOURCE = textwrap.dedent('''
     from gsnbv_jax import geometry
     from gsnbv_jax.config import knob, params_group, setting, static_group
     from gsnbv_jax.planners import base, catalog
-    from gsnbv_jax.sim import arm as arm_mod
+    from gsnbv_jax.sim.arm import solve_ik
 
 
     @params_group
@@ -68,7 +68,7 @@ PLUGIN_SOURCE = textwrap.dedent('''
             drawn = geometry.sphere_points(centre, params.random.radius, az, polar)
             nearest = jnp.argmin(jnp.linalg.norm(drawn - obs.pose.position[None], axis=1))
             position = drawn[nearest]
-            ik = arm_mod.solve_ik(
+            ik = solve_ik(
                 ctx.arm,
                 position,
                 geometry.normalize(centre - position),

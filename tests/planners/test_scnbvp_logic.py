@@ -24,7 +24,7 @@ from gsnbv_jax import config
 from gsnbv_jax.mapping import voxel_map
 from gsnbv_jax.mapping.traversal import grid_spec
 from gsnbv_jax.planners import base, catalog, scnbvp
-from gsnbv_jax.sim import arm as arm_mod
+from gsnbv_jax.sim.arm import IKResult
 from gsnbv_jax.types import AVOCADO, BACKGROUND, PEDUNCLE, UNKNOWN, Pose
 
 R = 0.03  # voxel size (m)
@@ -173,13 +173,11 @@ def stubbed_plan(monkeypatch, candidates: np.ndarray, ok: np.ndarray):
         return goal, None, None
 
     def solve_ik(arm, position, axis, q_seed, static, params, scene=None):
-        return arm_mod.IKResult(
-            jnp.ones(6), Pose(position, jnp.eye(3)), jnp.asarray(True), 0.0, 0.0
-        )
+        return IKResult(jnp.ones(6), Pose(position, jnp.eye(3)), jnp.asarray(True), 0.0, 0.0)
 
     monkeypatch.setattr(scnbvp, "first_reachable", first_reachable)
     monkeypatch.setattr(scnbvp, "rrt_toward", rrt_toward)
-    monkeypatch.setattr(arm_mod, "solve_ik", solve_ik)
+    monkeypatch.setattr(scnbvp, "solve_ik", solve_ik)  # where the planner looks it up
     return scnbvp.make(CTX).plan
 
 

@@ -20,20 +20,20 @@ import pytest
 
 from gsnbv_jax import config, trial
 from gsnbv_jax.mapping.traversal import grid_spec
-from gsnbv_jax.perception import scores as perception
+from gsnbv_jax.perception import scores
 from gsnbv_jax.perception.sense import SensedView
 from gsnbv_jax.planners import base, catalog
-from gsnbv_jax.sim import arm as arm_mod
+from gsnbv_jax.sim.arm import IKResult
 from gsnbv_jax.types import Pose
 
 SIZE = 4  # image side of the stub perceptions (nothing reads their masks)
 STEP = np.array([1.0, 0.0, 0.0], np.float32)
 
 
-def scripted_perception(s_pick, params) -> perception.Perception:
+def scripted_perception(s_pick, params) -> scores.Perception:
     s_pick = jnp.asarray(s_pick, jnp.float32)
     mask = jnp.zeros((SIZE, SIZE), bool)
-    return perception.Perception(
+    return scores.Perception(
         s_dis=jnp.float32(1.0),
         s_occ=1.0 - s_pick,
         unoccluded=s_pick,
@@ -89,11 +89,9 @@ def scripted(monkeypatch, paper_scenes):
     params = catalog.default_params()
 
     def fake_ik(arm, position, axis, q_seed, static, params, scene=None):
-        return arm_mod.IKResult(
-            jnp.zeros(6), Pose(position, jnp.eye(3)), jnp.asarray(True), 0.0, 0.0
-        )
+        return IKResult(jnp.zeros(6), Pose(position, jnp.eye(3)), jnp.asarray(True), 0.0, 0.0)
 
-    monkeypatch.setattr(arm_mod, "solve_ik", fake_ik)
+    monkeypatch.setattr(trial, "solve_ik", fake_ik)  # where the trial looks it up
     monkeypatch.setattr(trial, "_map_update", lambda ctx, grid, vmap_, *a: vmap_)
 
     def run(script, max_iterations, failure_at=None, truth=None):

@@ -93,8 +93,7 @@ def _initial_stats(loaded, cfg):
     import jax
 
     from gsnbv_jax.curation import scene_stats
-    from gsnbv_jax.perception import detector
-    from gsnbv_jax.perception import scores as perception
+    from gsnbv_jax.perception import detector, scores
     from gsnbv_jax.sim import render
 
     params = cfg.params.replace(noise_on=0.0)
@@ -102,7 +101,7 @@ def _initial_stats(loaded, cfg):
     depth, labels = render.render(s, pose, cfg.static, params)
     _, clear = render.render(scene_stats.without_occluders(s), pose, cfg.static, params)
     dets = detector.detect_from_labels(jax.random.key(0), labels, cfg.static, params)
-    seen = perception.perceive(dets, depth, pose, cfg.static, params)
+    seen = scores.perceive(dets, depth, pose, cfg.static, params)
     return float(scene_stats.visible_fraction(labels, clear)), seen
 
 

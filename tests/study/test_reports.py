@@ -14,7 +14,7 @@ from PIL import Image
 
 from gsnbv_jax import cli, trial
 from gsnbv_jax.curation import oracle, scene_stats
-from gsnbv_jax.perception import scores as perception
+from gsnbv_jax.perception import scores
 from gsnbv_jax.sim import render
 from gsnbv_jax.study import metrics, records, single, tables
 from gsnbv_jax.study import spec as sweep_spec
@@ -31,7 +31,7 @@ def _without_kernels(monkeypatch):
         (render, "render"),
         (trial, "sense_view"),
         (trial, "run_trial"),
-        (perception, "perceive"),
+        (scores, "perceive"),
         (oracle, "ring_oracle"),
     ):
         monkeypatch.setattr(module, name, _unavailable)

@@ -15,7 +15,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 from gsnbv_jax import geometry, trial
-from gsnbv_jax.perception import scores as perception  # noqa: E402
+from gsnbv_jax.perception import scores  # noqa: E402
 from gsnbv_jax.planners import base, catalog  # noqa: E402
 from gsnbv_jax.viz import notebook as notebook_plots
 from gsnbv_jax.viz import topdown
@@ -88,7 +88,7 @@ def test_poses_around_sit_on_circles_and_look_at_the_centre():
 
 def _obstacles(pairs):
     pairs = np.asarray(pairs, np.float32)
-    return perception.ObstacleBuffer(
+    return scores.ObstacleBuffer(
         pairs=jnp.asarray(pairs),
         valid=jnp.ones(len(pairs), bool),
         count=jnp.asarray(len(pairs), jnp.int32),
