@@ -31,11 +31,22 @@ from gsnbv_jax.planners import catalog  # noqa: E402
 from gsnbv_jax.sim import canopy, paper  # noqa: E402
 from gsnbv_jax.sim import scene as scene_mod  # noqa: E402
 from gsnbv_jax.sim.scene import SceneError  # noqa: E402
-from gsnbv_jax.study import compile_cache, estimate, folder, records, single, spec, workers  # noqa: E402
-from gsnbv_jax.study import run as run_mod  # noqa: E402
-from gsnbv_jax.viz import figures, html  # noqa: E402
+from gsnbv_jax.study import (  # noqa: E402
+    compile_cache,
+    driver,
+    estimate,
+    folder,
+    records,
+    single,
+    spec,
+    workers,
+)
+from gsnbv_jax.viz import (  # noqa: E402
+    figures,
+    html,
+    trial_figures,
+)
 from gsnbv_jax.viz import replay as replay_mod  # noqa: E402
-from gsnbv_jax.viz import run as run_figures  # noqa: E402
 from gsnbv_jax.viz import scene as scene_figures  # noqa: E402
 from gsnbv_jax.viz import sweep as sweep_figures  # noqa: E402
 from gsnbv_jax.viz.rgb import RgbUnavailable  # noqa: E402
@@ -292,7 +303,7 @@ def run(
         f"compile {took['compile_s']:.1f} s, run {took['run_s']:.1f} s; drawing the views ...",
         flush=True,
     )
-    run_figures.write_run_figures(out_dir)
+    trial_figures.write_run_figures(out_dir)
     html.write_index(out_dir)
     verdict = "pickable view found" if row["success"] else f"failed ({row['failure_reason']})"
     print(
@@ -324,7 +335,7 @@ COMPILE_NOTE = "about a minute the first time on a CPU, loaded from the compile 
 COMPILE_HINT = "minutes on a CPU with a cold compile cache, seconds from a warm one"
 
 
-class _Progress(run_mod.Status):
+class _Progress(driver.Status):
     """What a run is doing, never silent for long: a count of the programs compiling
     (its clock ticking), then a tqdm bar over the trials whose ETA counts running trials
     only, then a line for each later step (never before the inputs are checked)."""
@@ -410,7 +421,7 @@ def _draw_figures(
 def _run(run_spec, text: str, out_dir: pathlib.Path, force: bool, chunk: int, stages: bool):
     progress = _Progress(run_spec.name)
     try:
-        return run_mod.run(
+        return driver.run(
             run_spec,
             text,
             out_dir,
@@ -514,7 +525,7 @@ def _bench_scenes(groups: str, scene_file, suite, n_scenes, track, suites_dir, p
 def _bench_report(study, out_dir: pathlib.Path, outcome: dict, suite, draw: bool) -> None:
     """Draw the figures (``draw``) and print the tables, the timings and what was written."""
     manifest = outcome["manifest"]
-    loaded = {s.loaded.name: s.loaded for s in run_mod.load_scenes(study, out_dir, print)}
+    loaded = {s.loaded.name: s.loaded for s in driver.load_scenes(study, out_dir, print)}
     if draw:
         print("drawing the figures ...", flush=True)
     drawn = _draw_figures("study", out_dir, study, loaded) if draw else []
@@ -658,7 +669,7 @@ def _report_kind(out_dir: pathlib.Path) -> str:
 
 def _report(out_dir: pathlib.Path, seed: int | None = None) -> None:
     if (out_dir / single.TRIAL_FILE).is_file():
-        written = [*run_figures.write_run_figures(out_dir), html.write_index(out_dir)]
+        written = [*trial_figures.write_run_figures(out_dir), html.write_index(out_dir)]
         print(f"wrote {out_dir}/{', '.join(written)}")
         return
     if (out_dir / scene_stats.SCENE_FILE).is_file():
@@ -669,7 +680,7 @@ def _report(out_dir: pathlib.Path, seed: int | None = None) -> None:
     # A folder written before the knobs moved into planner groups names them the old way:
     # read through the alias table (spec.aliases), its files left as they are.
     with spec.old_names_read() as mapped:
-        manifest = run_mod.report(out_dir)
+        manifest = driver.report(out_dir)
         kind = manifest.get("kind", "sweep" if (out_dir / "sweep.toml").is_file() else "study")
         if kind == "study":
             scenes = {name: _scene_of(name, manifest) for name in manifest.get("scenes", [])}
@@ -677,7 +688,7 @@ def _report(out_dir: pathlib.Path, seed: int | None = None) -> None:
             made = ("table3.md", "table2.md", "detection.md", "suite_table.md")
             tables = ", ".join(n for n in made if (out_dir / n).is_file())
         else:
-            drawn = _draw_figures("sweep", out_dir, run_mod.sweep_spec_of(out_dir, manifest), {})
+            drawn = _draw_figures("sweep", out_dir, driver.sweep_spec_of(out_dir, manifest), {})
             tables = "points.csv, summary.md"
     if mapped:
         names = ", ".join(f"{old} as {new}" for old, new in mapped)

@@ -367,7 +367,7 @@ def _bound(ctx: trial.TrialContext, scenes: Scene, items: Sequence[BatchItem]) -
 
 def compile_lowered(lowered: Any, chunk: int) -> Compiled:
     """XLA's compile of a ``lower_trials`` result. It releases the GIL, so compiles of
-    several contexts from threads overlap (``study.run_study``); tracing does not."""
+    several contexts from threads overlap (``study.driver.run_study``); tracing does not."""
     t0 = time.perf_counter()
     if isinstance(lowered, SlotsLowered):
         return compile_slots(lowered, chunk)

@@ -69,7 +69,7 @@ def test_import_is_cheap_and_modules_resolve():
         "from jax._src import xla_bridge\n"
         "assert not xla_bridge.backends_are_initialized(), 'import started a backend'\n"
         "import sys\n"
-        "assert 'gsnbv_jax.study.run' not in sys.modules and 'mujoco' not in sys.modules\n"
+        "assert 'gsnbv_jax.study.driver' not in sys.modules and 'mujoco' not in sys.modules\n"
         "for name, target in gj.PUBLIC.items():\n"
         "    module, _, attr = target.partition(':')\n"
         "    value = getattr(gj, name)\n"

@@ -2,7 +2,7 @@
 
 Their map boxes may lie anywhere (each is mapped at its own place, ``trial.bind_scenes``);
 scenes of one compiled batch share the grid's voxel counts and the arm base, which the
-runner checks and ``study.run`` groups by (``trial.frame_key``)."""
+runner checks and ``study.driver`` groups by (``trial.frame_key``)."""
 
 from __future__ import annotations
 

@@ -6,10 +6,10 @@ families, scene statistics, the ring oracle); a study reads them, never the reve
 
 from gsnbv_jax.study import (
     compile_cache,
+    driver,
     folder,
     metrics,
     records,
-    run,
     single,
     spec,
     tables,
@@ -18,10 +18,10 @@ from gsnbv_jax.study import (
 
 __all__ = [
     "compile_cache",
+    "driver",
     "folder",
     "metrics",
     "records",
-    "run",
     "single",
     "spec",
     "tables",

@@ -54,7 +54,7 @@ VIEW_FIELDS = (
 
 _NUMBER = Cell("float", empty=True)  # "" is NaN: not measured
 # Every column a trials, views or parts file may have, with its cell type: DESIGN.md's
-# schema, the columns beyond it, study.run's result, suite and part columns.
+# schema, the columns beyond it, study.driver's result, suite and part columns.
 COLUMNS = {
     **dict.fromkeys(("item", "point", "seed", "view", "iterations"), Cell("int")),
     **dict.fromkeys(("planner", "scene"), Cell("name")),
@@ -106,7 +106,7 @@ TRIALS = Table(
     required=TRIAL_FIELDS[:9],  # DESIGN.md's first schema
     optional=TRIAL_DEFAULTS,
 )
-# A sweep's trials.csv (its columns are study.run.part_fields): a column not named in
+# A sweep's trials.csv (its columns are study.driver.part_fields): a column not named in
 # COLUMNS is a swept value, which is never empty.
 SWEEP_TRIALS = Table(
     "a sweep's trials.csv",

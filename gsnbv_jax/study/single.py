@@ -14,7 +14,7 @@ A run folder holds:
   peduncle mask P, M_open, contour C, ring R and the view's obstacle pair, re-sensed
   with the trial's own keys at the logged pose.
 
-``read_run`` reads a folder back; ``viz.run`` draws from it alone.
+``read_run`` reads a folder back; ``viz.trial_figures`` draws from it alone.
 """
 
 from __future__ import annotations

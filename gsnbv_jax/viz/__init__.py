@@ -1,5 +1,14 @@
-"""Figures, drawn from a run folder"s files only."""
+"""Figures, drawn from a run folder's files only."""
 
-from gsnbv_jax.viz import figures, notebook, rgb, run, scene, style, sweep, topdown
+from gsnbv_jax.viz import figures, notebook, rgb, scene, style, sweep, topdown, trial_figures
 
-__all__ = ["figures", "notebook", "rgb", "run", "scene", "style", "sweep", "topdown"]
+__all__ = [
+    "figures",
+    "notebook",
+    "rgb",
+    "scene",
+    "style",
+    "sweep",
+    "topdown",
+    "trial_figures",
+]

@@ -28,9 +28,9 @@ from gsnbv_jax import geometry
 from gsnbv_jax.files import output
 from gsnbv_jax.sim.arm.model import ARM_XML, N_JOINTS
 from gsnbv_jax.study import single
-from gsnbv_jax.viz.run import obstacles_seen, view_image
 from gsnbv_jax.viz.style import planner_title, pyplot
 from gsnbv_jax.viz.topdown import top_down
+from gsnbv_jax.viz.trial_figures import obstacles_seen, view_image
 
 GIF_FILE = "replay.gif"
 PATH_FILE = "path.xml"

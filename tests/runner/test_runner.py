@@ -254,15 +254,15 @@ def test_keys_are_drawn_per_scene_and_seed(paper_scenes):
 def test_memory_budget_comes_from_the_measured_figure():
     """The paper preset is budgeted MEMORY_MARGIN x the measured bytes a trial; another
     preset is scaled by the work-size model; the manifest says both and the run's peak."""
-    from gsnbv_jax.study import run as run_mod
+    from gsnbv_jax.study import driver
 
     paper, quick = catalog.preset("paper").static, catalog.preset("quick").static
     measured = runner.MEASURED_BYTES_PER_TRIAL * runner.MEMORY_MARGIN
     assert runner.bytes_per_trial(paper) == pytest.approx(measured)
     assert runner.bytes_per_trial(quick) < runner.bytes_per_trial(paper) / 4
-    memory = run_mod.memory_of(paper, {"g": {"chunk_size": 96}}, [{"device_peak_bytes": [9.6e9]}])
+    memory = driver.memory_of(paper, {"g": {"chunk_size": 96}}, [{"device_peak_bytes": [9.6e9]}])
     assert memory["peak_bytes_per_trial"] == pytest.approx(1e8)
-    assert run_mod.memory_of(paper, {}, [])["peak_bytes_per_trial"] is None
+    assert driver.memory_of(paper, {}, [])["peak_bytes_per_trial"] is None
     sessions = [{"git_commit": "abc"}, {"git_commit": "def"}, {}]
-    assert run_mod.run_commit(sessions) == {"git_commit": "abc"}
-    assert run_mod.run_commit([{}]) == {}
+    assert driver.run_commit(sessions) == {"git_commit": "abc"}
+    assert driver.run_commit([{}]) == {}

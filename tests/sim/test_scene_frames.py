@@ -24,7 +24,7 @@ from gsnbv_jax.mapping import march, traversal, voxel_map
 from gsnbv_jax.planners import catalog
 from gsnbv_jax.sim import scene as scene_mod
 from gsnbv_jax.sim.stack import stacked_scenes
-from gsnbv_jax.study import run as study_run
+from gsnbv_jax.study import driver
 from gsnbv_jax.study import spec as study_spec
 from gsnbv_jax.types import AVOCADO, BACKGROUND, Pose
 
@@ -120,14 +120,14 @@ def test_scenes_are_grouped_by_voxel_counts_and_arm_base(moved, tmp_path):
         moved[1], scene=dataclasses.replace(moved[1].scene, arm_base=jnp.asarray([0.0, 0.1, 0.0]))
     )
     order = [moved[0], paper, moved[1], wide, moved[2], based]
-    scenes = [study_run.RunScene(s, None, None) for s in order]
-    groups = study_run.frame_groups(cfg.static, scenes)
+    scenes = [driver.RunScene(s, None, None) for s in order]
+    groups = driver.frame_groups(cfg.static, scenes)
     assert [ids for _, ids in groups] == [[0, 2, 4], [1], [3], [5]]
     assert [f["grid"] for f, _ in groups] == [[71, 76, 141], [70, 76, 141], [80, 76, 141]] + [
         [71, 76, 141]
     ]
     assert groups[3][0]["arm_base"] == [0.0, pytest.approx(0.1), 0.0]
-    labels = [study_run.frame_label(f, [g for g, _ in groups]) for f, _ in groups]
+    labels = [driver.frame_label(f, [g for g, _ in groups]) for f, _ in groups]
     assert len(set(labels)) == 4 and labels[0].startswith("grid 71x76x141 base (")
 
 
@@ -234,15 +234,15 @@ def test_a_run_groups_its_scenes_by_shape_and_names_the_groups(tmp_path):
     files.append(write_scene(folder, "c", *MOVES[1]))
     scenes_spec = study_spec.SceneSpec(files=tuple(str(f) for f in files))
     spec, _ = study_spec.study_spec(("gsnbv",), scenes_spec, 2, "quick")
-    scenes = study_run.load_scenes(spec, tmp_path / "out", print)
-    items = study_run.items_of(spec, len(scenes))
-    groups = study_run.make_groups(spec, scenes, items)
+    scenes = driver.load_scenes(spec, tmp_path / "out", print)
+    items = driver.items_of(spec, len(scenes))
+    groups = driver.make_groups(spec, scenes, items)
     assert [g.label for g in groups] == ["gsnbv [grid 71x76x141]", "gsnbv [grid 80x76x141]"]
     assert [g.scene_ids for g in groups] == [[0, 2], [1]]
     assert [sorted({b.scene for b in g.batch}) for g in groups] == [[0, 2], [1]]
     assert sum(len(g.batch) for g in groups) == len(items) == 6
     assert [g.ctx.plan.grid.dims for g in groups] == [(71, 76, 141), (80, 76, 141)]
-    assert [(g["grid"], g["scenes"]) for g in study_run.scene_groups_of(spec, scenes)] == [
+    assert [(g["grid"], g["scenes"]) for g in driver.scene_groups_of(spec, scenes)] == [
         ([71, 76, 141], ["a", "c"]),
         ([80, 76, 141], ["b"]),
     ]

@@ -20,14 +20,13 @@ import pytest
 from gsnbv_jax import cli, trial
 from gsnbv_jax.curation import scene_stats
 from gsnbv_jax.planners import catalog
-from gsnbv_jax.study import compile_cache, estimate, timing, workers
-from gsnbv_jax.study import run as run_mod
+from gsnbv_jax.study import compile_cache, driver, estimate, timing, workers
 from gsnbv_jax.study import spec as spec_mod
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
-class Recorder(run_mod.Status):
+class Recorder(driver.Status):
     def __init__(self):
         self.events = []
 
@@ -66,8 +65,8 @@ def test_a_run_says_compiling_then_counts_trials_then_times_the_stages(monkeypat
     study, _ = spec_mod.study_spec(
         ["gsnbv", "gnbv"], spec_mod.SceneSpec(groups=(1,)), 1, "quick", True
     )
-    scenes = run_mod.load_scenes(study, tmp_path, print)
-    todo = run_mod.items_of(study, len(scenes))
+    scenes = driver.load_scenes(study, tmp_path, print)
+    todo = driver.items_of(study, len(scenes))
     rec = Recorder()
 
     def run_group(spec, scenes_, stacked, group, *args):
@@ -82,11 +81,11 @@ def test_a_run_says_compiling_then_counts_trials_then_times_the_stages(monkeypat
 
         return job
 
-    monkeypatch.setattr(run_mod, "_trial_job", trial_job)
-    monkeypatch.setattr(run_mod, "_run_group", run_group)
-    monkeypatch.setattr(run_mod, "_finish_session", lambda *a: None)
+    monkeypatch.setattr(driver, "_trial_job", trial_job)
+    monkeypatch.setattr(driver, "_run_group", run_group)
+    monkeypatch.setattr(driver, "_finish_session", lambda *a: None)
     monkeypatch.setattr(timing, "StageSet", lambda p, s: FakeStages(p, s, rec.events))
-    run_mod._run_todo(study, scenes, todo, tmp_path, 0, True, len(todo), rec, rec)
+    driver._run_todo(study, scenes, todo, tmp_path, 0, True, len(todo), rec, rec)
     kinds = [e[0] for e in rec.events]
     assert kinds[0] == "compiling" and "gsnbv, gnbv for 2 trials" in rec.events[0][1]
     first_trial = kinds.index("trials")
@@ -101,12 +100,12 @@ def test_a_run_says_compiling_then_counts_trials_then_times_the_stages(monkeypat
 SLOW_COMPILE = """
 import sys, time
 from gsnbv_jax import cli
-from gsnbv_jax.study import run as run_mod
+from gsnbv_jax.study import driver
 
 def slow(group, scenes, chunk, traced=None):
     return lambda: time.sleep(600)  # a compile that never ends in time, the GIL released
 
-run_mod._trial_job = slow
+driver._trial_job = slow
 cli.main(sys.argv[1:])
 """
 
@@ -171,11 +170,11 @@ def test_a_groups_streams_add_up_to_one_record():
     a = {"compile_s": 9.0, "run_s": 5.0, "chunks": 3, "chunk_size": 1, "trials": 3,
          "busy_slot_steps": 6, "offered_slot_steps": 8, "occupancy": 0.75}  # fmt: skip
     b = {**a, "run_s": 4.0, "chunks": 2, "trials": 2, "busy_slot_steps": 4}
-    merged = run_mod._merged([a, b], run_s=5.5)
+    merged = driver._merged([a, b], run_s=5.5)
     assert merged["trials"] == 5 and merged["chunks"] == 5 and merged["chunk_size"] == 1
     assert merged["run_s"] == 5.5 and merged["compile_s"] == 9.0
     assert merged["occupancy"] == 10 / 16
-    assert 1 <= run_mod.trial_streams() <= 4
+    assert 1 <= driver.trial_streams() <= 4
 
 
 @pytest.mark.parametrize(
@@ -190,8 +189,8 @@ def test_a_groups_streams_add_up_to_one_record():
 )
 def test_the_manifest_says_cold_or_warm_in_a_word(stats, word):
     assert compile_cache.state_of(stats) == word
-    assert run_mod.cache_state({"compile_cache": stats}) == word  # an older session
-    assert run_mod.cache_state({"compile_cache_state": "warm", "compile_cache": stats}) == "warm"
+    assert driver.cache_state({"compile_cache": stats}) == word  # an older session
+    assert driver.cache_state({"compile_cache_state": "warm", "compile_cache": stats}) == "warm"
 
 
 def test_the_oracle_estimate_comes_from_the_last_oracle_here(monkeypatch, tmp_path):

@@ -17,8 +17,7 @@ import pytest
 from gsnbv_jax import cli
 from gsnbv_jax.curation import parse, suite
 from gsnbv_jax.files import loader
-from gsnbv_jax.study import estimate, folder, records
-from gsnbv_jax.study import run as run_mod
+from gsnbv_jax.study import driver, estimate, folder, records
 from gsnbv_jax.study import spec as spec_mod
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -52,13 +51,13 @@ def test_every_written_column_has_a_cell_type():
     written = {
         *records.TRIAL_FIELDS,
         *records.VIEW_FIELDS,
-        *run_mod.RESULT_FIELDS,
-        *run_mod.SUITE_FIELDS,
+        *driver.RESULT_FIELDS,
+        *driver.SUITE_FIELDS,
         "item",
         "point",
     }
     assert written <= set(records.COLUMNS)
-    swept = set(run_mod.part_fields(sweep)) - set(records.COLUMNS)
+    swept = set(driver.part_fields(sweep)) - set(records.COLUMNS)
     assert swept == {"gsnbv.ring_radius"}  # a sweep's swept value: SWEEP_TRIALS.other
     for name in records.TRIAL_DEFAULTS:  # each default names a known column
         assert name in records.COLUMNS
@@ -68,7 +67,7 @@ def test_every_written_column_has_a_cell_type():
 
 STUDY_HEADER = ",".join(records.TRIAL_FIELDS)
 STUDY_ROW = "gsnbv,paper_group1,0,true,2,0.01,3,0.95,,true,0.95,1,detected,0.5,1,0.02"
-SWEEP_HEADER = "item,point,planner,scene,seed,gsnbv.ring_radius," + ",".join(run_mod.RESULT_FIELDS)
+SWEEP_HEADER = "item,point,planner,scene,seed,gsnbv.ring_radius," + ",".join(driver.RESULT_FIELDS)
 SWEEP_ROW = (
     "0,0,gsnbv,paper_group1,0,0.2,true,true,2,0.01,3,0.5,0.95,0.95,,0.95,1,detected,0.5,1,0.02,,,"
 )
@@ -335,7 +334,7 @@ BENCH += ["--no-stages", "--no-figures"]
 
 
 def _good_rows(spec, scenes, todo):
-    fields = run_mod.part_fields(spec)
+    fields = driver.part_fields(spec)
     trials, views = [], []
     for it in todo:
         name = scenes[it.scene].loaded.name
@@ -354,7 +353,7 @@ def _stub_run(interrupt: bool = False):
     time; ``interrupt``: then a Ctrl-C, before trials.csv is made (the parts stay)."""
 
     def run_todo(spec, scenes, todo, out_dir, *args):
-        fields, view_fields = run_mod.part_fields(spec), ("item", *records.VIEW_FIELDS)
+        fields, view_fields = driver.part_fields(spec), ("item", *records.VIEW_FIELDS)
         for start in range(0, len(todo), 2):
             trials, views = _good_rows(spec, scenes, todo[start : start + 2])
             folder.write_part(out_dir, 0, trials, fields, views, view_fields)
@@ -367,7 +366,7 @@ def _stub_run(interrupt: bool = False):
 def _interrupted_bench(tmp_path, monkeypatch, capsys) -> pathlib.Path:
     """A bench folder with two finished chunks (items 0-1 and 2) and no trials.csv."""
     out = tmp_path / "bench"
-    monkeypatch.setattr(run_mod, "_run_todo", _stub_run(interrupt=True))
+    monkeypatch.setattr(driver, "_run_todo", _stub_run(interrupt=True))
     code, _, _ = _cli([*BENCH, "--out", str(out)], capsys)
     assert code == 130 and not (out / "trials.csv").exists()
     assert len(list((out / folder.PARTS).glob("*.views.csv"))) == 2
@@ -400,7 +399,7 @@ DAMAGES = ["maybe", "abc", "no views", "not UTF-8", "another run's item"]
 def test_a_damaged_chunk_is_dropped_with_a_notice_and_rerun(how, tmp_path, monkeypatch, capsys):
     out = _interrupted_bench(tmp_path, monkeypatch, capsys)
     damaged = _damage(out, how)
-    monkeypatch.setattr(run_mod, "_run_todo", _stub_run())
+    monkeypatch.setattr(driver, "_run_todo", _stub_run())
     cli.main([*BENCH, "--out", str(out)])  # returns: no SystemExit
     printed, err = capsys.readouterr()
     notices = [line for line in printed.splitlines() if line.startswith("notice:")]
@@ -418,10 +417,10 @@ def test_a_damaged_chunk_is_one_line_where_it_cannot_be_rerun(how, tmp_path, mon
     out = _interrupted_bench(tmp_path, monkeypatch, capsys)
     damaged = _damage(out, how)
     spec, _ = spec_mod.study_spec(("gsnbv",), spec_mod.SceneSpec(groups=(1,)), 3, "quick")
-    scenes = run_mod.load_scenes(spec, out, print)
-    items = run_mod.items_of(spec, len(scenes))
+    scenes = driver.load_scenes(spec, out, print)
+    items = driver.items_of(spec, len(scenes))
     with pytest.raises(loader.ResultsFileError) as err:  # assemble's read, after a run
-        run_mod.read_parts(spec, out, items, scenes)
+        driver.read_parts(spec, out, items, scenes)
     _one_line(err.value, damaged, "delete parts/g000-0000000.csv", "run the same command")
     assert not (out / "trials.csv").exists()
 
@@ -484,7 +483,7 @@ def test_every_committed_results_folder_reads_through_the_loader(where):
     folder.read_sessions(where)
     if (where / "sweep.toml").is_file():
         with spec_mod.old_names_read():
-            run_mod.sweep_spec_of(where, manifest)
+            driver.sweep_spec_of(where, manifest)
     if (where / "family" / parse.FAMILY_FILE).is_file():
         parse.read_family(where / "family")
 

@@ -13,8 +13,7 @@ import time
 import numpy as np
 import pytest
 
-from gsnbv_jax.study import estimate, folder, metrics, records, tables
-from gsnbv_jax.study import run as run_mod
+from gsnbv_jax.study import driver, estimate, folder, metrics, records, tables
 from gsnbv_jax.study import spec as sweep_spec
 from gsnbv_jax.study.spec import SweepFileError
 from gsnbv_jax.viz import sweep as sweep_figures
@@ -178,7 +177,7 @@ def _run(spec, text, out, **kw):
     before = jax.config.jax_log_compiles
     jax.config.update("jax_log_compiles", True)
     try:
-        outcome = run_mod.run(spec, text, out, "test", log=lambda s: None, **kw)
+        outcome = driver.run(spec, text, out, "test", log=lambda s: None, **kw)
     finally:
         jax.config.update("jax_log_compiles", before)
         logger.removeHandler(handler)
