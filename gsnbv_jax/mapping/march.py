@@ -7,7 +7,9 @@ through them. Its derivative w.r.t. the camera position is computed in the same
 single march (forward mode: the position is 3 numbers), with O(rays) state and no
 reverse pass through a cumprod: on the 2-core CPU value + grad measured 3-4x the
 value, against 6-8x for plain reverse-mode autodiff of the cumprod form
-(benchmarks/bench_visibility.py).
+(benchmarks/bench_visibility.py). ``backend.use_pallas`` (``static.kernels``) swaps the
+scan for ``march_kernel``'s one launch (a thread a ray, the same math): Pallas on a GPU,
+this XLA scan elsewhere.
 """
 
 from __future__ import annotations
@@ -20,7 +22,9 @@ import jax.numpy as jnp
 from jaxtyping import Array, Float
 
 from gsnbv_jax import camera, geometry
+from gsnbv_jax.backend import use_pallas
 from gsnbv_jax.config import Params, StaticConfig
+from gsnbv_jax.mapping import march_kernel
 from gsnbv_jax.mapping import voxel_map as vm
 from gsnbv_jax.mapping.traversal import Grid
 
@@ -139,12 +143,26 @@ def _march(
     return mean, (jnp.sum(d_gain, axis=0) / count if with_gradient else None)
 
 
+def _march_by(kernel: bool, fields, origin, voxel_size, position, rays_world, depths, beta,
+              threshold, with_gradient: bool):  # fmt: skip
+    """``_march`` (the XLA scan) or, with ``kernel``, ``march_kernel``'s per-ray sums
+    reduced the same way."""
+    args = (origin, voxel_size, position, rays_world, depths, beta, threshold, with_gradient)
+    if not kernel:
+        return _march(fields, *args)
+    gain, d_gain = march_kernel.march_rays(fields.values, *args)
+    count = rays_world.shape[0] * depths.shape[0]
+    return jnp.sum(gain) / count, (jnp.sum(d_gain, axis=0) / count if with_gradient else None)
+
+
 # The grid's place (origin) is an argument, not part of the static one: it is a
-# scene's data under jit (traversal.PlacedGrid), and only the voxel size is static.
-@functools.partial(jax.custom_jvp, nondiff_argnums=(0,))
-def _march_loss(voxel_size, origin, fields, position, rays_world, depths, beta, threshold):
-    mean, _ = _march(fields, origin, voxel_size, position, rays_world, depths, beta, threshold,
-                     False)  # fmt: skip
+# scene's data under jit (traversal.PlacedGrid), and only the voxel size (and the
+# march's implementation, ``kernel``) is static.
+@functools.partial(jax.custom_jvp, nondiff_argnums=(0, 1))
+def _march_loss(voxel_size, kernel, origin, fields, position, rays_world, depths, beta,
+                threshold):  # fmt: skip
+    mean, _ = _march_by(kernel, fields, origin, voxel_size, position, rays_world, depths, beta,
+                        threshold, False)  # fmt: skip
     return -jnp.log(mean + _LOSS_EPS)
 
 
@@ -156,7 +174,7 @@ def _is_symbolic_zero(tangent) -> bool:
     )
 
 
-def _march_loss_jvp(voxel_size, primals, tangents):
+def _march_loss_jvp(voxel_size, kernel, primals, tangents):
     origin, fields, position, rays_world, depths, beta, threshold = primals
     names = ("grid origin", "fields", "rays", "depths", "beta", "threshold")
     for name, t in zip(names, (*tangents[:2], *tangents[3:]), strict=True):
@@ -164,8 +182,8 @@ def _march_loss_jvp(voxel_size, primals, tangents):
             raise NotImplementedError(
                 f"march_loss is differentiable w.r.t. the camera position only, not {name}"
             )
-    mean, d_mean = _march(fields, origin, voxel_size, position, rays_world, depths, beta,
-                          threshold, True)  # fmt: skip
+    mean, d_mean = _march_by(kernel, fields, origin, voxel_size, position, rays_world, depths,
+                             beta, threshold, True)  # fmt: skip
     loss = -jnp.log(mean + _LOSS_EPS)
     d_loss = -d_mean / (mean + _LOSS_EPS)
     t_pos = tangents[2]
@@ -194,9 +212,11 @@ def march_loss_from_rays(
     beta: Float[Array, ""],
     opacity_threshold: Float[Array, ""],
     samples_per_ray: int,
+    kernel: bool = False,
 ) -> Float[Array, ""]:
     """The march's loss for given camera-frame rays (unit z) and R_world_cam, held
-    constant: ``samples_per_ray`` samples uniform in z-depth from near to far."""
+    constant: ``samples_per_ray`` samples uniform in z-depth from near to far.
+    ``kernel``: march in ``march_kernel`` (Pallas) rather than the XLA scan."""
     s = samples_per_ray
     depths = params.near + (params.far - params.near) * (
         jnp.arange(s, dtype=jnp.float32) / max(s - 1, 1)
@@ -204,8 +224,9 @@ def march_loss_from_rays(
     rays_world = rays_cam @ jax.lax.stop_gradient(rotation).T
     origin = jnp.asarray(grid.origin, jnp.result_type(position, rays_world, jnp.float32))
     return _march_loss(
-        grid.voxel_size, origin, fields, position, rays_world, depths, beta, opacity_threshold
-    )
+        grid.voxel_size, kernel, origin, fields, position, rays_world, depths, beta,
+        opacity_threshold,
+    )  # fmt: skip
 
 
 def march_loss(
@@ -227,11 +248,12 @@ def march_loss(
     ray, sampled ``samples_per_ray`` times uniformly in z-depth from near to far; ``beta``
     and ``opacity_threshold`` shape the opacity sigmoid. The caller (a planner) owns the
     four. Differentiable w.r.t. ``position`` only (other tangents raise):
-    ``jax.value_and_grad`` runs one march that carries d/dp along.
+    ``jax.value_and_grad`` runs one march that carries d/dp along; ``static.kernels``
+    picks the XLA scan or the Pallas kernel (``backend.use_pallas``).
     """
     pose = geometry.look_at(position, jax.lax.stop_gradient(target))
     rays_cam = strided_rays(static, params, ray_stride)
     return march_loss_from_rays(
         fields, grid, position, pose.rotation, rays_cam, params, beta, opacity_threshold,
-        samples_per_ray,
+        samples_per_ray, kernel=use_pallas(static),
     )  # fmt: skip

@@ -1,0 +1,179 @@
+"""The ray-marched gain as one GPU kernel (Pallas, Triton): each thread marches one ray.
+
+Under XLA (``march._march``) the march is a ``lax.scan`` over the samples, and on a GPU
+every sample is a few kernel launches with the rays' state (transmittance, gain and
+their position derivatives) through memory: one gradient step at 640² was ~780
+launches (results/perf-gpu/profile.json). Here a program takes ``BLOCK`` rays and
+marches all their samples in registers, with the same forward-mode derivative w.r.t.
+the camera position as the scan (``march._march``'s docstring: d log T_k / dp rides
+along), and writes per ray the gain sum_k T_k H(p_s(x_k)) and its three derivatives.
+The mean over rays and samples, the log and its gradient are left to the caller.
+
+A block stops marching once every ray in it has zero transmittance (with the default
+hard opacity step, at the first surface): each later sample would add exactly
+``0 * finite`` to every sum, so the early stop changes no result. The trilinear lookup
+gathers from the flattened packed field (``march.MarchFields``, p_o and p_s
+interleaved) with computed indices; clipped corners read the zero padding, so no
+gather leaves the array. ``interpret=True`` runs the kernel on the CPU for the tests.
+"""
+
+from __future__ import annotations
+
+import jax
+import jax.numpy as jnp
+from jax.experimental import pallas as pl
+from jaxtyping import Array, Float
+
+from gsnbv_jax.backend import interpret_default
+
+BLOCK = 128  # rays per program: one per thread of 4 warps
+ENTROPY_EPS = 1e-7  # log2 arguments floor, as march._ENTROPY_EPS
+
+_CORNERS = tuple((a, b, c) for a in (0, 1) for b in (0, 1) for c in (0, 1))
+
+
+def _any(mask) -> Array:
+    # Triton lowers no reduce_or: count instead.
+    return jnp.max(mask.astype(jnp.int32)) > 0
+
+
+def _lerp3(corner, frac, voxel_size: float, with_gradient: bool):
+    """Trilinear value of one channel from its 8 corners ({(a, b, c): (BLOCK,)}) and, if
+    asked, its gradient per metre: ``march._trilinear``'s lerps in its order."""
+    fx, fy, fz = frac
+    c0 = {(a, b): corner[a, b, 0] for a in (0, 1) for b in (0, 1)}
+    c1 = {(a, b): corner[a, b, 1] for a in (0, 1) for b in (0, 1)}
+    cz = {ab: c0[ab] + fz * (c1[ab] - c0[ab]) for ab in c0}
+    cy = {a: cz[a, 0] + fy * (cz[a, 1] - cz[a, 0]) for a in (0, 1)}
+    value = cy[0] + fx * (cy[1] - cy[0])
+    if not with_gradient:
+        return value, None
+    dz_ab = {ab: c1[ab] - c0[ab] for ab in c0}
+    dz_a = {a: dz_ab[a, 0] + fy * (dz_ab[a, 1] - dz_ab[a, 0]) for a in (0, 1)}
+    dy_a = {a: cz[a, 1] - cz[a, 0] for a in (0, 1)}
+    grad = (
+        cy[1] - cy[0],
+        dy_a[0] + fx * (dy_a[1] - dy_a[0]),
+        dz_a[0] + fx * (dz_a[1] - dz_a[0]),
+    )
+    return value, tuple(g / voxel_size for g in grad)
+
+
+def _trilinear(field, dims, origin, voxel_size: float, x, with_gradient: bool):
+    """(p_o, p_s) at a block of points (3-tuples of (BLOCK,)) and their gradients.
+
+    The continuous index is clipped to [-1, dim] before the float -> int conversion
+    (a far point's index would not fit an int32): both corners then land in the
+    padding, as without the clip, so values and gradients are unchanged.
+    """
+    lo, hi, frac = [], [], []
+    for k in range(3):
+        u = (x[k] - origin[k]) / voxel_size + 0.5
+        u = jnp.clip(u, -1.0, float(dims[k]))
+        base = jnp.floor(u)
+        frac.append(u - base)
+        base = base.astype(jnp.int32)
+        lo.append(jnp.clip(base, 0, dims[k] - 1))
+        hi.append(jnp.clip(base + 1, 0, dims[k] - 1))
+    corners = ({}, {})
+    for a, b, c in _CORNERS:
+        ix, iy, iz = (lo[0], hi[0])[a], (lo[1], hi[1])[b], (lo[2], hi[2])[c]
+        index = 2 * ((ix * dims[1] + iy) * dims[2] + iz)
+        corners[0][a, b, c] = field[index]  # p_o and p_s interleaved: one cache line
+        corners[1][a, b, c] = field[index + 1]
+    occ = _lerp3(corners[0], frac, voxel_size, with_gradient)
+    sem = _lerp3(corners[1], frac, voxel_size, with_gradient)
+    return (occ[0], sem[0]), (occ[1], sem[1])
+
+
+def _sample(carry, value, grad, beta, threshold, with_gradient: bool):
+    """One sample's contribution (``march._march``'s step, on 3-tuples of rays)."""
+    transmittance, gain, d_log_t, d_gain = carry
+    keep = 1.0 / (1.0 + jnp.exp(beta * (value[0] - threshold)))  # 1 - alpha
+    p_s = jnp.clip(value[1], 0.0, 1.0)
+    log_p = jnp.log2(jnp.maximum(p_s, ENTROPY_EPS))
+    log_q = jnp.log2(jnp.maximum(1.0 - p_s, ENTROPY_EPS))
+    entropy = -(p_s * log_p + (1.0 - p_s) * log_q)
+    gain = gain + transmittance * entropy
+    if with_gradient:
+        slope = log_q - log_p
+        d_gain = tuple(
+            dg + transmittance * (entropy * dl + slope * gs)
+            for dg, dl, gs in zip(d_gain, d_log_t, grad[1], strict=True)
+        )
+        fall = beta * (1.0 - keep)
+        d_log_t = tuple(dl - fall * go for dl, go in zip(d_log_t, grad[0], strict=True))
+    return transmittance * keep, gain, d_log_t, d_gain
+
+
+def _kernel(dims, voxel_size: float, n_samples: int, with_gradient: bool):
+    def kernel(field, org, pos, dep, sig, dx, dy, dz, *outs):
+        rows = pl.ds(pl.program_id(0) * BLOCK, BLOCK)
+        direction = (dx[rows], dy[rows], dz[rows])
+        origin = (org[0], org[1], org[2])
+        position = (pos[0], pos[1], pos[2])
+        beta, threshold = sig[0], sig[1]
+
+        def more(state):
+            k, (transmittance, *_) = state
+            return (k < n_samples) & _any(transmittance > 0.0)
+
+        def step(state):
+            k, carry = state
+            depth = dep[k]
+            x = tuple(position[i] + direction[i] * depth for i in range(3))
+            value, grad = _trilinear(field, dims, origin, voxel_size, x, with_gradient)
+            return k + 1, _sample(carry, value, grad, beta, threshold, with_gradient)
+
+        ones = jnp.ones((BLOCK,), jnp.float32)
+        zeros = jnp.zeros((BLOCK,), jnp.float32)
+        d0 = (zeros, zeros, zeros) if with_gradient else ()
+        init = (jnp.int32(0), (ones, zeros, d0, d0))
+        _, (_, gain, _, d_gain) = jax.lax.while_loop(more, step, init)
+        outs[0][rows] = gain
+        for out, d in zip(outs[1:], d_gain, strict=True):
+            out[rows] = d
+
+    return kernel
+
+
+def march_rays(
+    values: Float[Array, "X2 Y2 Z2 2"],
+    origin: Float[Array, " 3"],
+    voxel_size: float,
+    position: Float[Array, " 3"],
+    rays_world: Float[Array, "R 3"],
+    depths: Float[Array, " S"],
+    beta: Float[Array, ""],
+    threshold: Float[Array, ""],
+    with_gradient: bool,
+    interpret: bool | None = None,
+) -> tuple[Float[Array, " R"], Float[Array, "R 3"] | None]:
+    """Per ray, sum_k T_k H(p_s(p + d z_k)) and (``with_gradient``) its gradient w.r.t.
+    the position p; ``values`` is ``march.MarchFields.values`` (padded, packed).
+
+    ``origin`` is the grid's (unpadded): padded index i has its centre at
+    origin + (i - 0.5) r, as in ``march.trilinear``.
+    ``interpret`` None: compiled on a GPU, interpreted elsewhere."""
+    n = rays_world.shape[0]
+    padded = n + (-n) % BLOCK
+    # Padding rays (direction 0) march in place; their sums are cut off below.
+    dirs = [jnp.pad(rays_world[:, k].astype(jnp.float32), (0, padded - n)) for k in range(3)]
+    dims = tuple(int(d) for d in values.shape[:3])
+    n_outs = 4 if with_gradient else 1
+    outs = pl.pallas_call(
+        _kernel(dims, float(voxel_size), int(depths.shape[0]), with_gradient),
+        grid=(padded // BLOCK,),
+        out_shape=tuple(jax.ShapeDtypeStruct((padded,), jnp.float32) for _ in range(n_outs)),
+        interpret=interpret_default(interpret),
+        name="march_rays",
+    )(
+        values.astype(jnp.float32).reshape(-1),
+        origin.astype(jnp.float32),
+        position.astype(jnp.float32),
+        depths.astype(jnp.float32),
+        jnp.stack([beta, threshold]).astype(jnp.float32),
+        *dirs,
+    )
+    gain = outs[0][:n]
+    return gain, (jnp.stack([d[:n] for d in outs[1:]], axis=1) if with_gradient else None)
