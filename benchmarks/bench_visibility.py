@@ -7,8 +7,12 @@ views (azimuth 45, 135, 0, 180 deg), integrated with the real perception chain:
 render -> label detector -> pixel semantics -> map update. Candidates are ring
 points (radius 0.21 m about the true fruit, azimuth 0-185 deg) looking at the fruit.
 Every figure is one jitted function, compile time apart, run time the median of
-``--repeats`` calls. The GNBV peer is the plain formulation (trilinear, cumprod,
-reverse-mode autodiff) in the same process, so the ratio is per device.
+``--repeats`` calls. GNBV's gain runs as ``fused`` (``march_loss`` under
+``kernels="xla"``: the forward-mode scan), ``kernel`` (``kernels="pallas"``: the
+march kernel, one launch; on a GPU only, and under ``--smoke`` interpreted) and the
+plain formulation ``naive`` (trilinear, cumprod, reverse-mode autodiff) in the same
+process, so the ratios are per device. A study's own GNBV step
+(``stage_times.gnbv.one_evaluation``) takes ``kernels="auto"``: the kernel on a GPU.
 
 ``--smoke``: tiny sizes for tests/test_benchmarks_smoke.py (12 mm voxels, candidate
 batches 1 and 4, GNBV at 80² only); its numbers mean nothing.
@@ -17,6 +21,7 @@ batches 1 and 4, GNBV at 80² only); its numbers mean nothing.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import pathlib
 import time
 
@@ -25,7 +30,7 @@ import jax.numpy as jnp
 import numpy as np
 from bench_perf import SMOKE_STATIC
 
-from gsnbv_jax import geometry
+from gsnbv_jax import backend, geometry
 from gsnbv_jax.files import output
 from gsnbv_jax.mapping import line_of_sight as vis
 from gsnbv_jax.mapping import march, walks
@@ -86,6 +91,16 @@ def naive_gnbv_loss(fields, grid, position, target, static, params, beta, thresh
     t = jnp.concatenate([jnp.ones_like(t[:, :1]), t[:, :-1]], axis=1)
     entropy = -(vm._xlog2x(p_s) + vm._xlog2x(1.0 - p_s))
     return -jnp.log(jnp.mean(t * entropy) + 1e-7)
+
+
+def gnbv_implementations(static, smoke: bool) -> dict:
+    """label -> (loss function, the static config it runs under)."""
+    scan = dataclasses.replace(static, kernels="xla")
+    out = {"fused": (march.march_loss, scan)}
+    if smoke or backend.on_gpu():
+        out["kernel"] = (march.march_loss, dataclasses.replace(static, kernels="pallas"))
+    out["naive"] = (naive_gnbv_loss, static)
+    return out
 
 
 def bench_profile(name, repeats, group, smoke=False):
@@ -166,11 +181,11 @@ def bench_profile(name, repeats, group, smoke=False):
             "samples_per_ray": SAMPLES_PER_RAY,
             "beta": float(params.gnbv.beta),
         }
-        for label, fn in (("fused", march.march_loss), ("naive", naive_gnbv_loss)):
+        for label, (fn, st) in gnbv_implementations(static, smoke).items():
 
-            def loss(p, f=fields, fn=fn, stride=stride):
+            def loss(p, f=fields, fn=fn, st=st, stride=stride):
                 sigmoid = (params.gnbv.beta, params.gnbv.opacity_threshold)
-                return fn(f, grid, p, target, static, params, *sigmoid, stride, SAMPLES_PER_RAY)
+                return fn(f, grid, p, target, st, params, *sigmoid, stride, SAMPLES_PER_RAY)
 
             value, grad = jax.jit(jax.value_and_grad(loss))(start)
             tv = timed(loss, start, repeats=repeats)

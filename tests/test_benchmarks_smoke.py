@@ -84,8 +84,17 @@ def test_bench_visibility(monkeypatch, tmp_path):
     assert [b["candidates"] for b in row["semantic_gain"]] == [1, 4]
     assert all(finite(b["gain_bits_mean"]) for b in row["semantic_gain"])
     (gnbv,) = row["gnbv"]
-    for label in ("fused", "naive"):
+    for label in ("fused", "kernel", "naive"):
         assert finite(gnbv[label]["loss"]) and len(gnbv[label]["grad"]) == 3
+
+
+def test_bench_march(monkeypatch, tmp_path):
+    out = tmp_path / "march.json"
+    run_script(monkeypatch, "bench_march.py", "--smoke", "--repeats", 1, "--out", out)
+    payload = read_json(out)
+    assert [r["kernels"] for r in payload["results"]] == ["xla", "pallas"]
+    assert all(finite(r["value_and_grad_s"]) and len(r["grad"]) == 3 for r in payload["results"])
+    assert payload["agreement"]["pallas"]["grad_rel_diff"] < 1e-4  # the same math
 
 
 def test_axis_sensitivity(monkeypatch, tmp_path):

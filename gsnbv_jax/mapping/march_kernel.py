@@ -10,8 +10,9 @@ along), and writes per ray the gain sum_k T_k H(p_s(x_k)) and its three derivati
 The mean over rays and samples, the log and its gradient are left to the caller.
 
 A block stops marching once every ray in it has zero transmittance (with the default
-hard opacity step, at the first surface): each later sample would add exactly
-``0 * finite`` to every sum, so the early stop changes no result. The trilinear lookup
+hard opacity step, at the first surface; checked every ``CHECK_EVERY`` samples): each
+later sample would add exactly ``0 * finite`` to every sum, so the early stop changes
+no result. The trilinear lookup
 gathers from the flattened packed field (``march.MarchFields``, p_o and p_s
 interleaved) with computed indices; clipped corners read the zero padding, so no
 gather leaves the array. ``interpret=True`` runs the kernel on the CPU for the tests.
@@ -19,14 +20,20 @@ gather leaves the array. ``interpret=True`` runs the kernel on the CPU for the t
 
 from __future__ import annotations
 
+import math
+
 import jax
 import jax.numpy as jnp
 from jax.experimental import pallas as pl
+from jax.experimental.pallas import triton as plgpu
 from jaxtyping import Array, Float
 
 from gsnbv_jax.backend import interpret_default
 
-BLOCK = 128  # rays per program: one per thread of 4 warps
+BLOCK = 128  # rays per program: one per thread (BLOCK // 32 warps)
+# Samples marched between checks for a block whose rays are all opaque: the check is a
+# reduction across the block's warps, the samples between it straight-line code.
+CHECK_EVERY = 8
 ENTROPY_EPS = 1e-7  # log2 arguments floor, as march._ENTROPY_EPS
 
 _CORNERS = tuple((a, b, c) for a in (0, 1) for b in (0, 1) for c in (0, 1))
@@ -106,30 +113,35 @@ def _sample(carry, value, grad, beta, threshold, with_gradient: bool):
     return transmittance * keep, gain, d_log_t, d_gain
 
 
-def _kernel(dims, voxel_size: float, n_samples: int, with_gradient: bool):
+def _kernel(dims, voxel_size: float, n_samples: int, with_gradient: bool, block: int, chunk: int):
+    """The program: ``block`` rays, their samples in chunks of ``chunk`` (a divisor of
+    ``n_samples``) until all are marched or every ray is opaque."""
+
     def kernel(field, org, pos, dep, sig, dx, dy, dz, *outs):
-        rows = pl.ds(pl.program_id(0) * BLOCK, BLOCK)
+        rows = pl.ds(pl.program_id(0) * block, block)
         direction = (dx[rows], dy[rows], dz[rows])
         origin = (org[0], org[1], org[2])
         position = (pos[0], pos[1], pos[2])
         beta, threshold = sig[0], sig[1]
 
         def more(state):
-            k, (transmittance, *_) = state
-            return (k < n_samples) & _any(transmittance > 0.0)
+            c, (transmittance, *_) = state
+            return (c < n_samples // chunk) & _any(transmittance > 0.0)
 
-        def step(state):
-            k, carry = state
-            depth = dep[k]
-            x = tuple(position[i] + direction[i] * depth for i in range(3))
-            value, grad = _trilinear(field, dims, origin, voxel_size, x, with_gradient)
-            return k + 1, _sample(carry, value, grad, beta, threshold, with_gradient)
+        def samples(state):
+            c, carry = state
+            for j in range(chunk):  # unrolled
+                depth = dep[c * chunk + j]
+                x = tuple(position[i] + direction[i] * depth for i in range(3))
+                value, grad = _trilinear(field, dims, origin, voxel_size, x, with_gradient)
+                carry = _sample(carry, value, grad, beta, threshold, with_gradient)
+            return c + 1, carry
 
-        ones = jnp.ones((BLOCK,), jnp.float32)
-        zeros = jnp.zeros((BLOCK,), jnp.float32)
+        ones = jnp.ones((block,), jnp.float32)
+        zeros = jnp.zeros((block,), jnp.float32)
         d0 = (zeros, zeros, zeros) if with_gradient else ()
         init = (jnp.int32(0), (ones, zeros, d0, d0))
-        _, (_, gain, _, d_gain) = jax.lax.while_loop(more, step, init)
+        _, (_, gain, _, d_gain) = jax.lax.while_loop(more, samples, init)
         outs[0][rows] = gain
         for out, d in zip(outs[1:], d_gain, strict=True):
             out[rows] = d
@@ -148,24 +160,32 @@ def march_rays(
     threshold: Float[Array, ""],
     with_gradient: bool,
     interpret: bool | None = None,
+    block: int = BLOCK,
+    check_every: int | None = None,
 ) -> tuple[Float[Array, " R"], Float[Array, "R 3"] | None]:
     """Per ray, sum_k T_k H(p_s(p + d z_k)) and (``with_gradient``) its gradient w.r.t.
     the position p; ``values`` is ``march.MarchFields.values`` (padded, packed).
 
     ``origin`` is the grid's (unpadded): padded index i has its centre at
     origin + (i - 0.5) r, as in ``march.trilinear``.
-    ``interpret`` None: compiled on a GPU, interpreted elsewhere."""
+    ``interpret`` None: compiled on a GPU, interpreted elsewhere. ``block`` (rays a
+    program, a multiple of 32) and ``check_every`` (None: ``CHECK_EVERY`` compiled, 1
+    interpreted, where an unrolled chunk only compiles longer) change the speed only."""
     n = rays_world.shape[0]
-    padded = n + (-n) % BLOCK
+    padded = n + (-n) % block
     # Padding rays (direction 0) march in place; their sums are cut off below.
     dirs = [jnp.pad(rays_world[:, k].astype(jnp.float32), (0, padded - n)) for k in range(3)]
     dims = tuple(int(d) for d in values.shape[:3])
     n_outs = 4 if with_gradient else 1
+    n_samples = int(depths.shape[0])
+    interpret = interpret_default(interpret)
+    chunk = math.gcd(n_samples, check_every or (1 if interpret else CHECK_EVERY))
     outs = pl.pallas_call(
-        _kernel(dims, float(voxel_size), int(depths.shape[0]), with_gradient),
-        grid=(padded // BLOCK,),
+        _kernel(dims, float(voxel_size), n_samples, with_gradient, block, chunk),
+        grid=(padded // block,),
         out_shape=tuple(jax.ShapeDtypeStruct((padded,), jnp.float32) for _ in range(n_outs)),
-        interpret=interpret_default(interpret),
+        interpret=interpret,
+        compiler_params=plgpu.CompilerParams(num_warps=max(1, block // 32)),
         name="march_rays",
     )(
         values.astype(jnp.float32).reshape(-1),

@@ -11,6 +11,7 @@ and against differences of the kernel's own value.
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 import jax
 import jax.numpy as jnp
@@ -52,14 +53,16 @@ def _rays_and_rotation(params):
     return march.strided_rays(GNBV_STATIC, params, STRIDE), rotation
 
 
-def _loss(fields, params, rays, rotation, kernel):
-    def loss(p):
-        return march.march_loss_from_rays(
-            fields, GNBV_GRID, p, rotation, rays, params, params.gnbv.beta,
-            params.gnbv.opacity_threshold, SAMPLES_PER_RAY, kernel=kernel,
-        )  # fmt: skip
+def _loss(fields, params, rays, rotation, position, kernel):
+    return march.march_loss_from_rays(
+        fields, GNBV_GRID, position, rotation, rays, params, params.gnbv.beta,
+        params.gnbv.opacity_threshold, SAMPLES_PER_RAY, kernel=kernel,
+    )  # fmt: skip
 
-    return loss
+
+# Compiled once for every test (the maps and knobs are arguments).
+_value = jax.jit(_loss, static_argnames="kernel")
+_value_and_grad = jax.jit(jax.value_and_grad(_loss, argnums=4), static_argnames="kernel")
 
 
 def _wall_setup():
@@ -91,16 +94,19 @@ def _per_ray_scan(fields, params, rays_world, position):
     return jax.vmap(one)(rays_world)
 
 
-@jax.jit
-def _per_ray_kernel(fields, params, rays_world, position):
+@functools.partial(jax.jit, static_argnames=("block", "check_every"))
+def _per_ray_kernel(fields, params, rays_world, position, block=None, check_every=None):
     return march_kernel.march_rays(
         fields.values, jnp.asarray(GNBV_GRID.origin, jnp.float32), GNBV_GRID.voxel_size,
         position, rays_world, _depths(params), params.gnbv.beta,
         params.gnbv.opacity_threshold, True, interpret=True,
+        block=block or march_kernel.BLOCK, check_every=check_every,
     )  # fmt: skip
 
 
-@pytest.mark.parametrize("case", ["smooth", "hard", "wall"])
+# "wall-chunked": the compiled kernel's layout (the opacity check every few samples; 64
+# rays a block here), which the interpreter otherwise checks every sample.
+@pytest.mark.parametrize("case", ["smooth", "hard", "wall", "wall-chunked"])
 def test_kernel_matches_the_scan_per_ray(case):
     setup = {"smooth": lambda: _gnbv_setup(20.0), "hard": lambda: _gnbv_setup(1e7)}
     _, _, fields, params = setup.get(case, _wall_setup)()
@@ -108,12 +114,13 @@ def test_kernel_matches_the_scan_per_ray(case):
     rays_world = rays @ rotation.T
     eye = jnp.asarray(GNBV_EYE)
     gain_ref, d_ref = _per_ray_scan(fields, params, rays_world, eye)
-    gain, d_gain = _per_ray_kernel(fields, params, rays_world, eye)
+    layout = {"block": 64, "check_every": 2} if case == "wall-chunked" else {}
+    gain, d_gain = _per_ray_kernel(fields, params, rays_world, eye, **layout)
     assert gain.shape == (rays.shape[0],) and d_gain.shape == (rays.shape[0], 3)
     assert float(jnp.max(gain_ref)) > 0.5  # the rays see semantic entropy
     np.testing.assert_allclose(gain, gain_ref, rtol=VALUE_RTOL, atol=VALUE_ATOL)
     np.testing.assert_allclose(d_gain, d_ref, rtol=GRAD_RTOL, atol=GRAD_ATOL)
-    if case == "wall":  # every ray ends at the slab: nothing is seen past it
+    if case.startswith("wall"):  # every ray ends at the slab: nothing is seen past it
         assert float(jnp.max(gain_ref)) < 0.25 * SAMPLES_PER_RAY
 
 
@@ -121,20 +128,19 @@ def test_kernel_matches_the_scan_per_ray(case):
 def test_kernel_loss_and_gradient_match_the_scan(beta):
     _, _, fields, params = _gnbv_setup(beta)
     rays, rotation = _rays_and_rotation(params)
-    eye = jnp.asarray(GNBV_EYE)
-    scan = jax.jit(jax.value_and_grad(_loss(fields, params, rays, rotation, False)))(eye)
-    kernel = jax.jit(jax.value_and_grad(_loss(fields, params, rays, rotation, True)))(eye)
+    args = (fields, params, rays, rotation, jnp.asarray(GNBV_EYE))
+    scan = _value_and_grad(*args, kernel=False)
+    kernel = _value_and_grad(*args, kernel=True)
     np.testing.assert_allclose(kernel[0], scan[0], rtol=VALUE_RTOL)
     np.testing.assert_allclose(kernel[1], scan[1], rtol=GRAD_RTOL, atol=GRAD_ATOL)
-    value_only = jax.jit(_loss(fields, params, rays, rotation, True))(eye)
-    np.testing.assert_allclose(value_only, kernel[0], rtol=VALUE_RTOL)
+    np.testing.assert_allclose(_value(*args, kernel=True), kernel[0], rtol=VALUE_RTOL)
 
 
 def test_kernel_gradient_matches_finite_differences():
     log_odds, conf, fields, params = _gnbv_setup(20.0)
     rays, rotation = _rays_and_rotation(params)
-    loss = _loss(fields, params, rays, rotation, True)
-    value, grad = jax.jit(jax.value_and_grad(loss))(jnp.asarray(GNBV_EYE))
+    args = (fields, params, rays, rotation)
+    _, grad = _value_and_grad(*args, jnp.asarray(GNBV_EYE), kernel=True)
     grad = np.asarray(grad, np.float64)
 
     def ref(p):
@@ -149,9 +155,12 @@ def test_kernel_gradient_matches_finite_differences():
     assert np.linalg.norm(fd) > 0.1  # the test field has a real slope here
     assert np.linalg.norm(grad - fd) / np.linalg.norm(fd) < GNBV_GRAD_RTOL, (grad, fd)
 
-    steps = OWN_FD_STEP * np.concatenate([np.eye(3), -np.eye(3)]).astype(np.float32)
-    shifted = jax.jit(jax.vmap(loss))(jnp.asarray(GNBV_EYE)[None] + jnp.asarray(steps))
-    own = (np.asarray(shifted[:3], np.float64) - np.asarray(shifted[3:])) / (2 * OWN_FD_STEP)
+    shifted = [
+        float(_value(*args, jnp.asarray(GNBV_EYE + sign * OWN_FD_STEP * e), kernel=True))
+        for sign in (1, -1)
+        for e in np.eye(3, dtype=np.float32)
+    ]
+    own = (np.array(shifted[:3]) - np.array(shifted[3:])) / (2 * OWN_FD_STEP)
     assert np.linalg.norm(grad - own) / np.linalg.norm(own) < OWN_FD_RTOL, (grad, own)
 
 
@@ -159,7 +168,10 @@ def test_kernel_batches_under_vmap():
     """The runner vmaps trials: a batch of positions is one launch, as one-by-one."""
     _, _, fields, params = _gnbv_setup(20.0)
     rays, rotation = _rays_and_rotation(params)
-    step = jax.jit(jax.value_and_grad(_loss(fields, params, rays, rotation, True)))
+
+    def step(p):
+        return _value_and_grad(fields, params, rays, rotation, p, kernel=True)
+
     positions = jnp.asarray(GNBV_EYE)[None] + jnp.asarray(
         [[0.0, 0.0, 0.0], [0.01, -0.02, 0.0], [-0.015, 0.01, 0.02]], jnp.float32
     )
