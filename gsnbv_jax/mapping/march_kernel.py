@@ -14,8 +14,9 @@ hard opacity step, at the first surface; checked every ``CHECK_EVERY`` samples):
 later sample would add exactly ``0 * finite`` to every sum, so the early stop changes
 no result. The trilinear lookup
 gathers from the flattened packed field (``march.MarchFields``, p_o and p_s
-interleaved) with computed indices; clipped corners read the zero padding, so no
-gather leaves the array. ``interpret=True`` runs the kernel on the CPU for the tests.
+interleaved) with computed indices; clipped corners lie in the zero padding, so no
+gather leaves the array, and a corner in the padding is masked off (0, no load).
+``interpret=True`` runs the kernel on the CPU for the tests.
 """
 
 from __future__ import annotations
@@ -66,6 +67,11 @@ def _lerp3(corner, frac, voxel_size: float, with_gradient: bool):
     return value, tuple(g / voxel_size for g in grad)
 
 
+def _gather(field, index, inside):
+    """field[index] where ``inside``, else 0 (the padding's value) with no load."""
+    return plgpu.load(field.at[index], mask=inside, other=0.0)
+
+
 def _trilinear(field, dims, origin, voxel_size: float, x, with_gradient: bool):
     """(p_o, p_s) at a block of points (3-tuples of (BLOCK,)) and their gradients.
 
@@ -82,12 +88,15 @@ def _trilinear(field, dims, origin, voxel_size: float, x, with_gradient: bool):
         base = base.astype(jnp.int32)
         lo.append(jnp.clip(base, 0, dims[k] - 1))
         hi.append(jnp.clip(base + 1, 0, dims[k] - 1))
+    # A corner in the padding layer reads 0 without a load (a masked gather).
+    inner = [[(i >= 1) & (i <= dims[k] - 2) for i in (lo[k], hi[k])] for k in range(3)]
     corners = ({}, {})
     for a, b, c in _CORNERS:
         ix, iy, iz = (lo[0], hi[0])[a], (lo[1], hi[1])[b], (lo[2], hi[2])[c]
         index = 2 * ((ix * dims[1] + iy) * dims[2] + iz)
-        corners[0][a, b, c] = field[index]  # p_o and p_s interleaved: one cache line
-        corners[1][a, b, c] = field[index + 1]
+        inside = inner[0][a] & inner[1][b] & inner[2][c]
+        corners[0][a, b, c] = _gather(field, index, inside)  # p_o and p_s interleaved:
+        corners[1][a, b, c] = _gather(field, index + 1, inside)  # one cache line
     occ = _lerp3(corners[0], frac, voxel_size, with_gradient)
     sem = _lerp3(corners[1], frac, voxel_size, with_gradient)
     return (occ[0], sem[0]), (occ[1], sem[1])
