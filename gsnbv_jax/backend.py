@@ -2,10 +2,11 @@
 
 ``StaticConfig.kernels`` is ``auto`` (Pallas on a GPU, XLA elsewhere), ``xla`` or
 ``pallas``; a Pallas kernel off a GPU runs interpreted (the CPU tests). The ray
-casting (``sim.render``) and the voxel walks (``mapping.walks``) ask here, and only
-here, so the choice cannot differ between them. The sizes that differ by platform
-(rays mapped and image rows cast a step, the study's chunks, the oracle's batch) and
-the manifests' ``backend`` read ``platform`` / ``on_cpu`` too.
+casting (``sim.render``), the voxel walks (``mapping.walks``) and the ray march
+(``mapping.march``) ask here, and only here, so the choice cannot differ between them.
+The sizes that differ by platform (rays mapped and image rows cast a step, the study's
+chunks, the oracle's batch) and the manifests' ``backend`` read ``platform`` /
+``on_cpu`` too.
 """
 
 from __future__ import annotations
@@ -70,7 +71,8 @@ def cull_capacity(static: StaticConfig, n_geoms: int) -> int:
 
 
 def use_pallas(static: StaticConfig) -> bool:
-    """Whether the walks and the ray casting run as Pallas kernels (``static.kernels``)."""
+    """Whether the walks, the ray casting and the march run as Pallas kernels
+    (``static.kernels``)."""
     if static.kernels == "auto":
         return on_gpu()
     return static.kernels == "pallas"

@@ -151,11 +151,12 @@ class StaticConfig:
     # for fewer launches. Not yet measured on a GPU: benchmarks/bench_perf.py
     # --loop-unroll compares values.
     loop_unroll: int = setting(1, lo=1)
-    # The voxel walks (map update, line of sight) and the ray casting: "xla" runs
-    # them as XLA loops and fusions, "pallas" as GPU kernels in which each thread
-    # walks or casts one ray (walk_kernel.py, render_kernel.py; on a CPU they run
-    # interpreted, for tests). "auto" = pallas on a GPU, xla elsewhere. The walks
-    # visit the same voxels either way; ray-cast depths agree to float32 rounding.
+    # The voxel walks (map update, line of sight), the ray casting and GNBV's ray
+    # march: "xla" runs them as XLA loops and fusions, "pallas" as GPU kernels in
+    # which each thread walks, casts or marches one ray (walks_pallas.py,
+    # render_pallas.py, march_kernel.py; on a CPU they run interpreted, for tests).
+    # "auto" = pallas on a GPU, xla elsewhere. The walks visit the same voxels either
+    # way; ray-cast depths and the march's gain and gradient agree to float32 rounding.
     kernels: str = setting("auto", choices=KERNELS)
     # Sensing (docs/scores.md "Sensing models"). The depth sensor model: "ideal" =
     # SPEC §2's Gaussian (sigma = depth_noise_sigma); "realistic" = a D435-like stereo
