@@ -252,8 +252,11 @@ def march_loss(
     picks the XLA scan or the Pallas kernel (``backend.use_pallas``).
     """
     pose = geometry.look_at(position, jax.lax.stop_gradient(target))
-    rays_cam = strided_rays(static, params, ray_stride)
+    rays_cam, kernel = strided_rays(static, params, ray_stride), use_pallas(static)
+    if kernel:  # the same rays, in the kernel's pixel tiles (the mean is over all)
+        side = len(range(ray_stride // 2, static.image_size, ray_stride))
+        rays_cam = march_kernel.tile_order(rays_cam.reshape(side, side, 3))
     return march_loss_from_rays(
         fields, grid, position, pose.rotation, rays_cam, params, beta, opacity_threshold,
-        samples_per_ray, kernel=use_pallas(static),
+        samples_per_ray, kernel=kernel,
     )  # fmt: skip

@@ -14,8 +14,9 @@ hard opacity step, at the first surface; checked every ``CHECK_EVERY`` samples):
 later sample would add exactly ``0 * finite`` to every sum, so the early stop changes
 no result. The trilinear lookup
 gathers from the flattened packed field (``march.MarchFields``, p_o and p_s
-interleaved) with computed indices; clipped corners lie in the zero padding, so no
-gather leaves the array, and a corner in the padding is masked off (0, no load).
+interleaved) with computed indices; clipped corners read the zero padding, so no
+gather leaves the array. (Masking the padding's loads off measured no faster.) A
+block's rays are best a compact pixel tile (``tile_order``).
 ``interpret=True`` runs the kernel on the CPU for the tests.
 """
 
@@ -32,9 +33,15 @@ from jaxtyping import Array, Float
 from gsnbv_jax.backend import interpret_default
 
 BLOCK = 128  # rays per program: one per thread (BLOCK // 32 warps)
-# Samples marched between checks for a block whose rays are all opaque: the check is a
-# reduction across the block's warps, the samples between it straight-line code.
-CHECK_EVERY = 8
+# Samples marched between checks for a block whose rays are all opaque (the check is a
+# reduction across the block's warps; the samples between are unrolled). On one H200 at
+# 640² x 128 samples, 1, 4 and 8 ran within 10 % of each other, 0.9-1.0 ms a step,
+# noise-deep, while the unrolled 8 compiled in 13 s against 1.7 s: so 1.
+CHECK_EVERY = 1
+# Rays a block in pixel tiles of 8 rows x 16 columns rather than a row's 128: neighbours
+# gather neighbouring voxels and turn opaque together (0.81 vs 0.94 ms for the kernel
+# on one H200, 640²). Only the order of the rays changes.
+TILE = (8, 16)
 ENTROPY_EPS = 1e-7  # log2 arguments floor, as march._ENTROPY_EPS
 
 _CORNERS = tuple((a, b, c) for a in (0, 1) for b in (0, 1) for c in (0, 1))
@@ -67,11 +74,6 @@ def _lerp3(corner, frac, voxel_size: float, with_gradient: bool):
     return value, tuple(g / voxel_size for g in grad)
 
 
-def _gather(field, index, inside):
-    """field[index] where ``inside``, else 0 (the padding's value) with no load."""
-    return plgpu.load(field.at[index], mask=inside, other=0.0)
-
-
 def _trilinear(field, dims, origin, voxel_size: float, x, with_gradient: bool):
     """(p_o, p_s) at a block of points (3-tuples of (BLOCK,)) and their gradients.
 
@@ -88,15 +90,12 @@ def _trilinear(field, dims, origin, voxel_size: float, x, with_gradient: bool):
         base = base.astype(jnp.int32)
         lo.append(jnp.clip(base, 0, dims[k] - 1))
         hi.append(jnp.clip(base + 1, 0, dims[k] - 1))
-    # A corner in the padding layer reads 0 without a load (a masked gather).
-    inner = [[(i >= 1) & (i <= dims[k] - 2) for i in (lo[k], hi[k])] for k in range(3)]
-    corners = ({}, {})
+        corners = ({}, {})
     for a, b, c in _CORNERS:
         ix, iy, iz = (lo[0], hi[0])[a], (lo[1], hi[1])[b], (lo[2], hi[2])[c]
         index = 2 * ((ix * dims[1] + iy) * dims[2] + iz)
-        inside = inner[0][a] & inner[1][b] & inner[2][c]
-        corners[0][a, b, c] = _gather(field, index, inside)  # p_o and p_s interleaved:
-        corners[1][a, b, c] = _gather(field, index + 1, inside)  # one cache line
+        corners[0][a, b, c] = field[index]  # p_o and p_s interleaved: one cache line
+        corners[1][a, b, c] = field[index + 1]
     occ = _lerp3(corners[0], frac, voxel_size, with_gradient)
     sem = _lerp3(corners[1], frac, voxel_size, with_gradient)
     return (occ[0], sem[0]), (occ[1], sem[1])
@@ -156,6 +155,15 @@ def _kernel(dims, voxel_size: float, n_samples: int, with_gradient: bool, block:
             out[rows] = d
 
     return kernel
+
+
+def tile_order(rays: Float[Array, "H W 3"]) -> Float[Array, "R 3"]:
+    """An image's rays flattened tile by tile (``TILE``, row-major within a tile), so a
+    block marches a compact patch; row-major where the image does not tile."""
+    (h, w, _), (th, tw) = rays.shape, TILE
+    if h % th or w % tw:
+        return rays.reshape(-1, 3)
+    return rays.reshape(h // th, th, w // tw, tw, 3).transpose(0, 2, 1, 3, 4).reshape(-1, 3)
 
 
 def march_rays(

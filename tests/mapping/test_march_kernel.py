@@ -46,6 +46,7 @@ GRAD_RTOL, GRAD_ATOL = 1e-4, 1e-4
 OWN_FD_STEP = 1e-4  # m
 OWN_FD_RTOL = 2e-2
 STRIDE = 24  # 13 x 13 = 169 rays of the 320 px image: a ragged last block of 41
+TILED_STRIDE = 20  # 16 x 16 rays: march_loss hands the kernel two 8 x 16 pixel tiles
 
 
 def _rays_and_rotation(params):
@@ -184,7 +185,8 @@ def test_kernel_batches_under_vmap():
 
 @pytest.mark.parametrize("kernels", ["auto", "xla", "pallas"])
 def test_static_kernels_picks_the_march(kernels):
-    """On the CPU "auto" is the XLA scan, bit for bit; "pallas" is the kernel."""
+    """On the CPU "auto" is the XLA scan, bit for bit; "pallas" is the kernel, its rays
+    in pixel tiles (16 x 16 rays: two 8 x 16 tiles), to float32 rounding."""
     _, _, fields, params = _gnbv_setup(20.0)
     static = dataclasses.replace(GNBV_STATIC, kernels=kernels)
 
@@ -199,7 +201,7 @@ def test_static_kernels_picks_the_march(kernels):
                 params,
                 params.gnbv.beta,
                 params.gnbv.opacity_threshold,
-                STRIDE,
+                TILED_STRIDE,
                 SAMPLES_PER_RAY,
             )  # fmt: skip
         )
@@ -207,8 +209,24 @@ def test_static_kernels_picks_the_march(kernels):
     eye = jnp.asarray(GNBV_EYE)
     uses_kernel = "pallas_call" in str(jax.make_jaxpr(step(static))(eye))
     assert uses_kernel == (kernels == "pallas")
+    if kernels == "xla":
+        return
+    got = jax.jit(step(static))(eye)
+    xla = jax.jit(step(dataclasses.replace(static, kernels="xla")))(eye)
     if kernels == "auto":
-        got = jax.jit(step(static))(eye)
-        xla = jax.jit(step(dataclasses.replace(static, kernels="xla")))(eye)
         for a, b in zip(got, xla, strict=True):
             np.testing.assert_array_equal(np.asarray(a), np.asarray(b))
+    else:
+        np.testing.assert_allclose(got[0], xla[0], rtol=VALUE_RTOL)
+        np.testing.assert_allclose(got[1], xla[1], rtol=GRAD_RTOL, atol=GRAD_ATOL)
+
+
+def test_tile_order_is_a_permutation_into_tiles():
+    th, tw = march_kernel.TILE
+    rays = jnp.arange(2 * th * 3 * tw * 3, dtype=jnp.float32).reshape(2 * th, 3 * tw, 3)
+    tiled = np.asarray(march_kernel.tile_order(rays))
+    first = np.asarray(rays[:th, :tw].reshape(-1, 3))  # the first block: the first tile
+    np.testing.assert_array_equal(tiled[: th * tw], first)
+    np.testing.assert_array_equal(np.sort(tiled[:, 0]), np.asarray(rays[..., 0]).reshape(-1))
+    ragged = rays[:, :-1]  # does not tile: row-major
+    np.testing.assert_array_equal(march_kernel.tile_order(ragged), ragged.reshape(-1, 3))
