@@ -8,6 +8,10 @@ marches all their samples in registers, with the same forward-mode derivative w.
 the camera position as the scan (``march._march``'s docstring: d log T_k / dp rides
 along), and writes per ray the gain sum_k T_k H(p_s(x_k)) and its three derivatives.
 The mean over rays and samples, the log and its gradient are left to the caller.
+Measured (value + grad of one 640² step, 128 samples, beta 1e7, a synthetic map of
+occupied balls at the paper grid, 140 x 151 x 281; medians): 0.83 ms against the
+scan's 7.0 ms on one H100, 0.95 ms against 5.9 ms on one H200 (before the pixel
+tiles); loss equal to the last digit, gradient to 2e-7 relative.
 
 A block stops marching once every ray in it has zero transmittance (with the default
 hard opacity step, at the first surface; checked every ``CHECK_EVERY`` samples): each
