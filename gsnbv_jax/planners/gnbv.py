@@ -22,7 +22,7 @@ from gsnbv_jax.config import Params, StaticConfig, knob, params_group, setting, 
 from gsnbv_jax.mapping import march
 from gsnbv_jax.mapping.voxel_map import VoxelMap
 from gsnbv_jax.planners import base
-from gsnbv_jax.sim import arm as arm_mod
+from gsnbv_jax.sim.arm import solve_ik
 
 NAME = "gnbv"
 
@@ -145,7 +145,7 @@ def make(ctx: base.PlanContext) -> base.Planner:
         position, opt_state = adamw_step(
             grad, state.opt_state, state.position, first, state.y_start, params
         )
-        ik = arm_mod.solve_ik(
+        ik = solve_ik(
             ctx.arm,
             position,
             geometry.normalize(target - position),
