@@ -8,10 +8,9 @@ marches all their samples in registers, with the same forward-mode derivative w.
 the camera position as the scan (``march._march``'s docstring: d log T_k / dp rides
 along), and writes per ray the gain sum_k T_k H(p_s(x_k)) and its three derivatives.
 The mean over rays and samples, the log and its gradient are left to the caller.
-Measured (value + grad of one 640² step, 128 samples, beta 1e7, a synthetic map of
-occupied balls at the paper grid, 140 x 151 x 281; medians): 0.83 ms against the
-scan's 7.0 ms on one H100, 0.95 ms against 5.9 ms on one H200 (before the pixel
-tiles); loss equal to the last digit, gradient to 2e-7 relative.
+``python benchmarks/bench_march.py`` times value + grad of one 640² step under both
+(its JSON under results/perf-gpu/ once it has run there; the exploratory device runs
+that chose the layout below left no results file, so no figure is quoted here).
 
 A block stops marching once every ray in it has zero transmittance (with the default
 hard opacity step, at the first surface; checked every ``CHECK_EVERY`` samples): each
@@ -38,13 +37,13 @@ from gsnbv_jax.backend import interpret_default
 
 BLOCK = 128  # rays per program: one per thread (BLOCK // 32 warps)
 # Samples marched between checks for a block whose rays are all opaque (the check is a
-# reduction across the block's warps; the samples between are unrolled). On one H200 at
-# 640² x 128 samples, 1, 4 and 8 ran within 10 % of each other, 0.9-1.0 ms a step,
-# noise-deep, while the unrolled 8 compiled in 13 s against 1.7 s: so 1.
+# reduction across the block's warps; the samples between are unrolled). In exploratory
+# device runs 1, 4 and 8 ran within noise of each other while the unrolled 8 compiled
+# several times slower: so 1.
 CHECK_EVERY = 1
 # Rays a block in pixel tiles of 8 rows x 16 columns rather than a row's 128: neighbours
-# gather neighbouring voxels and turn opaque together (0.81 vs 0.94 ms for the kernel
-# on one H200, 640²). Only the order of the rays changes.
+# gather neighbouring voxels and turn opaque together (faster in exploratory device
+# runs). Only the order of the rays changes.
 TILE = (8, 16)
 ENTROPY_EPS = 1e-7  # log2 arguments floor, as march._ENTROPY_EPS
 
