@@ -18,7 +18,9 @@
 #   4. bench_render.py --scaling, 640² first: render vs geom count culled and not, C
 #      mj_multiRay and mjx.ray beside it, one view on the 400-leaf canopy
 #                                                     -> results/perf-gpu/render_scaling.json
-#   5. the hard-v1 study, realistic sensing, 10 seeds a scene (6,300 trials), as far as
+#   5. bench_march.py: one GNBV value + grad step at 640², the XLA scan and the Pallas
+#      march kernel, compile and run apart            -> results/perf-gpu/march.json
+#   6. the hard-v1 study, realistic sensing, 10 seeds a scene (6,300 trials), as far as
 #      the time allows (resumable: parts/)            -> results/suite-hard-v1-gpu-all/
 # Then `python benchmarks/targets.py` here turns them into targets.{md,json}.
 # OUT/results.tgz holds every folder above (unpack it in the checkout's root); OUT/log-*.txt
@@ -58,6 +60,7 @@ step perf 90 python benchmarks/bench_perf.py --sections kernels,render,gain \
     --out results/perf-gpu/perf.json
 step render 120 python benchmarks/bench_render.py --scaling --geoms 32,128,400,1024 \
     --out results/perf-gpu/render_scaling.json
+step march 60 python benchmarks/bench_march.py --out results/perf-gpu/march.json
 step hard-v1 200 python -m gsnbv_jax bench --suite hard-v1 --sensor realistic --trials 10 \
     --out results/suite-hard-v1-gpu-all --no-figures --no-stages
 # shellcheck disable=SC2046  # the folders that exist, by name
