@@ -668,15 +668,14 @@ def _report_kind(out_dir: pathlib.Path) -> str:
 
 
 def _report(out_dir: pathlib.Path, seed: int | None = None) -> None:
-    if (out_dir / single.TRIAL_FILE).is_file():
-        written = [*trial_figures.write_run_figures(out_dir), html.write_index(out_dir)]
+    kind = _report_kind(out_dir)
+    if kind in ("run", "scene"):
+        draw = (
+            trial_figures.write_run_figures if kind == "run" else scene_figures.write_scene_figures
+        )
+        written = [*draw(out_dir), html.write_index(out_dir)]
         print(f"wrote {out_dir}/{', '.join(written)}")
         return
-    if (out_dir / scene_stats.SCENE_FILE).is_file():
-        written = [*scene_figures.write_scene_figures(out_dir), html.write_index(out_dir)]
-        print(f"wrote {out_dir}/{', '.join(written)}")
-        return
-    _report_kind(out_dir)
     # A folder written before the knobs moved into planner groups names them the old way:
     # read through the alias table (spec.aliases), its files left as they are.
     with spec.old_names_read() as mapped:

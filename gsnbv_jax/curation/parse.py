@@ -280,8 +280,8 @@ def parse_suite(text: str, source: str = "<suite>") -> Suite:
 
 
 def _preset(value, key: str) -> str:
-    if presets.refusal(value):
-        raise _fail(key, presets.refusal(value))
+    if problem := presets.refusal(value):
+        raise _fail(key, problem)
     return value
 
 

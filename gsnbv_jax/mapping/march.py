@@ -194,12 +194,18 @@ def _march_loss_jvp(voxel_size, kernel, primals, tangents):
 _march_loss.defjvp(_march_loss_jvp, symbolic_zeros=True)
 
 
-def strided_rays(static: StaticConfig, params: Params, ray_stride: int) -> Float[Array, "R 3"]:
-    """Camera-frame pixel rays (unit z) of every ``ray_stride``-th row and column; the
-    kept pixels start at stride // 2 so the subsample is centred."""
+def strided_ray_image(
+    static: StaticConfig, params: Params, ray_stride: int
+) -> Float[Array, "H W 3"]:
+    """Camera-frame pixel rays (unit z) of every ``ray_stride``-th row and column, as an
+    image; the kept pixels start at stride // 2 so the subsample is centred."""
     s = ray_stride
-    rays = camera.pixel_rays_cam(static, params)[s // 2 :: s, s // 2 :: s]
-    return rays.reshape(-1, 3)
+    return camera.pixel_rays_cam(static, params)[s // 2 :: s, s // 2 :: s]
+
+
+def strided_rays(static: StaticConfig, params: Params, ray_stride: int) -> Float[Array, "R 3"]:
+    """``strided_ray_image`` flattened row by row."""
+    return strided_ray_image(static, params, ray_stride).reshape(-1, 3)
 
 
 def march_loss_from_rays(
@@ -252,10 +258,11 @@ def march_loss(
     picks the XLA scan or the Pallas kernel (``backend.use_pallas``).
     """
     pose = geometry.look_at(position, jax.lax.stop_gradient(target))
-    rays_cam, kernel = strided_rays(static, params, ray_stride), use_pallas(static)
+    kernel = use_pallas(static)
     if kernel:  # the same rays, in the kernel's pixel tiles (the mean is over all)
-        side = len(range(ray_stride // 2, static.image_size, ray_stride))
-        rays_cam = march_kernel.tile_order(rays_cam.reshape(side, side, 3))
+        rays_cam = march_kernel.tile_order(strided_ray_image(static, params, ray_stride))
+    else:
+        rays_cam = strided_rays(static, params, ray_stride)
     return march_loss_from_rays(
         fields, grid, position, pose.rotation, rays_cam, params, beta, opacity_threshold,
         samples_per_ray, kernel=kernel,

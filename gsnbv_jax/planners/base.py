@@ -232,8 +232,8 @@ def registration(
     shared = dict(shared_defaults or {})
     _check_shared_defaults(name, shared)
     for preset in static_presets or {}:
-        if presets.refusal(preset):
-            raise ValueError(f"register({name!r}): static_presets: {presets.refusal(preset)}")
+        if problem := presets.refusal(preset):
+            raise ValueError(f"register({name!r}): static_presets: {problem}")
     _check_static_values(name, static, {**(static_presets or {}), **(variants or {})})
     return Registration(
         name,

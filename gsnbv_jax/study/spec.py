@@ -169,8 +169,8 @@ def _check_study_args(
     if not 1 <= trials <= 100_000:
         raise _fail("--trials", f"must be in [1, 100000], got {trials}")
     check_seed(first_seed, "--first-seed", trials)
-    if presets.refusal(preset):
-        raise _fail("preset", presets.refusal(preset))
+    if problem := presets.refusal(preset):
+        raise _fail("preset", problem)
     if not scenes.groups and not scenes.files:
         raise _fail("--groups", "give at least one scene")
     if sensor not in components.sensing_names():
@@ -771,8 +771,8 @@ def parse(text: str, source: str = "<sweep>", preset_override: str | None = None
     planners = _parse_planners(data)
     # The file's preset is checked whatever the flags say: --quick must not hide a typo.
     preset = data.get("preset", "paper")
-    if presets.refusal(preset):
-        raise _fail("preset", presets.refusal(preset))
+    if problem := presets.refusal(preset):
+        raise _fail("preset", problem)
     preset = preset_override or preset
     trials = _parse_trials(data)
     first_seed = check_seed(data.get("first_seed", 0), "first_seed", trials)
